@@ -1,0 +1,16 @@
+// The subcommands of `ism`. Each registers its options on the parent app and sets
+// `run` to the action that executes when the subcommand is chosen; the action
+// returns the process exit status (0 success, 1 a negative verdict, 2 bad input).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace ism::cli {
+
+using Action = std::function<int()>;
+
+void add_info_command(CLI::App& app, Action& run);
+
+}  // namespace ism::cli

@@ -1,0 +1,38 @@
+// ism: certified inter-surface maps. The entry point only dispatches subcommands and
+// turns the library's typed errors into one-line messages and exit statuses.
+#include <iostream>
+
+#include "experiments/cli/commands.h"
+#include "kernel/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ism: certified inter-surface maps between triangle meshes of the same topology"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "ism 0.1.0");
+  ism::cli::Action run;
+  ism::cli::add_info_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see ism --help)\n";
+    return 2;
+  }
+  try {
+    return run();
+  } catch (const ism::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const ism::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return 3;
+  }
+}

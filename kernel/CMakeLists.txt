@@ -1,0 +1,17 @@
+# kernel: numbers, exact predicates, the mesh and surface-point value types, IO,
+# topology queries. Depends on nothing else of the project.
+add_library(ism_kernel STATIC
+  predicates.cpp
+  topology.cpp
+  mesh.cpp
+  surface_point.cpp
+  io/read_mesh.cpp
+  io/read_obj.cpp
+  io/read_off.cpp
+  io/read_ply.cpp
+  io/read_stl.cpp
+  io/soup_builder.cpp
+  io/text_scanner.cpp
+)
+target_include_directories(ism_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ism_kernel PUBLIC CGAL::CGAL PRIVATE ism_warnings)

@@ -1,0 +1,51 @@
+#include "kernel/io/read_mesh.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "kernel/error.h"
+#include "kernel/io/readers.h"
+
+namespace ism {
+
+MeshFormat mesh_format_from_path(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".obj") return MeshFormat::obj;
+  if (extension == ".off") return MeshFormat::off;
+  if (extension == ".ply") return MeshFormat::ply;
+  if (extension == ".stl") return MeshFormat::stl;
+  throw InputError(path, "unknown mesh format '" + extension + "' (expected .obj, .off, .ply or .stl)");
+}
+
+TriangleSoup parse_triangle_soup(const std::string& bytes, MeshFormat format, const std::string& name) {
+  if (bytes.empty()) throw InputError(name, "empty file");
+  switch (format) {
+    case MeshFormat::obj: return io::read_obj(bytes, name);
+    case MeshFormat::off: return io::read_off(bytes, name);
+    case MeshFormat::ply: return io::read_ply(bytes, name);
+    case MeshFormat::stl: return io::read_stl(bytes, name);
+  }
+  throw InputError(name, "unknown mesh format");
+}
+
+TriangleSoup read_triangle_soup(const std::string& path) {
+  const MeshFormat format = mesh_format_from_path(path);
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) throw InputError(path, "no such file");
+  if (std::filesystem::is_directory(status)) throw InputError(path, "is a directory, not a mesh file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot be opened for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw InputError(path, "read error");
+  return parse_triangle_soup(content.str(), format, path);
+}
+
+}  // namespace ism

@@ -1,0 +1,58 @@
+#include "kernel/predicates.h"
+
+#include <cstdint>
+#include <cstring>
+#include <utility>
+
+namespace ism {
+namespace {
+
+Orientation from_cgal(CGAL::Orientation o) { return static_cast<Orientation>(static_cast<int>(o)); }
+
+}  // namespace
+
+Orientation orientation_2(const Point_2& a, const Point_2& b, const Point_2& c) {
+  return from_cgal(CGAL::orientation(a, b, c));
+}
+
+Orientation orientation_2(const Exact_point_2& a, const Exact_point_2& b,
+                          const Exact_point_2& c) {
+  return from_cgal(CGAL::orientation(a, b, c));
+}
+
+Orientation orientation_3(const Point_3& a, const Point_3& b, const Point_3& c,
+                          const Point_3& d) {
+  // CGAL::orientation(p, q, r, s) is the sign of det[q - p, r - p, s - p].
+  return from_cgal(CGAL::orientation(a, b, c, d));
+}
+
+bool are_collinear_3(const Point_3& a, const Point_3& b, const Point_3& c) {
+  return CGAL::collinear(a, b, c);
+}
+
+Orientation orientation_3_origin(const Point_3& u, const Point_3& v, const Point_3& w) {
+  return orientation_3(CGAL::ORIGIN, u, v, w);
+}
+
+double round_to_double(const Exact_rational& x) {
+  // CGAL::to_double on a rational may truncate; round to nearest (ties to even) by
+  // comparing exactly with the midpoint of the enclosing double interval.
+  const std::pair<double, double> bounds = CGAL::to_interval(x);
+  if (bounds.first == bounds.second) return bounds.first;
+  const Exact_rational midpoint = (Exact_rational(bounds.first) + Exact_rational(bounds.second)) / 2;
+  const CGAL::Comparison_result side = CGAL::compare(x, midpoint);
+  if (side == CGAL::SMALLER) return bounds.first;
+  if (side == CGAL::LARGER) return bounds.second;
+  std::int64_t low_bits = 0;
+  std::memcpy(&low_bits, &bounds.first, sizeof low_bits);
+  return (low_bits % 2 == 0) ? bounds.first : bounds.second;
+}
+double round_to_double(const Exact_kernel::FT& x) { return round_to_double(x.exact()); }
+Point_3 round_to_double(const Exact_point_3& p) {
+  return {round_to_double(p.x()), round_to_double(p.y()), round_to_double(p.z())};
+}
+Point_2 round_to_double(const Exact_point_2& p) {
+  return {round_to_double(p.x()), round_to_double(p.y())};
+}
+
+}  // namespace ism

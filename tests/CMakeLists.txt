@@ -1,0 +1,22 @@
+add_executable(ism_tests
+  kernel/test_predicates.cpp
+  kernel/test_mesh_io.cpp
+  kernel/test_topology.cpp
+  kernel/test_manifest.cpp
+  kernel/test_mesh.cpp
+)
+target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
+target_compile_definitions(ism_tests PRIVATE
+  ISM_SHARED_DIR="${ISM_SHARED_DIR}"
+  ISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+include(Catch)
+catch_discover_tests(ism_tests)
+
+# Command-line behaviour: exit codes and one-line errors on the malformed corpus.
+add_test(NAME cli.malformed_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/malformed_inputs.sh $<TARGET_FILE:ism>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed)
+add_test(NAME cli.info_and_help
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_and_help.sh $<TARGET_FILE:ism>
+          ${PROJECT_SOURCE_DIR}/data/meshes)
