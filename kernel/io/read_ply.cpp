@@ -300,9 +300,10 @@ TriangleSoup read_ply(std::string_view bytes, const std::string& file) {
           continue;
         }
         const double length = reader.read(property.count_type);
-        if (length < 0 || length * reader.min_value_bytes(property.value_type) > reader.bytes_left() + 1) {
-          throw InputError(file, "list of " + std::to_string(static_cast<long long>(length)) +
-                                     " values does not fit in the file", reader.where());
+        if (length < 0) throw InputError(file, "negative list length", reader.where());
+        if (length * reader.min_value_bytes(property.value_type) > reader.bytes_left() + 1) {
+          throw InputError(file, "truncated: a list of " + std::to_string(static_cast<long long>(length)) +
+                                     " values runs past the end of the file", reader.where());
         }
         const bool keep = (e == layout.face_element && p == layout.corner_list);
         for (long long k = 0; k < static_cast<long long>(length); ++k) {

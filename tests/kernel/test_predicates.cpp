@@ -1,0 +1,115 @@
+// The exact predicates against an independent rational reference, on inputs where a
+// naive double determinant gets the sign wrong.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "kernel/predicates.h"
+
+namespace {
+
+using ism::Exact_rational;
+using ism::Orientation;
+using ism::Point_2;
+using ism::Point_3;
+
+int sign_of(const Exact_rational& x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
+int sign_of(double x) { return x > 0 ? 1 : (x < 0 ? -1 : 0); }
+
+// Reference: the 2x2 determinant in rationals, written independently of CGAL's kernel.
+int exact_orientation_2(const Point_2& a, const Point_2& b, const Point_2& c) {
+  const Exact_rational ax(a.x()), ay(a.y()), bx(b.x()), by(b.y()), cx(c.x()), cy(c.y());
+  return sign_of((bx - ax) * (cy - ay) - (by - ay) * (cx - ax));
+}
+
+int naive_orientation_2(const Point_2& a, const Point_2& b, const Point_2& c) {
+  return sign_of((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
+}
+
+}  // namespace
+
+TEST_CASE("orientation_2 follows the documented sign convention", "[kernel][predicates]") {
+  CHECK(ism::orientation_2(Point_2(0, 0), Point_2(1, 0), Point_2(0, 1)) == Orientation::positive);
+  CHECK(ism::orientation_2(Point_2(0, 0), Point_2(0, 1), Point_2(1, 0)) == Orientation::negative);
+  CHECK(ism::orientation_2(Point_2(0, 0), Point_2(1, 1), Point_2(3, 3)) == Orientation::zero);
+}
+
+TEST_CASE("orientation_2 is exact where the naive determinant fails", "[kernel][predicates]") {
+  // Kettner et al., "Classroom examples of robustness problems": p walks over a
+  // 64x64 grid of neighbouring doubles near the line through q and r.
+  const Point_2 q(12, 12), r(24, 24);
+  int naive_wrong = 0, kernel_wrong = 0, checked = 0;
+  double x = 0.5;
+  for (int i = 0; i < 64; ++i, x = std::nextafter(x, 1.0)) {
+    double y = 0.5;
+    for (int j = 0; j < 64; ++j, y = std::nextafter(y, 1.0)) {
+      const Point_2 p(x, y);
+      const int exact = exact_orientation_2(p, q, r);
+      if (naive_orientation_2(p, q, r) != exact) ++naive_wrong;
+      if (static_cast<int>(ism::orientation_2(p, q, r)) != exact) ++kernel_wrong;
+      ++checked;
+    }
+  }
+  INFO(naive_wrong << " of " << checked << " naive signs are wrong");
+  CHECK(naive_wrong > 0);  // the inputs really are adversarial
+  CHECK(kernel_wrong == 0);
+}
+
+TEST_CASE("orientation_3 is exact on nearly coplanar points", "[kernel][predicates]") {
+  // d walks near the plane x + y + z = 1 through a, b, c.
+  const Point_3 a(1, 0, 0), b(0, 1, 0), c(0, 0, 1);
+  int naive_wrong = 0, kernel_wrong = 0;
+  double x = 1.0 / 3.0;
+  for (int i = 0; i < 40; ++i, x = std::nextafter(x, 1.0)) {
+    double y = 0.1;
+    for (int j = 0; j < 40; ++j, y = std::nextafter(y, 1.0)) {
+      const Point_3 d(x, y, 1.0 - x - y);
+      // det[b - a, c - a, d - a] = x + y + z - 1 for this a, b, c; z is rounded, so
+      // the sign is that of the rounding error.
+      const int reference = sign_of(Exact_rational(x) + Exact_rational(y) + Exact_rational(d.z()) - 1);
+      const double ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
+      const double vx = c.x() - a.x(), vy = c.y() - a.y(), vz = c.z() - a.z();
+      const double naive = (uy * vz - uz * vy) * (d.x() - a.x()) + (uz * vx - ux * vz) * (d.y() - a.y()) +
+                           (ux * vy - uy * vx) * (d.z() - a.z());
+      if (sign_of(naive) != reference) ++naive_wrong;
+      if (static_cast<int>(ism::orientation_3(a, b, c, d)) != reference) ++kernel_wrong;
+    }
+  }
+  CHECK(kernel_wrong == 0);
+  INFO(naive_wrong << " naive signs are wrong");
+  CHECK(naive_wrong > 0);
+}
+
+TEST_CASE("are_collinear_3 decides collinearity exactly", "[kernel][predicates]") {
+  // (0.1, 0.1, 0.3) and (0.07, 0.07, 0.21) look like multiples, but as doubles they
+  // are not; the naive cross product rounds to exactly zero.
+  const double ax = 0.1, ay = 0.1, az = 0.3, bx = 0.07, by = 0.07, bz = 0.21;
+  const Point_3 o(0, 0, 0), a(ax, ay, az), b(bx, by, bz);
+  const Exact_rational Ax(ax), Ay(ay), Az(az), Bx(bx), By(by), Bz(bz);
+  const bool reference = (Ay * Bz - Az * By == 0) && (Az * Bx - Ax * Bz == 0) && (Ax * By - Ay * Bx == 0);
+  const bool naive = (ay * bz - az * by == 0.0) && (az * bx - ax * bz == 0.0) && (ax * by - ay * bx == 0.0);
+  CHECK_FALSE(reference);
+  CHECK(naive != reference);  // the naive cross product misjudges this input
+  CHECK(ism::are_collinear_3(o, a, b) == reference);
+  // Exactly collinear points with unequal spacing, and coincident points.
+  CHECK(ism::are_collinear_3(Point_3(0, 0, 0), Point_3(0.25, 0.5, 0.75), Point_3(1, 2, 3)));
+  CHECK(ism::are_collinear_3(Point_3(1, 2, 3), Point_3(1, 2, 3), Point_3(4, 5, 7)));
+}
+
+TEST_CASE("orientation_3_origin is the spherical triangle orientation", "[kernel][predicates]") {
+  CHECK(ism::orientation_3_origin(Point_3(1, 0, 0), Point_3(0, 1, 0), Point_3(0, 0, 1)) == Orientation::positive);
+  CHECK(ism::orientation_3_origin(Point_3(0, 1, 0), Point_3(1, 0, 0), Point_3(0, 0, 1)) == Orientation::negative);
+}
+
+TEST_CASE("round_to_double rounds to the nearest double", "[kernel][numbers]") {
+  CHECK(ism::round_to_double(Exact_rational(1) / 3) == 1.0 / 3.0);
+  CHECK(ism::round_to_double(Exact_rational(2) / 3) == 2.0 / 3.0);
+  CHECK(ism::round_to_double(Exact_rational(-7) / 10) == -0.7);
+  // Halfway between 1 and the next double: ties go to the even one, 1.
+  const Exact_rational half_ulp = Exact_rational(std::numeric_limits<double>::epsilon()) / 2;
+  CHECK(ism::round_to_double(Exact_rational(1) + half_ulp) == 1.0);
+  // Just above halfway rounds up.
+  CHECK(ism::round_to_double(Exact_rational(1) + half_ulp + half_ulp / 1024) ==
+        std::nextafter(1.0, 2.0));
+}
