@@ -27,6 +27,11 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # Real meshes for tests and benchmarks live beside the checkout, never in it.
 set(ISM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with data/meshes and papers")
+get_filename_component(ISM_SHARED_DIR "${ISM_SHARED_DIR}" ABSOLUTE)
+if(BUILD_TESTING AND NOT EXISTS "${ISM_SHARED_DIR}/data/meshes/MANIFEST.md")
+  message(WARNING "ISM_SHARED_DIR=${ISM_SHARED_DIR} has no data/meshes/MANIFEST.md: "
+                  "the tests on real meshes will fail. Set -DISM_SHARED_DIR=/path/to/shared.")
+endif()
 
 # Warnings for the project's own code only.
 add_library(ism_warnings INTERFACE)
