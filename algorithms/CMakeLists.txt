@@ -1,4 +1,14 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
-add_library(ism_algorithms INTERFACE)
-target_link_libraries(ism_algorithms INTERFACE ism_kernel Eigen3::Eigen)
+add_library(ism_algorithms STATIC
+  parameterization/area_preserving.cpp
+  parameterization/boundary_map.cpp
+  parameterization/disk_map.cpp
+  parameterization/linear_map.cpp
+  parameterization/sphere_map.cpp
+  parameterization/star_kernel.cpp
+  parameterization/star_point.cpp
+  parameterization/untangle.cpp
+  parameterization/weights.cpp
+)
+target_link_libraries(ism_algorithms PUBLIC ism_kernel Eigen3::Eigen PRIVATE ism_warnings)

@@ -5,7 +5,9 @@ add_library(ism_kernel STATIC
   topology.cpp
   mesh.cpp
   surface_point.cpp
+  boundary_loops.cpp
   io/read_mesh.cpp
+  io/write_mesh.cpp
   io/read_obj.cpp
   io/read_off.cpp
   io/read_ply.cpp

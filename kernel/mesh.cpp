@@ -23,6 +23,34 @@ Mesh build_mesh(const TriangleSoup& soup) {
   return mesh;
 }
 
+std::vector<Halfedge_index> outgoing_halfedges_ccw(const Mesh& mesh, Vertex_index v) {
+  std::vector<Halfedge_index> out;
+  // halfedge(v) points to v and, on the boundary, is a border halfedge.
+  const Halfedge_index first = mesh.opposite(mesh.halfedge(v));
+  Halfedge_index h = first;
+  do {
+    out.push_back(h);
+    if (mesh.is_border(h)) break;
+    h = mesh.opposite(mesh.prev(h));
+  } while (h != first);
+  return out;
+}
+
+std::array<Vertex_index, 3> face_corners(Face_index f, const Mesh& mesh) {
+  const Halfedge_index h = mesh.halfedge(f);
+  return {mesh.target(h), mesh.target(mesh.next(h)), mesh.target(mesh.next(mesh.next(h)))};
+}
+
+std::vector<Triangle> mesh_triangles(const Mesh& mesh) {
+  std::vector<Triangle> triangles;
+  triangles.reserve(mesh.number_of_faces());
+  for (Face_index f : mesh.faces()) {
+    const auto c = face_corners(f, mesh);
+    triangles.push_back({c[0].idx(), c[1].idx(), c[2].idx()});
+  }
+  return triangles;
+}
+
 Mesh read_mesh(const std::string& path) {
   const TriangleSoup soup = read_triangle_soup(path);
   const TopologyReport topology = analyze_topology(soup);

@@ -7,6 +7,9 @@
 
 #include <CGAL/Surface_mesh.h>
 
+#include <array>
+#include <vector>
+
 #include "kernel/kernels.h"
 #include "kernel/triangle_soup.h"
 
@@ -23,6 +26,19 @@ using Face_index = Mesh::Face_index;
 //      (see analyze_topology); \throw PreconditionError naming the first face that
 //      cannot be added otherwise.
 Mesh build_mesh(const TriangleSoup& soup);
+
+// The halfedges leaving v in counterclockwise order (the face left of out[k] is
+// (v, target(out[k]), target(out[k+1]))). For a boundary vertex the list starts with
+// the halfedge that has the border on its right and ends with the border halfedge
+// leaving v, so consecutive pairs are exactly v's faces.
+std::vector<Halfedge_index> outgoing_halfedges_ccw(const Mesh& mesh, Vertex_index v);
+
+// The corners of face f in the order target(halfedge(f)), then following next()
+// (the order SurfacePoint's face weights refer to).
+std::array<Vertex_index, 3> face_corners(Face_index f, const Mesh& mesh);
+
+// The faces as 0-based vertex triples in face order, in face_corners' order.
+std::vector<Triangle> mesh_triangles(const Mesh& mesh);
 
 // Reads a mesh file and builds its halfedge mesh; InputError when the file cannot
 // be read, PreconditionError (with the file name) when it is not a consistently

@@ -54,11 +54,6 @@ Exact_point_3 position(const BasicSurfacePoint<FT>& p, const Mesh& mesh) {
 
 }  // namespace
 
-std::array<Vertex_index, 3> face_corners(Face_index f, const Mesh& mesh) {
-  const Halfedge_index h = mesh.halfedge(f);
-  return {mesh.target(h), mesh.target(mesh.next(h)), mesh.target(mesh.next(mesh.next(h)))};
-}
-
 bool is_valid(const SurfacePoint& p, const Mesh& mesh) { return valid(p, mesh); }
 bool is_valid(const ExactSurfacePoint& p, const Mesh& mesh) { return valid(p, mesh); }
 Exact_point_3 exact_position_3(const SurfacePoint& p, const Mesh& mesh) { return position(p, mesh); }

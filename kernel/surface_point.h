@@ -60,7 +60,4 @@ Exact_point_3 exact_position_3(const ExactSurfacePoint& p, const Mesh& mesh);
 // The position rounded to doubles (for output and energies only).
 Point_3 position_3(const SurfacePoint& p, const Mesh& mesh);
 
-// The face's corners in the order the weights of InFace refer to.
-std::array<Vertex_index, 3> face_corners(Face_index f, const Mesh& mesh);
-
 }  // namespace ism

@@ -1,4 +1,6 @@
-# validation: exact certificates that return reports and never compile out.
-# Depends on kernel and algorithms.
-add_library(ism_validation INTERFACE)
-target_link_libraries(ism_validation INTERFACE ism_algorithms)
+# validation: exact certificates that return reports and never compile out. They use
+# only the kernel's predicates and queries, never the code that built what they check.
+add_library(ism_validation STATIC
+  embedding_certificate.cpp
+)
+target_link_libraries(ism_validation PUBLIC ism_algorithms PRIVATE ism_warnings)

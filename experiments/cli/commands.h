@@ -12,5 +12,6 @@ namespace ism::cli {
 using Action = std::function<int()>;
 
 void add_info_command(CLI::App& app, Action& run);
+void add_param_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ism 0.1.0");
   ism::cli::Action run;
   ism::cli::add_info_command(app, run);
+  ism::cli::add_param_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,168 @@
+// `ism param MESH ...`: a certified disk or sphere parameterization of one mesh.
+// Exit 0 when the exact certificate holds, 1 when it does not (nothing is written
+// then, unless --write-uncertified), 2 for unusable input.
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "algorithms/parameterization/disk_map.h"
+#include "algorithms/parameterization/sphere_map.h"
+#include "experiments/cli/commands.h"
+#include "kernel/error.h"
+#include "kernel/io/write_mesh.h"
+#include "kernel/mesh.h"
+#include "validation/embedding_certificate.h"
+
+namespace ism::cli {
+namespace {
+
+struct ParamArgs {
+  std::string mesh, out, method = "eck", boundary = "circle", corners, sphere_method = "auto";
+  bool sphere = false, json = false, no_fallback = false, write_uncertified = false;
+};
+
+std::vector<Vertex_index> parse_corners(const std::string& text, const Mesh& mesh, const std::string& file) {
+  std::vector<Vertex_index> corners;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    unsigned long index = 0;
+    try {
+      index = std::stoul(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) throw InputError(file, "--corners: '" + item + "' is not a vertex index");
+    if (index >= mesh.number_of_vertices()) {
+      throw InputError(file, "--corners: vertex " + item + " is out of range (the mesh has " +
+                                 std::to_string(mesh.number_of_vertices()) + " vertices)");
+    }
+    corners.emplace_back(static_cast<std::uint32_t>(index));
+  }
+  return corners;
+}
+
+nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphere) {
+  nlohmann::ordered_json j;
+  j["certified"] = c.valid;
+  j["faces"] = c.faces;
+  j["flipped"] = c.flipped;
+  j["degenerate"] = c.degenerate;
+  j["min_signed_area"] = c.min_signed_area;
+  j["worst_face"] = c.worst_face ? nlohmann::ordered_json(*c.worst_face) : nlohmann::ordered_json(nullptr);
+  if (sphere) {
+    j["covering_degree"] = c.covering_degree;
+  } else {
+    j["boundary_simple"] = c.boundary_simple;
+    j["boundary_counterclockwise"] = c.boundary_counterclockwise;
+    j["winding_violations"] = c.winding_violations;
+  }
+  j["failure"] = c.failure;
+  return j;
+}
+
+int run_param(const ParamArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  const Mesh mesh = read_mesh(args.mesh);
+  std::cerr << "param: " << args.mesh << " (" << mesh.number_of_vertices() << " vertices, "
+            << mesh.number_of_faces() << " faces)\n";
+  std::vector<Point_3> out_points;
+  std::vector<std::string> fallbacks;
+  std::string method_name, method_used;
+  EmbeddingCertificate certificate;
+  nlohmann::ordered_json extra;
+  try {
+    if (args.sphere) {
+      SphereMapOptions options;
+      options.method = sphere_method_from_string(args.sphere_method);
+      options.allow_fallback = !args.no_fallback;
+      const SphereMap map = map_to_sphere(mesh, options);
+      std::cerr << "param: certifying the sphere map exactly\n";
+      certificate = certify_sphere_embedding(mesh, map.xyz);
+      out_points = map.xyz;
+      fallbacks = map.fallbacks;
+      method_name = to_string(options.method);
+      method_used = to_string(map.method_used);
+      extra["star_shaped"] = map.star_shaped;
+    } else {
+      DiskMapOptions options;
+      options.method = disk_method_from_string(args.method);
+      options.allow_fallback = !args.no_fallback;
+      if (args.boundary == "circle") options.boundary.shape = BoundaryShape::circle;
+      else if (args.boundary == "square") options.boundary.shape = BoundaryShape::square;
+      else if (args.boundary == "ngon") options.boundary.shape = BoundaryShape::regular_polygon;
+      else throw InputError(args.mesh, "--boundary must be circle, square or ngon, not '" + args.boundary + "'");
+      if (!args.corners.empty()) options.boundary.corners = parse_corners(args.corners, mesh, args.mesh);
+      if (options.boundary.shape == BoundaryShape::regular_polygon && options.boundary.corners.size() < 3) {
+        throw InputError(args.mesh, "--boundary ngon needs --corners with at least 3 boundary vertices");
+      }
+      const DiskMap map = map_to_disk(mesh, options);
+      std::cerr << "param: certifying the disk map exactly\n";
+      certificate = certify_disk_embedding(mesh, map.uv);
+      for (const Point_2& p : map.uv) out_points.emplace_back(p.x(), p.y(), 0.0);
+      fallbacks = map.fallbacks;
+      method_name = to_string(options.method);
+      method_used = to_string(map.method_used);
+      extra["boundary"] = args.boundary;
+    }
+  } catch (const PreconditionError& e) {
+    throw InputError(args.mesh, e.what());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const bool write = !args.out.empty() && (certificate.valid || args.write_uncertified);
+  if (write) {
+    std::vector<std::string> header{"ism param " + std::string(args.sphere ? "sphere" : "disk") + " map of " + args.mesh,
+                                    "method " + method_used + (certificate.valid ? ", certified" : ", NOT CERTIFIED: " + certificate.failure)};
+    write_obj(args.out, out_points, mesh_triangles(mesh), header);
+  }
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["method"] = method_name;
+    j["method_used"] = method_used;
+    j["domain"] = args.sphere ? "sphere" : "disk";
+    const nlohmann::ordered_json checks = certificate_json(certificate, args.sphere);
+    for (const auto& [key, value] : checks.items()) j[key] = value;
+    for (const auto& [key, value] : extra.items()) j[key] = value;
+    j["fallbacks"] = fallbacks;
+    j["output"] = write ? nlohmann::ordered_json(args.out) : nlohmann::ordered_json(nullptr);
+    j["seconds"] = seconds;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << (certificate.valid ? "certified" : "NOT certified") << ": " << (args.sphere ? "sphere" : "disk")
+              << " map by " << method_used << ", " << certificate.faces << " faces, " << certificate.flipped
+              << " flipped, " << certificate.degenerate << " degenerate, min signed area "
+              << exact_decimal(certificate.min_signed_area) << "\n";
+    for (const std::string& f : fallbacks) std::cout << "  fallback: " << f << "\n";
+    if (!certificate.valid) std::cout << "  failure: " << certificate.failure << "\n";
+    if (write) std::cout << "  written: " << args.out << "\n";
+  }
+  return certificate.valid ? 0 : 1;
+}
+
+}  // namespace
+
+void add_param_command(CLI::App& app, Action& run) {
+  CLI::App* cmd = app.add_subcommand("param", "Parameterize a mesh on a disk (one boundary loop) or on the sphere "
+                                              "(closed genus 0), certify the result exactly");
+  auto args = std::make_shared<ParamArgs>();
+  cmd->add_option("MESH", args->mesh, "mesh file (OBJ, OFF, PLY, STL)")->required();
+  cmd->add_option("--method", args->method, "disk map: tutte, floater, harmonic, eck, meanvalue, area")
+      ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));
+  cmd->add_option("--boundary", args->boundary, "disk boundary: circle, square or ngon")
+      ->capture_default_str()->check(CLI::IsMember({"circle", "square", "ngon"}));
+  cmd->add_option("--corners", args->corners,
+                  "comma-separated 0-based boundary vertices at the polygon's corners, in boundary order");
+  cmd->add_flag("--sphere", args->sphere, "map a closed genus-0 mesh onto the unit sphere instead");
+  cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, tutte-lift")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "tutte-lift"}));
+  cmd->add_option("--out", args->out, "write the embedding as OBJ (x y 0 for disks, unit vectors for spheres)");
+  cmd->add_flag("--no-fallback", args->no_fallback, "report the chosen method's own result, without repair");
+  cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");
+  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->callback([&run, args] { run = [args] { return run_param(*args); }; });
+}
+
+}  // namespace ism::cli
