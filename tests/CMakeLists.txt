@@ -1,9 +1,14 @@
 add_executable(ism_tests
+  manifest.cpp
   kernel/test_predicates.cpp
   kernel/test_mesh_io.cpp
   kernel/test_topology.cpp
   kernel/test_manifest.cpp
   kernel/test_mesh.cpp
+  algorithms/test_disk_map.cpp
+  algorithms/test_sphere_map.cpp
+  algorithms/test_cgal_parameterization.cpp
+  validation/test_embedding_certificate.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "kernel/boundary_loops.h"
@@ -81,6 +82,50 @@ std::vector<std::size_t> corner_positions(const std::vector<Vertex_index>& loop,
   return at;
 }
 
+// Four corners for a square boundary. A boundary vertex with a single face (an ear
+// tip) must be a corner, or that face would have three corners on one straight side
+// and be degenerate; the remaining corners split the longest arcs between chosen ones.
+std::vector<Vertex_index> default_square_corners(const Mesh& mesh, const std::vector<Vertex_index>& loop) {
+  if (loop.size() < 4) throw PreconditionError("boundary loop has fewer than 4 vertices for square corners");
+  double total = 0;
+  const std::vector<double> s = arc_lengths(mesh, loop, total);
+  std::vector<std::size_t> chosen;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    if (mesh.degree(loop[k]) == 2) chosen.push_back(k);  // two edges: one face
+  }
+  if (chosen.size() > 4) chosen.resize(4);  // more ears than corners: some face will degenerate
+  if (chosen.empty()) chosen.push_back(0);
+  while (chosen.size() < 4) {
+    // The longest arc between consecutive chosen corners, split at its middle vertex.
+    std::size_t best = 0;
+    double best_length = -1;
+    for (std::size_t c = 0; c < chosen.size(); ++c) {
+      const std::size_t from = chosen[c], to = chosen[(c + 1) % chosen.size()];
+      const double length = (to > from) ? s[to] - s[from] : total - s[from] + s[to];
+      if (length > best_length) {
+        best_length = length;
+        best = c;
+      }
+    }
+    const std::size_t from = chosen[best];
+    const double target = s[from] + best_length / 2;
+    std::size_t pick = (from + 1) % loop.size();
+    double pick_error = std::numeric_limits<double>::infinity();
+    for (std::size_t k = (from + 1) % loop.size(); k != chosen[(best + 1) % chosen.size()]; k = (k + 1) % loop.size()) {
+      const double along = (k > from) ? s[k] : s[k] + total;
+      if (std::abs(along - target) < pick_error) {
+        pick_error = std::abs(along - target);
+        pick = k;
+      }
+    }
+    chosen.push_back(pick);
+    std::sort(chosen.begin(), chosen.end());
+  }
+  std::vector<Vertex_index> corners;
+  for (std::size_t k : chosen) corners.push_back(loop[k]);
+  return corners;
+}
+
 }  // namespace
 
 std::vector<Point_2> place_boundary(const Mesh& mesh, const std::vector<Vertex_index>& loop_in,
@@ -91,23 +136,7 @@ std::vector<Point_2> place_boundary(const Mesh& mesh, const std::vector<Vertex_i
   if (spec.shape == BoundaryShape::circle) {
     if (spec.start) loop = rotate_loop_to(loop, *spec.start);
   } else {
-    if (corners.empty() && spec.shape == BoundaryShape::square) {
-      if (loop.size() < 4) throw PreconditionError("boundary loop has fewer than 4 vertices for square corners");
-      double total = 0;
-      const std::vector<double> s = arc_lengths(mesh, loop, total);
-      corners.push_back(loop[0]);
-      std::size_t previous = 0;
-      for (std::size_t quarter = 1; quarter < 4; ++quarter) {
-        const double target = total * static_cast<double>(quarter) / 4;
-        const std::size_t last = loop.size() - (4 - quarter);  // leave room for the others
-        std::size_t best = previous + 1;
-        for (std::size_t k = best; k <= last; ++k) {
-          if (std::abs(s[k] - target) < std::abs(s[best] - target)) best = k;
-        }
-        corners.push_back(loop[best]);
-        previous = best;
-      }
-    }
+    if (corners.empty() && spec.shape == BoundaryShape::square) corners = default_square_corners(mesh, loop);
     if (corners.empty()) throw PreconditionError("this boundary shape needs corner vertices");
     if (spec.shape == BoundaryShape::square && corners.size() != 4) throw PreconditionError("a square boundary needs 4 corners");
     if (spec.shape == BoundaryShape::convex_polygon && spec.polygon.size() != corners.size()) {

@@ -3,72 +3,18 @@
 // The test reads the manifest itself, so a mesh added there is covered here.
 #include <catch2/catch.hpp>
 
-#include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "kernel/io/read_mesh.h"
 #include "kernel/topology.h"
+#include "tests/manifest.h"
 #include "tests/test_paths.h"
 
-namespace {
-
-struct ManifestRow {
-  std::string file;
-  std::size_t vertices = 0, faces = 0;
-  std::string genus;  // a number, or "n/a ..." for non-manifold meshes
-  std::size_t boundary_loops = 0, components = 0;
-  long long euler = 0;
-  bool manifold = false;
-  std::string notes;
-};
-
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, '|')) {
-    const auto begin = cell.find_first_not_of(' ');
-    const auto end = cell.find_last_not_of(' ');
-    cells.push_back(begin == std::string::npos ? "" : cell.substr(begin, end - begin + 1));
-  }
-  return cells;  // cells[0] is the empty text before the first '|'
-}
-
-// The rows of the "## Meshes" table.
-std::vector<ManifestRow> read_manifest() {
-  std::ifstream in(ism::test::shared_mesh("MANIFEST.md"));
-  REQUIRE(in);
-  std::vector<ManifestRow> rows;
-  std::string line;
-  bool in_table = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) in_table = (line == "## Meshes");
-    if (!in_table || line.rfind("| ", 0) != 0 || line.rfind("| file", 0) == 0) continue;
-    const std::vector<std::string> c = split_cells(line);
-    REQUIRE(c.size() >= 12);
-    ManifestRow row;
-    row.file = c[1];
-    row.vertices = std::stoul(c[4]);
-    row.faces = std::stoul(c[5]);
-    row.genus = c[6];
-    row.boundary_loops = std::stoul(c[7]);
-    row.components = std::stoul(c[8]);
-    row.euler = std::stoll(c[9]);
-    row.manifold = (c[10] == "yes");
-    row.notes = c.size() > 11 ? c[11] : "";
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-}  // namespace
-
 TEST_CASE("ism agrees with the manifest on every shared mesh", "[kernel][topology][shared]") {
-  const std::vector<ManifestRow> rows = read_manifest();
-  REQUIRE(rows.size() >= 50);
+  const std::vector<ism::test::ManifestRow> rows = ism::test::read_manifest();
   const std::regex per_component("per-component genus ([0-9, ]+)");
-  for (const ManifestRow& row : rows) {
+  for (const ism::test::ManifestRow& row : rows) {
     INFO(row.file);
     const ism::TriangleSoup soup = ism::read_triangle_soup(ism::test::shared_mesh(row.file));
     const ism::TopologyReport t = ism::analyze_topology(soup);

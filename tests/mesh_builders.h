@@ -1,0 +1,53 @@
+// Small hand-built meshes for tests: exact by construction, adversarial on purpose.
+#pragma once
+
+#include <cmath>
+
+#include "kernel/mesh.h"
+
+namespace ism::test {
+
+// Nested triangles: layer 0 is a triangle (the boundary), layer k+1 a triangle inside
+// layer k, consecutive layers joined by a strip of six triangles, the innermost
+// layer closed by one face. A Tutte map shrinks the layers geometrically towards
+// `centre`; far from the origin their coordinates soon differ in the last bits only.
+inline Mesh nested_triangles(int layers, double cx = 0.7, double cy = 0.3) {
+  Mesh mesh;
+  std::vector<Vertex_index> v;
+  for (int k = 0; k < layers; ++k) {
+    const double r = std::pow(0.5, k);
+    for (int c = 0; c < 3; ++c) {
+      const double a = 2 * 3.14159265358979323846 * c / 3 + 0.3 * k;
+      v.push_back(mesh.add_vertex(Point_3(cx + r * std::cos(a), cy + r * std::sin(a), 0.01 * k)));
+    }
+  }
+  for (int k = 0; k + 1 < layers; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const Vertex_index o0 = v[3 * k + c], o1 = v[3 * k + (c + 1) % 3];
+      const Vertex_index i0 = v[3 * (k + 1) + c], i1 = v[3 * (k + 1) + (c + 1) % 3];
+      mesh.add_face(o0, o1, i1);
+      mesh.add_face(o0, i1, i0);
+    }
+  }
+  const int last = 3 * (layers - 1);
+  mesh.add_face(v[last], v[last + 1], v[last + 2]);
+  return mesh;
+}
+
+// A regular grid of n x n quads over [0,1]^2, each split along its diagonal.
+inline Mesh grid(int n) {
+  Mesh mesh;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) mesh.add_vertex(Point_3(double(i) / n, double(j) / n, 0.1 * std::sin(i + 2.0 * j)));
+  }
+  const auto at = [n](int i, int j) { return Vertex_index(static_cast<std::uint32_t>(j * (n + 1) + i)); };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  }
+  return mesh;
+}
+
+}  // namespace ism::test
