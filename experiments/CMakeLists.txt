@@ -8,3 +8,13 @@ add_executable(ism
 target_link_libraries(ism PRIVATE ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.
 set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Benchmarks (Google Benchmark): ratios against CGAL measured in one run.
+option(ISM_BUILD_BENCHMARKS "Build the benchmarks in experiments/bench" ON)
+if(ISM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(ism_bench_param bench/bench_parameterization.cpp)
+  target_link_libraries(ism_bench_param PRIVATE ism_validation benchmark::benchmark ism_warnings)
+  target_compile_definitions(ism_bench_param PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
+  set_target_properties(ism_bench_param PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endif()

@@ -25,3 +25,10 @@ add_test(NAME cli.malformed_inputs
 add_test(NAME cli.info_and_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_and_help.sh $<TARGET_FILE:ism>
           ${PROJECT_SOURCE_DIR}/data/meshes)
+add_test(NAME cli.param
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/param.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})
+if(TARGET ism_bench_param)
+  # Keeps the benchmark building and running; it asserts nothing about speed.
+  add_test(NAME bench.param_smoke
+    COMMAND ism_bench_param --benchmark_filter=alligator --benchmark_min_time=0.01)
+endif()

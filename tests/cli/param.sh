@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# `ism param`: certified output round-trips bit for bit, is deterministic, exits 1
+# when the certificate fails (writing nothing), and 2 for unusable input.
+set -u
+ism=$1
+shared=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+checked=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+check() { checked=$((checked + 1)); }
+
+disk=$shared/data/meshes/cgal/nefertiti.off
+check; "$ism" param --help >/dev/null || fail "param --help"
+check; "$ism" param "$disk" --method tutte --out "$tmp/uv.obj" --json >"$tmp/out.json" 2>"$tmp/err" || fail "param tutte exit $?"
+for key in method faces certified flipped degenerate min_signed_area seconds fallbacks; do
+  check; grep -q "\"$key\":" "$tmp/out.json" || fail "param --json lacks $key"
+done
+check; grep -q '"certified": true' "$tmp/out.json" || fail "nefertiti tutte not certified"
+check; "$ism" info --json "$tmp/uv.obj" >"$tmp/info.json" 2>/dev/null && grep -q '"faces": 562' "$tmp/info.json" || fail "the written UV mesh does not read back with 562 faces"
+check; "$ism" param "$disk" --method tutte --out "$tmp/uv2.obj" >/dev/null 2>&1 && cmp -s "$tmp/uv.obj" "$tmp/uv2.obj" || fail "param output is not deterministic"
+check; "$ism" param "$disk" --method eck --boundary ngon --corners 0,1 >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "ngon with two corners should exit 2"
+check; "$ism" param "$disk" --method bogus >/dev/null 2>&1; [ $? -eq 2 ] || fail "unknown method should exit 2"
+check; "$ism" param "$shared/data/meshes/cgal/sphere.off" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*sphere.off: .*boundary loop" "$tmp/err" || fail "a closed mesh for a disk map should exit 2 naming the file"
+check; "$ism" param "$shared/data/meshes/cgal/sphere.off" --sphere --out "$tmp/s.obj" >/dev/null 2>&1 || fail "sphere map of sphere.off"
+# Central projection of a non-star-shaped mesh without fallback: not certified.
+knight=$shared/data/meshes/libigl-tutorial-data/decimated-knight.off
+check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --out "$tmp/k.obj" >/dev/null 2>&1; status=$?
+[ $status -eq 1 ] || fail "uncertified map should exit 1, got $status"
+check; [ ! -e "$tmp/k.obj" ] || fail "an uncertified map was written without --write-uncertified"
+check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --write-uncertified --out "$tmp/k.obj" >/dev/null 2>&1
+grep -q "NOT CERTIFIED" "$tmp/k.obj" || fail "--write-uncertified output is not marked"
+echo "$((checked - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
