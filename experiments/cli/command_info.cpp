@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/cli/commands.h"
+#include "experiments/cli/json_output.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/topology.h"
 
@@ -21,7 +22,7 @@ nlohmann::ordered_json to_json(const TriangleSoup& soup, const TopologyReport& t
   j["boundary_edges"] = t.boundary_edges;
   j["euler_characteristic"] = t.euler_characteristic;
   const std::optional<long long> genus = t.genus();
-  j["genus"] = genus ? nlohmann::ordered_json(*genus) : nlohmann::ordered_json(nullptr);
+  j["genus"] = value_or_null(genus);
   j["manifold"] = t.manifold();
   j["orientable"] = t.orientable();
   j["consistently_oriented"] = t.consistently_oriented();
@@ -44,7 +45,7 @@ nlohmann::ordered_json to_json(const TriangleSoup& soup, const TopologyReport& t
     jc["faces"] = c.faces;
     jc["boundary_loops"] = c.boundary_loops;
     jc["euler_characteristic"] = c.euler_characteristic;
-    jc["genus"] = c.genus ? nlohmann::ordered_json(*c.genus) : nlohmann::ordered_json(nullptr);
+    jc["genus"] = value_or_null(c.genus);
     jc["manifold"] = c.manifold;
     jc["orientable"] = c.orientable;
     components.push_back(jc);

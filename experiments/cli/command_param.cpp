@@ -2,6 +2,7 @@
 // Exit 0 when the exact certificate holds, 1 when it does not (nothing is written
 // then, unless --write-uncertified), 2 for unusable input.
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/json_output.h"
 #include "kernel/error.h"
 #include "kernel/io/write_mesh.h"
 #include "kernel/mesh.h"
@@ -51,7 +53,7 @@ nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphe
   j["flipped"] = c.flipped;
   j["degenerate"] = c.degenerate;
   j["min_signed_area"] = c.min_signed_area;
-  j["worst_face"] = c.worst_face ? nlohmann::ordered_json(*c.worst_face) : nlohmann::ordered_json(nullptr);
+  j["worst_face"] = value_or_null(c.worst_face);
   if (sphere) {
     j["covering_degree"] = c.covering_degree;
   } else {
@@ -65,6 +67,15 @@ nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphe
 
 int run_param(const ParamArgs& args) {
   const auto start = std::chrono::steady_clock::now();
+  if (!args.out.empty()) {
+    std::error_code same_error;
+    if (args.out == args.mesh || std::filesystem::equivalent(args.out, args.mesh, same_error)) {
+      throw InputError(args.out, "--out would overwrite the input mesh");
+    }
+  }
+  if (!args.corners.empty() && (args.sphere || args.boundary == "circle")) {
+    throw InputError(args.mesh, "--corners needs --boundary square or ngon");
+  }
   const Mesh mesh = read_mesh(args.mesh);
   std::cerr << "param: " << args.mesh << " (" << mesh.number_of_vertices() << " vertices, "
             << mesh.number_of_faces() << " faces)\n";

@@ -31,5 +31,8 @@ check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --o
 check; [ ! -e "$tmp/k.obj" ] || fail "an uncertified map was written without --write-uncertified"
 check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --write-uncertified --out "$tmp/k.obj" >/dev/null 2>&1
 grep -q "NOT CERTIFIED" "$tmp/k.obj" || fail "--write-uncertified output is not marked"
+cp "$disk" "$tmp/input.off"
+check; "$ism" param "$tmp/input.off" --out "$tmp/input.off" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$disk" "$tmp/input.off" || fail "--out onto the input must be refused and leave it unchanged"
+check; "$ism" param "$disk" --corners 1,2,3 >/dev/null 2>&1; [ $? -eq 2 ] || fail "--corners with a circle boundary should exit 2"
 echo "$((checked - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]
