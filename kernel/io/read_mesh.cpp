@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <string_view>
 
 #include "kernel/error.h"
 #include "kernel/io/readers.h"
@@ -25,9 +26,12 @@ MeshFormat mesh_format_from_path(const std::string& path) {
 
 TriangleSoup parse_triangle_soup(const std::string& bytes, MeshFormat format, const std::string& name) {
   if (bytes.empty()) throw InputError(name, "empty file");
+  // A UTF-8 byte order mark would otherwise hide the first OBJ statement.
+  std::string_view text = bytes;
+  if (format != MeshFormat::ply && format != MeshFormat::stl && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   switch (format) {
-    case MeshFormat::obj: return io::read_obj(bytes, name);
-    case MeshFormat::off: return io::read_off(bytes, name);
+    case MeshFormat::obj: return io::read_obj(text, name);
+    case MeshFormat::off: return io::read_off(text, name);
     case MeshFormat::ply: return io::read_ply(bytes, name);
     case MeshFormat::stl: return io::read_stl(bytes, name);
   }

@@ -65,6 +65,12 @@ TEST_CASE("every format reads the same tetrahedron", "[kernel][io]") {
   CHECK(stl.triangles[3] == ism::Triangle{2, 1, 3});
 }
 
+TEST_CASE("a UTF-8 byte order mark does not hide the first vertex", "[kernel][io]") {
+  const TriangleSoup soup = parse("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::obj);
+  CHECK(soup.points.size() == 3);
+  CHECK(soup.points[0] == ism::Point_3(0, 0, 0));
+}
+
 TEST_CASE("binary PLY and STL read like their text forms", "[kernel][io]") {
   const TriangleSoup ply = ism::read_triangle_soup(ism::test::fixture("malformed/valid_binary_be.ply"));
   CHECK(ply.points.size() == 4);
