@@ -5,6 +5,7 @@ add_library(ism_algorithms STATIC
   parameterization/boundary_map.cpp
   parameterization/disk_map.cpp
   parameterization/linear_map.cpp
+  parameterization/simplification_embedding.cpp
   parameterization/sphere_map.cpp
   parameterization/star_kernel.cpp
   parameterization/star_point.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "algorithms/parameterization/disk_map.h"
+#include "algorithms/parameterization/simplification_embedding.h"
 #include "algorithms/parameterization/star_point.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
@@ -125,6 +126,7 @@ const char* to_string(SphereMethod method) {
     case SphereMethod::automatic: return "auto";
     case SphereMethod::central: return "central";
     case SphereMethod::relaxation: return "relaxation";
+    case SphereMethod::simplification: return "simplify";
     case SphereMethod::tutte_lift: return "tutte-lift";
   }
   return "?";
@@ -132,10 +134,10 @@ const char* to_string(SphereMethod method) {
 
 SphereMethod sphere_method_from_string(const std::string& name) {
   for (SphereMethod m : {SphereMethod::automatic, SphereMethod::central, SphereMethod::relaxation,
-                         SphereMethod::tutte_lift}) {
+                         SphereMethod::simplification, SphereMethod::tutte_lift}) {
     if (name == to_string(m)) return m;
   }
-  throw PreconditionError("unknown sphere method '" + name + "' (auto, central, relaxation, tutte-lift)");
+  throw PreconditionError("unknown sphere method '" + name + "' (auto, central, relaxation, simplify, tutte-lift)");
 }
 
 std::vector<Face_index> non_positive_sphere_faces(const Mesh& mesh, const std::vector<Point_3>& xyz) {
@@ -161,9 +163,11 @@ SphereMap map_to_sphere(const Mesh& mesh, const SphereMapOptions& options) {
   SphereMap result;
   const int sign = volume_sign(mesh);
   // Central projection and relaxation inherit the geometry's orientation, so an
-  // inward-facing mesh is mirrored; the Tutte lift is oriented by the combinatorics.
+  // inward-facing mesh is mirrored; simplification and the Tutte lift are oriented by
+  // the combinatorics.
   const auto finish = [&](std::vector<Point_3> xyz, SphereMethod method) {
-    if (sign < 0 && method != SphereMethod::tutte_lift) mirror(xyz);
+    const bool combinatorial = method == SphereMethod::simplification || method == SphereMethod::tutte_lift;
+    if (sign < 0 && !combinatorial) mirror(xyz);
     result.xyz = std::move(xyz);
     result.method_used = method;
     result.non_positive_faces = non_positive_sphere_faces(mesh, result.xyz).size();
@@ -198,6 +202,30 @@ SphereMap map_to_sphere(const Mesh& mesh, const SphereMapOptions& options) {
                                " faces not positive after " + std::to_string(rounds) + " rounds" +
                                (ok ? "" : " (round limit)"));
     if (!fallback && first == SphereMethod::relaxation) return result;
+  }
+  if (first == SphereMethod::simplification || (fallback && first == SphereMethod::central)) {
+    // The base (a tetrahedron by default) is relaxed, or Tutte-lifted when relaxation
+    // does not finish.
+    const auto embed_base = [&](const Mesh& base) {
+      std::vector<Point_3> xyz = central_projection(base, vertex_centroid(base));
+      int rounds = 0;
+      const int base_sign = volume_sign(base);
+      if (relax(base, xyz, options, base_sign, rounds)) {
+        if (base_sign < 0) mirror(xyz);
+        return xyz;
+      }
+      std::vector<std::string> base_log;
+      return tutte_lift(base, base_log);
+    };
+    const SimplificationEmbedding simplified = simplification_embedding(mesh, embed_base);
+    if (!simplified.xyz.empty() && finish(simplified.xyz, SphereMethod::simplification)) return result;
+    result.fallbacks.push_back("simplify: " + (simplified.xyz.empty()
+                                                   ? simplified.failure
+                                                   : std::to_string(result.non_positive_faces) + " faces not positive"));
+    if (!fallback) {
+      if (simplified.xyz.empty()) finish(central_projection(mesh, vertex_centroid(mesh)), SphereMethod::simplification);
+      return result;
+    }
   }
   finish(tutte_lift(mesh, result.fallbacks), SphereMethod::tutte_lift);
   return result;

@@ -11,7 +11,10 @@
 //    z = 1, and the plane is lifted to the sphere by central (gnomonic) projection,
 //    which maps straight edges to great arcs and keeps orientation; v goes to the
 //    south pole, beyond every boundary arc, so its faces are positive too.
-//  - automatic: central when star-shaped, else relaxation, else tutte_lift.
+//  - simplification: Shapiro and Tal's method (simplification_embedding.h), valid at
+//    every step and free of the exponential shrinking of Tutte maps;
+//  - automatic: central when star-shaped, else relaxation, else simplification,
+//    else tutte_lift.
 // Faces are positive when det[u_a, u_b, u_c] > 0 (counterclockwise seen from
 // outside). An inward-facing mesh (negative volume) is mirrored so that its map is
 // positive as well.
@@ -26,7 +29,7 @@
 
 namespace ism {
 
-enum class SphereMethod { automatic, central, relaxation, tutte_lift };
+enum class SphereMethod { automatic, central, relaxation, simplification, tutte_lift };
 
 const char* to_string(SphereMethod method);
 SphereMethod sphere_method_from_string(const std::string& name);

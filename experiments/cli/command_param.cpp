@@ -167,8 +167,8 @@ void add_param_command(CLI::App& app, Action& run) {
   cmd->add_option("--corners", args->corners,
                   "comma-separated 0-based boundary vertices at the polygon's corners, in boundary order");
   cmd->add_flag("--sphere", args->sphere, "map a closed genus-0 mesh onto the unit sphere instead");
-  cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, tutte-lift")
-      ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "tutte-lift"}));
+  cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, simplify, tutte-lift")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "simplify", "tutte-lift"}));
   cmd->add_option("--out", args->out, "write the embedding as OBJ (x y 0 for disks, unit vectors for spheres)");
   cmd->add_flag("--no-fallback", args->no_fallback, "report the chosen method's own result, without repair");
   cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");

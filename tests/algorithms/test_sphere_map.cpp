@@ -93,10 +93,32 @@ TEST_CASE("the Tutte lift certifies where projection and relaxation fail", "[alg
   }
 }
 
+TEST_CASE("simplification certifies a sphere map of every shared closed genus-0 mesh",
+          "[algorithms][sphere][shared]") {
+  std::size_t meshes = 0;
+  for (const ism::test::ManifestRow& row : ism::test::read_manifest()) {
+    if (!row.is_closed_genus_0()) continue;
+    ++meshes;
+    INFO(row.file);
+    const ism::Mesh mesh = shared(row.file);
+    ism::SphereMapOptions o;
+    o.method = SphereMethod::simplification;
+    o.allow_fallback = false;
+    const ism::SphereMap map = ism::map_to_sphere(mesh, o);
+    const ism::EmbeddingCertificate c = ism::certify_sphere_embedding(mesh, map.xyz);
+    INFO(c.failure << (map.fallbacks.empty() ? "" : map.fallbacks.front()));
+    CHECK(c.valid);
+    CHECK(c.covering_degree == 1);
+    CHECK(map.method_used == SphereMethod::simplification);
+  }
+  CHECK(meshes >= 40);
+}
+
 TEST_CASE("inward-facing meshes get positive sphere maps", "[algorithms][sphere]") {
   const ism::Mesh inward = reversed(shared("cgal/sphere.off"));
   REQUIRE(ism::volume_sign(inward) < 0);
-  for (SphereMethod m : {SphereMethod::central, SphereMethod::relaxation, SphereMethod::tutte_lift}) {
+  for (SphereMethod m : {SphereMethod::central, SphereMethod::relaxation, SphereMethod::simplification,
+                         SphereMethod::tutte_lift}) {
     INFO(ism::to_string(m));
     CHECK(ism::certify_sphere_embedding(inward, sphere_map(inward, m).xyz).valid);
   }
@@ -107,7 +129,8 @@ TEST_CASE("a sphere map is only called injective when the certificate agrees", "
   for (const ism::test::ManifestRow& row : ism::test::read_manifest()) {
     if (!row.is_closed_genus_0() || row.faces > 6000) continue;
     const ism::Mesh mesh = shared(row.file);
-    for (SphereMethod m : {SphereMethod::central, SphereMethod::relaxation, SphereMethod::tutte_lift}) {
+    for (SphereMethod m : {SphereMethod::central, SphereMethod::relaxation, SphereMethod::simplification,
+                           SphereMethod::tutte_lift}) {
       INFO(row.file << " " << ism::to_string(m));
       ism::SphereMapOptions o;
       o.method = m;
