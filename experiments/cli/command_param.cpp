@@ -2,6 +2,7 @@
 // Exit 0 when the exact certificate holds, 1 when it does not (nothing is written
 // then, unless --write-uncertified), 2 for unusable input.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -20,7 +21,7 @@ namespace ism::cli {
 namespace {
 
 struct ParamArgs {
-  std::string mesh, out, method = "eck", boundary = "circle", corners, sphere_method = "auto";
+  std::string mesh, out, method = "eck", boundary = "circle", corners, polygon, sphere_method = "auto";
   bool sphere = false, json = false, no_fallback = false, write_uncertified = false;
 };
 
@@ -44,6 +45,26 @@ std::vector<Vertex_index> parse_corners(const std::string& text, const Mesh& mes
     corners.emplace_back(static_cast<std::uint32_t>(index));
   }
   return corners;
+}
+
+// "x0,y0;x1,y1;..." -> points.
+std::vector<Point_2> parse_polygon(const std::string& text, const std::string& file) {
+  std::vector<Point_2> polygon;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    const std::size_t comma = item.find(',');
+    try {
+      std::size_t used_x = 0, used_y = 0;
+      const std::string xs = item.substr(0, comma), ys = comma == std::string::npos ? "" : item.substr(comma + 1);
+      const double x = std::stod(xs, &used_x), y = std::stod(ys, &used_y);
+      if (used_x != xs.size() || used_y != ys.size() || !std::isfinite(x) || !std::isfinite(y)) throw std::invalid_argument(item);
+      polygon.emplace_back(x, y);
+    } catch (const std::exception&) {
+      throw InputError(file, "--polygon: '" + item + "' is not a point 'x,y'");
+    }
+  }
+  return polygon;
 }
 
 nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphere) {
@@ -74,7 +95,7 @@ int run_param(const ParamArgs& args) {
     }
   }
   if (!args.corners.empty() && (args.sphere || args.boundary == "circle")) {
-    throw InputError(args.mesh, "--corners needs --boundary square or ngon");
+    throw InputError(args.mesh, "--corners needs --boundary square, ngon or polygon");
   }
   const Mesh mesh = read_mesh(args.mesh);
   std::cerr << "param: " << args.mesh << " (" << mesh.number_of_vertices() << " vertices, "
@@ -104,7 +125,14 @@ int run_param(const ParamArgs& args) {
       if (args.boundary == "circle") options.boundary.shape = BoundaryShape::circle;
       else if (args.boundary == "square") options.boundary.shape = BoundaryShape::square;
       else if (args.boundary == "ngon") options.boundary.shape = BoundaryShape::regular_polygon;
-      else throw InputError(args.mesh, "--boundary must be circle, square or ngon, not '" + args.boundary + "'");
+      else if (args.boundary == "polygon") options.boundary.shape = BoundaryShape::convex_polygon;
+      else throw InputError(args.mesh, "--boundary must be circle, square, ngon or polygon, not '" + args.boundary + "'");
+      if (options.boundary.shape == BoundaryShape::convex_polygon) {
+        if (args.polygon.empty()) throw InputError(args.mesh, "--boundary polygon needs --polygon and --corners");
+        options.boundary.polygon = parse_polygon(args.polygon, args.mesh);
+      } else if (!args.polygon.empty()) {
+        throw InputError(args.mesh, "--polygon needs --boundary polygon");
+      }
       if (!args.corners.empty()) options.boundary.corners = parse_corners(args.corners, mesh, args.mesh);
       if (options.boundary.shape == BoundaryShape::regular_polygon && options.boundary.corners.size() < 3) {
         throw InputError(args.mesh, "--boundary ngon needs --corners with at least 3 boundary vertices");
@@ -162,8 +190,10 @@ void add_param_command(CLI::App& app, Action& run) {
   cmd->add_option("MESH", args->mesh, "mesh file (OBJ, OFF, PLY, STL)")->required();
   cmd->add_option("--method", args->method, "disk map: tutte, floater, harmonic, eck, meanvalue, area")
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));
-  cmd->add_option("--boundary", args->boundary, "disk boundary: circle, square or ngon")
-      ->capture_default_str()->check(CLI::IsMember({"circle", "square", "ngon"}));
+  cmd->add_option("--boundary", args->boundary, "disk boundary: circle, square, ngon or polygon")
+      ->capture_default_str()->check(CLI::IsMember({"circle", "square", "ngon", "polygon"}));
+  cmd->add_option("--polygon", args->polygon,
+                  "--boundary polygon: the corners' positions 'x0,y0;x1,y1;...', strictly convex, counterclockwise");
   cmd->add_option("--corners", args->corners,
                   "comma-separated 0-based boundary vertices at the polygon's corners, in boundary order");
   cmd->add_flag("--sphere", args->sphere, "map a closed genus-0 mesh onto the unit sphere instead");

@@ -31,6 +31,10 @@ check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --o
 check; [ ! -e "$tmp/k.obj" ] || fail "an uncertified map was written without --write-uncertified"
 check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --write-uncertified --out "$tmp/k.obj" >/dev/null 2>&1
 grep -q "NOT CERTIFIED" "$tmp/k.obj" || fail "--write-uncertified output is not marked"
+# Vertices 0, 1, 2 of nefertiti.off lie on its boundary, in counterclockwise order.
+check; "$ism" param "$disk" --method tutte --boundary polygon --polygon "0,0;2,0;1,1" --corners 0,1,2 >/dev/null 2>&1 || fail "a triangle domain through boundary vertices 0, 1, 2"
+check; "$ism" param "$disk" --method tutte --boundary polygon --polygon "0,0;2,0;1,1" --corners 0,2,1 >/dev/null 2>&1; [ $? -eq 2 ] || fail "corners out of boundary order should exit 2"
+check; "$ism" param "$disk" --boundary polygon --polygon "0,0;1,0;0,1;1,1" --corners 1,2,3,4 >/dev/null 2>&1; [ $? -eq 2 ] || fail "a non-convex polygon should exit 2"
 cp "$disk" "$tmp/input.off"
 check; "$ism" param "$tmp/input.off" --out "$tmp/input.off" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$disk" "$tmp/input.off" || fail "--out onto the input must be refused and leave it unchanged"
 check; "$ism" param "$disk" --corners 1,2,3 >/dev/null 2>&1; [ $? -eq 2 ] || fail "--corners with a circle boundary should exit 2"

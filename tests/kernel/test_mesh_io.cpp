@@ -76,6 +76,10 @@ TEST_CASE("binary PLY and STL read like their text forms", "[kernel][io]") {
   CHECK(ply.points.size() == 4);
   CHECK(ply.points[2] == ism::Point_3(1, 1, 0));
   CHECK(ply.triangles == std::vector<ism::Triangle>{{0, 1, 2}, {0, 2, 3}});
+  // Little endian, float coordinates, a property after the corner list.
+  const TriangleSoup le = ism::read_triangle_soup(ism::test::fixture("malformed/valid_binary_le.ply"));
+  CHECK(le.points == ply.points);
+  CHECK(le.triangles == ply.triangles);
   const TriangleSoup stl = ism::read_triangle_soup(ism::test::fixture("malformed/valid_binary.stl"));
   const TriangleSoup text = parse(tetra_stl, MeshFormat::stl);
   CHECK(stl.points == text.points);
