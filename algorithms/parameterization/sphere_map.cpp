@@ -204,14 +204,14 @@ SphereMap map_to_sphere(const Mesh& mesh, const SphereMapOptions& options) {
     if (!fallback && first == SphereMethod::relaxation) return result;
   }
   if (first == SphereMethod::simplification || (fallback && first == SphereMethod::central)) {
-    // The base (a tetrahedron by default) is relaxed, or Tutte-lifted when relaxation
-    // does not finish.
-    const auto embed_base = [&](const Mesh& base) {
-      std::vector<Point_3> xyz = central_projection(base, vertex_centroid(base));
-      int rounds = 0;
-      const int base_sign = volume_sign(base);
-      if (relax(base, xyz, options, base_sign, rounds)) {
-        if (base_sign < 0) mirror(xyz);
+    // The base is placed combinatorially (its own vertices' positions may be flat or
+    // inverted after simplification): a tetrahedron as the regular one, mirrored if
+    // its faces come out negative; anything larger by the Tutte lift.
+    const auto embed_base = [](const Mesh& base) {
+      if (base.number_of_vertices() == 4) {
+        const double s = 1 / std::sqrt(3.0);
+        std::vector<Point_3> xyz{Point_3(s, s, s), Point_3(s, -s, -s), Point_3(-s, s, -s), Point_3(-s, -s, s)};
+        if (!non_positive_sphere_faces(base, xyz).empty()) mirror(xyz);
         return xyz;
       }
       std::vector<std::string> base_log;
@@ -223,7 +223,8 @@ SphereMap map_to_sphere(const Mesh& mesh, const SphereMapOptions& options) {
                                                    ? simplified.failure
                                                    : std::to_string(result.non_positive_faces) + " faces not positive"));
     if (!fallback) {
-      if (simplified.xyz.empty()) finish(central_projection(mesh, vertex_centroid(mesh)), SphereMethod::simplification);
+      // Nothing valid to show: report the uncertified projection through the centroid.
+      if (simplified.xyz.empty()) finish(central_projection(mesh, vertex_centroid(mesh)), SphereMethod::central);
       return result;
     }
   }
