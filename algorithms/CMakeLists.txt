@@ -1,6 +1,8 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
 add_library(ism_algorithms STATIC
+  overlay/planar_overlay.cpp
+  overlay/segment_trace.cpp
   parameterization/area_preserving.cpp
   parameterization/boundary_map.cpp
   parameterization/disk_map.cpp

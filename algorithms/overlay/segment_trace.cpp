@@ -1,0 +1,205 @@
+#include "algorithms/overlay/segment_trace.h"
+
+#include <array>
+
+#include "kernel/error.h"
+#include "kernel/predicates.h"
+
+namespace ism {
+namespace {
+
+class Walker {
+ public:
+  Walker(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q)
+      : mesh_(mesh), uv_(uv), p_(p), q_(q) {}
+
+  SegmentTrace run(Place place) {
+    // Each step strictly advances along the segment or moves from a vertex or edge
+    // into a face: a valid triangulation is left after a bounded number of steps.
+    const std::size_t limit = 4 * (mesh_.number_of_faces() + mesh_.number_of_vertices()) + 8;
+    for (std::size_t step = 0; step < limit; ++step) {
+      bool done = false;
+      switch (place.kind) {
+        case Place::Kind::face: done = leave_face(place); break;
+        case Place::Kind::vertex: done = leave_vertex(place); break;
+        case Place::Kind::edge: done = leave_edge(place); break;
+      }
+      if (done) return std::move(trace_);
+    }
+    throw PreconditionError("trace_segment: the walk does not terminate (is the embedding valid?)");
+  }
+
+ private:
+  Orientation side(Vertex_index v) const { return orientation_2(p_, q_, uv_[v.idx()]); }
+  Exact_rational t_of(Vertex_index v) const { return segment_parameter(p_, q_, uv_[v.idx()]); }
+
+  // The segment's parameter where it crosses the line of halfedge h = a -> b.
+  Exact_rational t_across(Halfedge_index h) const {
+    const Point_2& a = uv_[mesh_.source(h).idx()];
+    const Point_2& b = uv_[mesh_.target(h).idx()];
+    const Exact_rational dp = exact_det(a, b, p_), dq = exact_det(a, b, q_);
+    return dp / (dp - dq);
+  }
+
+  void add_piece(Place::Kind kind, std::uint32_t index) { trace_.pieces.push_back({kind, index}); }
+  void add_station(Place::Kind kind, std::uint32_t index, Exact_rational t) {
+    trace_.stations.push_back({kind, index, std::move(t)});
+  }
+
+  Face_index face_beyond(Halfedge_index h) const {
+    const Halfedge_index o = mesh_.opposite(h);
+    if (mesh_.is_border(o)) throw PreconditionError("trace_segment: the segment leaves the triangulated domain");
+    return mesh_.face(o);
+  }
+
+  // In the open face: find where the line leaves it (an edge from the segment's right
+  // to its left side, or a vertex on the line that is not the entry).
+  bool leave_face(Place& place) {
+    const Face_index f(place.index);
+    add_piece(Place::Kind::face, place.index);
+    const Halfedge_index first = mesh_.halfedge(f);
+    std::array<Halfedge_index, 3> h{first, mesh_.next(first), mesh_.next(mesh_.next(first))};
+    std::array<Orientation, 3> s{};  // side of the source of h[k]
+    for (int k = 0; k < 3; ++k) s[k] = side(mesh_.source(h[k]));
+    for (int k = 0; k < 3; ++k) {
+      const int n = (k + 1) % 3;
+      // The vertex c = source(h[n]) is on the line. The edge opposite c is h[k+2], from
+      // c's successor (side s[k+2]) to its predecessor (side s[k]); when that edge runs
+      // from the right to the left side it is the exit, and c was the entry.
+      if (s[n] == Orientation::zero) {
+        if (s[(k + 2) % 3] == Orientation::negative && s[k] == Orientation::positive) continue;  // entry vertex
+        const Vertex_index c = mesh_.source(h[n]);
+        Exact_rational t = t_of(c);
+        const int compare = CGAL::compare(t, Exact_rational(1));
+        if (compare > 0) return end_at({Place::Kind::face, f.idx()});
+        if (compare == 0) return end_at({Place::Kind::vertex, c.idx()});
+        add_station(Place::Kind::vertex, c.idx(), std::move(t));
+        place = {Place::Kind::vertex, c.idx()};
+        return false;
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int n = (k + 1) % 3;
+      if (s[k] == Orientation::negative && s[n] == Orientation::positive) {  // exit edge h[k]
+        const Orientation q_side = orientation_2(uv_[mesh_.source(h[k]).idx()], uv_[mesh_.target(h[k]).idx()], q_);
+        if (q_side == Orientation::positive) return end_at({Place::Kind::face, f.idx()});
+        if (q_side == Orientation::zero) return end_at({Place::Kind::edge, h[k].idx()});
+        add_station(Place::Kind::edge, h[k].idx(), t_across(h[k]));
+        place = {Place::Kind::face, face_beyond(h[k]).idx()};
+        return false;
+      }
+    }
+    throw PreconditionError("trace_segment: no exit from face " + std::to_string(f.idx()) + " (is the embedding valid?)");
+  }
+
+  // At a vertex on the segment: continue along an edge that points forward, or into
+  // the face whose wedge holds the direction (its first side right, its second left).
+  bool leave_vertex(Place& place) {
+    const Vertex_index v(place.index);
+    const Exact_rational t_v = trace_.stations.empty() ? Exact_rational(0) : trace_.stations.back().t;
+    const std::vector<Halfedge_index> out = outgoing_halfedges_ccw(mesh_, v);
+    for (Halfedge_index h : out) {
+      const Vertex_index w = mesh_.target(h);
+      if (side(w) != Orientation::zero) continue;
+      Exact_rational t_w = t_of(w);
+      if (!(t_v < t_w)) continue;  // behind
+      add_piece(Place::Kind::edge, h.idx());
+      const int compare = CGAL::compare(t_w, Exact_rational(1));
+      if (compare > 0) return end_at({Place::Kind::edge, h.idx()});
+      if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
+      add_station(Place::Kind::vertex, w.idx(), std::move(t_w));
+      place = {Place::Kind::vertex, w.idx()};
+      return false;
+    }
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const Halfedge_index h = out[k];
+      if (mesh_.is_border(h)) continue;  // no face on its left
+      const Vertex_index a = mesh_.target(h), b = mesh_.target(out[(k + 1) % out.size()]);
+      if (side(a) == Orientation::negative && side(b) == Orientation::positive) {
+        place = {Place::Kind::face, mesh_.face(h).idx()};
+        return false;
+      }
+    }
+    throw PreconditionError("trace_segment: the segment leaves the domain at vertex " + std::to_string(v.idx()));
+  }
+
+  // Inside an edge (only where the segment starts): along it, or into a side face.
+  bool leave_edge(Place& place) {
+    const Halfedge_index h(place.index);
+    const Vertex_index a = mesh_.source(h), b = mesh_.target(h);
+    if (side(a) == Orientation::zero && side(b) == Orientation::zero) {
+      const Halfedge_index forward = (t_of(a) < t_of(b)) ? h : mesh_.opposite(h);
+      const Vertex_index w = mesh_.target(forward);
+      add_piece(Place::Kind::edge, forward.idx());
+      Exact_rational t_w = t_of(w);
+      const int compare = CGAL::compare(t_w, Exact_rational(1));
+      if (compare > 0) return end_at({Place::Kind::edge, forward.idx()});
+      if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
+      add_station(Place::Kind::vertex, w.idx(), std::move(t_w));
+      place = {Place::Kind::vertex, w.idx()};
+      return false;
+    }
+    const Orientation q_side = orientation_2(uv_[a.idx()], uv_[b.idx()], q_);
+    const Halfedge_index towards = (q_side == Orientation::positive) ? h : mesh_.opposite(h);
+    if (mesh_.is_border(towards)) throw PreconditionError("trace_segment: the segment leaves the triangulated domain");
+    place = {Place::Kind::face, mesh_.face(towards).idx()};
+    return false;
+  }
+
+  bool end_at(const Place& place) {
+    trace_.end = place;
+    return true;
+  }
+
+  const Mesh& mesh_;
+  const std::vector<Point_2>& uv_;
+  const Point_2 p_, q_;
+  SegmentTrace trace_;
+};
+
+}  // namespace
+
+Exact_rational exact_det(const Point_2& a, const Point_2& b, const Point_2& c) {
+  const Exact_rational ax(a.x()), ay(a.y());
+  return (Exact_rational(b.x()) - ax) * (Exact_rational(c.y()) - ay) -
+         (Exact_rational(b.y()) - ay) * (Exact_rational(c.x()) - ax);
+}
+
+Exact_rational segment_parameter(const Point_2& p, const Point_2& q, const Point_2& c) {
+  const Exact_rational dx = Exact_rational(q.x()) - Exact_rational(p.x());
+  const Exact_rational dy = Exact_rational(q.y()) - Exact_rational(p.y());
+  const Exact_rational cx = Exact_rational(c.x()) - Exact_rational(p.x());
+  const Exact_rational cy = Exact_rational(c.y()) - Exact_rational(p.y());
+  return (cx * dx + cy * dy) / (dx * dx + dy * dy);
+}
+
+SegmentTrace trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                           const Place& start) {
+  if (p == q) throw PreconditionError("trace_segment: the segment has zero length");
+  return Walker(mesh, uv, p, q).run(start);
+}
+
+Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {
+  for (Vertex_index v : mesh.vertices()) {
+    if (uv[v.idx()] == p) return {Place::Kind::vertex, v.idx()};
+  }
+  for (Edge_index e : mesh.edges()) {
+    const Halfedge_index h = mesh.halfedge(e);
+    const Point_2& a = uv[mesh.source(h).idx()];
+    const Point_2& b = uv[mesh.target(h).idx()];
+    if (orientation_2(a, b, p) == Orientation::zero && CGAL::collinear_are_strictly_ordered_along_line(a, p, b)) {
+      return {Place::Kind::edge, h.idx()};
+    }
+  }
+  for (Face_index f : mesh.faces()) {
+    const auto c = face_corners(f, mesh);
+    if (orientation_2(uv[c[0].idx()], uv[c[1].idx()], p) == Orientation::positive &&
+        orientation_2(uv[c[1].idx()], uv[c[2].idx()], p) == Orientation::positive &&
+        orientation_2(uv[c[2].idx()], uv[c[0].idx()], p) == Orientation::positive) {
+      return {Place::Kind::face, f.idx()};
+    }
+  }
+  throw PreconditionError("locate_by_scan: the point lies outside the triangulation");
+}
+
+}  // namespace ism

@@ -1,0 +1,65 @@
+// Tracing a segment through a planar triangulation (Alexa 2002, section 4.4.1: walk
+// each edge of one mesh through the faces of the other). The walk visits only the
+// faces, edges and vertices the segment meets, so its cost is proportional to what
+// it crosses. Every decision is an exact predicate on the input doubles: orientation
+// signs decide sides and crossings; the segment parameters of the points it meets
+// are exact rationals, so their order along the segment is exact too.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "kernel/kernels.h"
+#include "kernel/mesh.h"
+
+namespace ism {
+
+// A combinatorial place in the triangulation: a vertex, the open interior of an edge
+// (given by either of its halfedges) or the open interior of a face.
+struct Place {
+  enum class Kind : std::uint8_t { vertex, edge, face };
+  Kind kind = Kind::face;
+  std::uint32_t index = 0;
+  bool operator==(const Place& o) const { return kind == o.kind && index == o.index; }
+};
+
+// A point where the segment meets the triangulation's edges, strictly between its
+// endpoints: a vertex, or a crossing of an edge's interior. A crossed halfedge is
+// oriented from the segment's right side to its left side.
+struct TraceStation {
+  Place::Kind kind = Place::Kind::vertex;  // vertex or edge
+  std::uint32_t index = 0;                 // vertex index or crossed halfedge index
+  Exact_rational t;                        // the parameter along the segment, in (0, 1)
+};
+
+// The open part of the segment between two consecutive stations (or endpoints):
+// inside a face, or along an edge (the halfedge pointing the segment's way).
+struct TracePiece {
+  Place::Kind kind = Place::Kind::face;  // face or edge
+  std::uint32_t index = 0;
+};
+
+struct SegmentTrace {
+  std::vector<TraceStation> stations;  // increasing t
+  std::vector<TracePiece> pieces;      // stations.size() + 1 of them, in order
+  Place end;                           // where q lies
+};
+
+// Traces p -> q through the triangulation (mesh, uv) starting from the place of p.
+// \pre the embedding is valid (every face strictly counterclockwise), p lies in
+//      `start`, p != q, and the segment stays inside the triangulated domain;
+//      \throw PreconditionError when the segment leaves the domain.
+SegmentTrace trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                           const Place& start);
+
+// The place of p found by visiting every element (for seeding walks). \throw
+// PreconditionError when p is outside the triangulation.
+Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
+
+// Exact helpers shared with the overlay.
+// The parameter of c's projection on the line p -> q: ((c - p) . (q - p)) / |q - p|^2.
+Exact_rational segment_parameter(const Point_2& p, const Point_2& q, const Point_2& c);
+// det[b - a, c - a], exactly.
+Exact_rational exact_det(const Point_2& a, const Point_2& b, const Point_2& c);
+
+}  // namespace ism

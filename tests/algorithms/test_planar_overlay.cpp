@@ -1,0 +1,224 @@
+// The exact planar overlay against CGAL's arrangement of the same segments (exact
+// kernel), on random Delaunay triangulations of the unit square and on degenerate
+// configurations: every count equal, cells positive and exactly inside their faces,
+// areas summing exactly to the square's.
+#include <catch2/catch.hpp>
+
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <random>
+
+#include "algorithms/overlay/planar_overlay.h"
+#include "kernel/predicates.h"
+
+namespace {
+
+using ism::Exact_rational;
+using ism::Mesh;
+using ism::Point_2;
+
+struct Triangulation {
+  Mesh mesh;
+  std::vector<Point_2> uv;
+};
+
+Triangulation delaunay(const std::vector<Point_2>& points) {
+  CGAL::Delaunay_triangulation_2<ism::Kernel> dt;
+  std::map<Point_2, ism::Vertex_index> index;
+  Triangulation t;
+  for (const Point_2& p : points) {
+    if (index.count(p)) continue;
+    index[p] = t.mesh.add_vertex(ism::Point_3(p.x(), p.y(), 0));
+    t.uv.push_back(p);
+    dt.insert(p);
+  }
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) {
+    t.mesh.add_face(index[f->vertex(0)->point()], index[f->vertex(1)->point()], index[f->vertex(2)->point()]);
+  }
+  return t;
+}
+
+// Random points in the open square, the four corners and some exact side points.
+std::vector<Point_2> random_square_points(unsigned seed, int interior, int per_side) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point_2> points{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (int k = 0; k < per_side; ++k) {
+    points.emplace_back(unit(random), 0);
+    points.emplace_back(1, unit(random));
+    points.emplace_back(unit(random), 1);
+    points.emplace_back(0, unit(random));
+  }
+  for (int k = 0; k < interior; ++k) points.emplace_back(unit(random), unit(random));
+  return points;
+}
+
+// n x n squares, each split along one diagonal.
+Triangulation grid(int n, bool other_diagonal = false) {
+  std::vector<Point_2> uv;
+  Triangulation t;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) {
+      t.uv.emplace_back(double(i) / n, double(j) / n);
+      t.mesh.add_vertex(ism::Point_3(double(i) / n, double(j) / n, 0));
+    }
+  }
+  const auto at = [n](int i, int j) { return ism::Vertex_index(static_cast<std::uint32_t>(j * (n + 1) + i)); };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (other_diagonal) {
+        t.mesh.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        t.mesh.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        t.mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        t.mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  }
+  return t;
+}
+
+// A fan around the centre of the square over `per_side` boundary points per side.
+Triangulation fan(int per_side) {
+  Triangulation t;
+  std::vector<Point_2> ring;
+  for (int side = 0; side < 4; ++side) {
+    for (int k = 0; k < per_side; ++k) {
+      const double s = double(k) / per_side;
+      const Point_2 p = side == 0 ? Point_2(s, 0) : side == 1 ? Point_2(1, s) : side == 2 ? Point_2(1 - s, 1) : Point_2(0, 1 - s);
+      ring.push_back(p);
+    }
+  }
+  const ism::Vertex_index centre = t.mesh.add_vertex(ism::Point_3(0.5, 0.5, 0));
+  t.uv.emplace_back(0.5, 0.5);
+  std::vector<ism::Vertex_index> v;
+  for (const Point_2& p : ring) {
+    v.push_back(t.mesh.add_vertex(ism::Point_3(p.x(), p.y(), 0)));
+    t.uv.push_back(p);
+  }
+  for (std::size_t k = 0; k < v.size(); ++k) t.mesh.add_face(centre, v[k], v[(k + 1) % v.size()]);
+  return t;
+}
+
+struct Counts {
+  std::size_t vertices, edges, bounded_faces;
+};
+
+Counts cgal_arrangement_counts(const Triangulation& a, const Triangulation& b) {
+  using Traits = CGAL::Arr_segment_traits_2<ism::Exact_kernel>;
+  CGAL::Arrangement_2<Traits> arrangement;
+  std::vector<Traits::X_monotone_curve_2> segments;
+  for (const Triangulation* t : {&a, &b}) {
+    for (ism::Edge_index e : t->mesh.edges()) {
+      const ism::Halfedge_index h = t->mesh.halfedge(e);
+      const Point_2& p = t->uv[t->mesh.source(h).idx()];
+      const Point_2& q = t->uv[t->mesh.target(h).idx()];
+      segments.emplace_back(ism::Exact_point_2(p.x(), p.y()), ism::Exact_point_2(q.x(), q.y()));
+    }
+  }
+  CGAL::insert(arrangement, segments.begin(), segments.end());
+  return {arrangement.number_of_vertices(), arrangement.number_of_edges(), arrangement.number_of_faces() - 1};
+}
+
+bool inside_closed_triangle(const Triangulation& t, std::uint32_t face, const Exact_rational& u, const Exact_rational& v) {
+  const auto c = ism::face_corners(ism::Face_index(face), t.mesh);
+  for (int k = 0; k < 3; ++k) {
+    const Point_2& p = t.uv[c[k].idx()];
+    const Point_2& q = t.uv[c[(k + 1) % 3].idx()];
+    const Exact_rational det = (Exact_rational(q.x()) - p.x()) * (v - p.y()) - (Exact_rational(q.y()) - p.y()) * (u - p.x());
+    if (det < 0) return false;
+  }
+  return true;
+}
+
+std::size_t last_crossings = 0;
+
+// Checks the overlay's own invariants and returns its counts.
+Counts check_overlay(const Triangulation& a, const Triangulation& b) {
+  const ism::MutualTessellation m = ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv});
+  Exact_rational total = 0;
+  for (const ism::TessellationCell& cell : m.cells) {
+    Exact_rational twice = 0;
+    for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
+      const ism::TessellationNode& p = m.nodes[cell.nodes[k]];
+      const ism::TessellationNode& q = m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]];
+      twice += p.u * q.v - p.v * q.u;
+      // Every cell corner lies in the cell's face of A and its face of B, exactly.
+      CHECK(inside_closed_triangle(a, cell.face_a, p.u, p.v));
+      CHECK(inside_closed_triangle(b, cell.face_b, p.u, p.v));
+    }
+    CHECK(twice > 0);  // counterclockwise, positive area
+    total += twice / 2;
+  }
+  CHECK(total == 1);  // the cells tile the unit square exactly
+  CHECK(m.node_of_a_vertex.size() == a.mesh.number_of_vertices());
+  CHECK(m.node_of_b_vertex.size() == b.mesh.number_of_vertices());
+  last_crossings = m.crossings;
+  return {m.nodes.size(), m.edges, m.cells.size()};
+}
+
+void check_against_cgal(const Triangulation& a, const Triangulation& b) {
+  const Counts ours = check_overlay(a, b);
+  const Counts cgal = cgal_arrangement_counts(a, b);
+  CHECK(ours.vertices == cgal.vertices);
+  CHECK(ours.edges == cgal.edges);
+  CHECK(ours.bounded_faces == cgal.bounded_faces);
+}
+
+}  // namespace
+
+TEST_CASE("random Delaunay overlays match CGAL's arrangement", "[algorithms][overlay]") {
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    INFO("seed " << seed);
+    const Triangulation a = delaunay(random_square_points(seed, 40 + 7 * seed, 2));
+    const Triangulation b = delaunay(random_square_points(1000 + seed, 25 + 11 * seed, 3));
+    check_against_cgal(a, b);
+    CHECK(last_crossings > 100);  // generic position: many proper crossings
+  }
+}
+
+TEST_CASE("a grid overlaid with itself gives itself back", "[algorithms][overlay][degenerate]") {
+  const Triangulation g = grid(5);
+  const ism::MutualTessellation m = ism::overlay_planar({g.mesh, g.uv}, {g.mesh, g.uv});
+  CHECK(m.nodes.size() == g.mesh.number_of_vertices());
+  CHECK(m.edges == g.mesh.number_of_edges());
+  CHECK(m.cells.size() == g.mesh.number_of_faces());
+  CHECK(m.crossings == 0);
+  for (const ism::TessellationCell& c : m.cells) CHECK(c.face_a == c.face_b);
+  for (const ism::MeshPlace& p : m.a_vertex_in_b) CHECK(p.kind == ism::MeshPlace::Kind::vertex);
+  check_against_cgal(g, g);
+}
+
+TEST_CASE("grids with overlapping lines and crossing diagonals match CGAL", "[algorithms][overlay][degenerate]") {
+  check_against_cgal(grid(4), grid(8));         // every coarse edge overlaps fine edges
+  check_against_cgal(grid(4), grid(6));         // lines shared at 0, 1/2, 1 only
+  check_against_cgal(grid(3), grid(3, true));   // same vertices, crossing diagonals
+  check_against_cgal(grid(4), grid(8, true));
+}
+
+TEST_CASE("fans sharing their centre match CGAL", "[algorithms][overlay][degenerate]") {
+  check_against_cgal(fan(2), fan(3));
+  check_against_cgal(fan(4), fan(2));  // every spoke of one lies on a spoke of the other
+  check_against_cgal(fan(3), grid(2));  // the grid's vertex (1/2, 1/2) is the fans' centre
+}
+
+TEST_CASE("vertices are located exactly in the other mesh", "[algorithms][overlay]") {
+  const Triangulation coarse = grid(2), fine = grid(4);
+  const ism::MutualTessellation m = ism::overlay_planar({coarse.mesh, coarse.uv}, {fine.mesh, fine.uv});
+  for (const ism::MeshPlace& p : m.a_vertex_in_b) CHECK(p.kind == ism::MeshPlace::Kind::vertex);
+  std::size_t on_edges = 0, in_faces = 0;
+  for (const ism::MeshPlace& p : m.b_vertex_in_a) {
+    if (p.kind == ism::MeshPlace::Kind::edge) {
+      ++on_edges;
+      CHECK(p.t == Exact_rational(1, 2));  // midpoints of the coarse edges
+    }
+    if (p.kind == ism::MeshPlace::Kind::face) {
+      ++in_faces;
+      const Exact_rational sum = p.weights[0] + p.weights[1] + p.weights[2];
+      CHECK(sum == 1);
+      for (const Exact_rational& w : p.weights) CHECK(w > 0);
+    }
+  }
+  CHECK(on_edges + in_faces + 9 == fine.mesh.number_of_vertices());
+}
