@@ -4,6 +4,7 @@ add_library(ism_kernel STATIC
   predicates.cpp
   topology.cpp
   mesh.cpp
+  mutual_tessellation.cpp
   surface_point.cpp
   boundary_loops.cpp
   io/read_mesh.cpp

@@ -4,36 +4,38 @@
 //
 // Its nodes are the vertices of A, the vertices of B (a vertex of each at the same
 // point is one node) and the crossings of an A-edge with a B-edge in their interiors.
-// Every node is known on both meshes exactly: as an element of A (vertex, or a point
-// on an edge at rational parameter t) and as an element of B. Its cells are the
-// non-empty intersections of an A-face with a B-face, convex polygons listed
+// Every node is known on both meshes: as a vertex, or as a point on an edge. Its cells
+// are the non-empty intersections of an A-face with a B-face, convex polygons listed
 // counterclockwise in the domain.
 //
-// Conventions: an edge point (h, t) is (1 - t) source(h) + t target(h) of halfedge h
-// of that mesh; t is an exact rational in (0, 1). Face points are cell interiors and
-// are never nodes.
+// Constructed points are implicit (as in Attene's indirect predicates): a node is
+// stored by the primitives that define it, and its exact parameters and position are
+// evaluated on demand, in exact rationals, from the embeddings' doubles kept here.
+// Nothing is ever rounded, and nothing is computed that no one asks for.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "kernel/kernels.h"
 
 namespace ism {
 
-// Where a node sits on one of the two meshes.
+// Where a point sits on one of the two meshes, combinatorially.
 struct MeshPlace {
   enum class Kind : std::uint8_t { vertex, edge, face };
   Kind kind = Kind::vertex;
-  std::uint32_t index = 0;  // vertex index, halfedge index or face index
-  Exact_rational t;          // edge only: the parameter along the halfedge
-  std::array<Exact_rational, 3> weights;  // face only: barycentric weights over face_corners, summing to 1
+  // vertex: corners[0]; edge: the directed edge corners[0] -> corners[1] (halfedge
+  // `element`); face: corners in counterclockwise order (face `element`).
+  std::array<std::uint32_t, 3> corners{};
+  std::uint32_t element = 0;  // vertex, halfedge or face index
 };
 
 struct TessellationNode {
   MeshPlace on_a, on_b;  // the same point, as an element of A and as an element of B
-  Exact_rational u, v;   // its exact position in the common domain
+  bool is_crossing() const { return on_a.kind == MeshPlace::Kind::edge && on_b.kind == MeshPlace::Kind::edge; }
 };
 
 struct TessellationCell {
@@ -42,15 +44,28 @@ struct TessellationCell {
 };
 
 struct MutualTessellation {
+  std::vector<Point_2> uv_a, uv_b;  // the two embeddings, per vertex
   std::vector<TessellationNode> nodes;
   // node_of_a_vertex[i] is A-vertex i's node; likewise for B.
   std::vector<std::uint32_t> node_of_a_vertex, node_of_b_vertex;
-  // Where each vertex of one mesh lies in the other: a vertex, an edge point or a
-  // face point with exact barycentric weights.
+  // Where each vertex of one mesh lies in the other (vertex, edge or face).
   std::vector<MeshPlace> a_vertex_in_b, b_vertex_in_a;
   std::size_t crossings = 0;  // nodes that are proper edge-edge crossings
   std::size_t edges = 0;      // edges of the refinement (overlapping A- and B-pieces counted once)
   std::vector<TessellationCell> cells;
 };
+
+// The exact position of a node in the common domain.
+std::pair<Exact_rational, Exact_rational> exact_position(const MutualTessellation& m, const TessellationNode& node);
+
+// For a node on an edge of mesh `side` (0 = A, 1 = B): its exact parameter t along
+// that edge, (1 - t) corners[0] + t corners[1]. \pre the node's place there is an edge.
+Exact_rational exact_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side);
+
+// For a vertex of one mesh inside a face of the other: its exact barycentric weights
+// over the face's corners (they sum to one). `place` is from a_vertex_in_b (side 1) or
+// b_vertex_in_a (side 0), `point` the vertex's position.
+std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
+                                                const Point_2& point);
 
 }  // namespace ism

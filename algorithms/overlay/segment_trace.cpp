@@ -10,10 +10,10 @@ namespace {
 
 class Walker {
  public:
-  Walker(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q)
-      : mesh_(mesh), uv_(uv), p_(p), q_(q) {}
+  Walker(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q, TraceBuffers& out)
+      : mesh_(mesh), uv_(uv), p_(p), q_(q), out_(out) {}
 
-  SegmentTrace run(Place place) {
+  Place run(Place place) {
     // Each step strictly advances along the segment or moves from a vertex or edge
     // into a face: a valid triangulation is left after a bounded number of steps.
     const std::size_t limit = 4 * (mesh_.number_of_faces() + mesh_.number_of_vertices()) + 8;
@@ -24,27 +24,30 @@ class Walker {
         case Place::Kind::vertex: done = leave_vertex(place); break;
         case Place::Kind::edge: done = leave_edge(place); break;
       }
-      if (done) return std::move(trace_);
+      if (done) return end_;
     }
     throw PreconditionError("trace_segment: the walk does not terminate (is the embedding valid?)");
   }
 
  private:
   Orientation side(Vertex_index v) const { return orientation_2(p_, q_, uv_[v.idx()]); }
-  Exact_rational t_of(Vertex_index v) const { return segment_parameter(p_, q_, uv_[v.idx()]); }
 
-  // The segment's parameter where it crosses the line of halfedge h = a -> b.
-  Exact_rational t_across(Halfedge_index h) const {
-    const Point_2& a = uv_[mesh_.source(h).idx()];
-    const Point_2& b = uv_[mesh_.target(h).idx()];
-    const Exact_rational dp = exact_det(a, b, p_), dq = exact_det(a, b, q_);
-    return dp / (dp - dq);
+  // Order along the segment of two points on its line, exactly: along the line the
+  // order is that of the coordinate in which the segment moves (x unless vertical).
+  // Negative when a comes before b, zero when they coincide.
+  int along(const Point_2& a, const Point_2& b) const {
+    const CGAL::Comparison_result forward = CGAL::compare(p_.x(), q_.x());
+    if (forward != CGAL::EQUAL) {
+      const int c = static_cast<int>(CGAL::compare(a.x(), b.x()));
+      return forward == CGAL::SMALLER ? c : -c;
+    }
+    const int c = static_cast<int>(CGAL::compare(a.y(), b.y()));
+    return CGAL::compare(p_.y(), q_.y()) == CGAL::SMALLER ? c : -c;
   }
+  const Point_2& at(Vertex_index v) const { return uv_[v.idx()]; }
 
-  void add_piece(Place::Kind kind, std::uint32_t index) { trace_.pieces.push_back({kind, index}); }
-  void add_station(Place::Kind kind, std::uint32_t index, Exact_rational t) {
-    trace_.stations.push_back({kind, index, std::move(t)});
-  }
+  void add_piece(Place::Kind kind, std::uint32_t index) { out_.pieces.push_back({kind, index}); }
+  void add_station(Place::Kind kind, std::uint32_t index) { out_.stations.push_back({kind, index}); }
 
   Face_index face_beyond(Halfedge_index h) const {
     const Halfedge_index o = mesh_.opposite(h);
@@ -69,11 +72,10 @@ class Walker {
       if (s[n] == Orientation::zero) {
         if (s[(k + 2) % 3] == Orientation::negative && s[k] == Orientation::positive) continue;  // entry vertex
         const Vertex_index c = mesh_.source(h[n]);
-        Exact_rational t = t_of(c);
-        const int compare = CGAL::compare(t, Exact_rational(1));
+        const int compare = along(at(c), q_);
         if (compare > 0) return end_at({Place::Kind::face, f.idx()});
         if (compare == 0) return end_at({Place::Kind::vertex, c.idx()});
-        add_station(Place::Kind::vertex, c.idx(), std::move(t));
+        add_station(Place::Kind::vertex, c.idx());
         place = {Place::Kind::vertex, c.idx()};
         return false;
       }
@@ -84,7 +86,7 @@ class Walker {
         const Orientation q_side = orientation_2(uv_[mesh_.source(h[k]).idx()], uv_[mesh_.target(h[k]).idx()], q_);
         if (q_side == Orientation::positive) return end_at({Place::Kind::face, f.idx()});
         if (q_side == Orientation::zero) return end_at({Place::Kind::edge, h[k].idx()});
-        add_station(Place::Kind::edge, h[k].idx(), t_across(h[k]));
+        add_station(Place::Kind::edge, h[k].idx());
         place = {Place::Kind::face, face_beyond(h[k]).idx()};
         return false;
       }
@@ -96,18 +98,16 @@ class Walker {
   // the face whose wedge holds the direction (its first side right, its second left).
   bool leave_vertex(Place& place) {
     const Vertex_index v(place.index);
-    const Exact_rational t_v = trace_.stations.empty() ? Exact_rational(0) : trace_.stations.back().t;
     const std::vector<Halfedge_index> out = outgoing_halfedges_ccw(mesh_, v);
     for (Halfedge_index h : out) {
       const Vertex_index w = mesh_.target(h);
       if (side(w) != Orientation::zero) continue;
-      Exact_rational t_w = t_of(w);
-      if (!(t_v < t_w)) continue;  // behind
+      if (along(at(v), at(w)) >= 0) continue;  // behind
       add_piece(Place::Kind::edge, h.idx());
-      const int compare = CGAL::compare(t_w, Exact_rational(1));
+      const int compare = along(at(w), q_);
       if (compare > 0) return end_at({Place::Kind::edge, h.idx()});
       if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
-      add_station(Place::Kind::vertex, w.idx(), std::move(t_w));
+      add_station(Place::Kind::vertex, w.idx());
       place = {Place::Kind::vertex, w.idx()};
       return false;
     }
@@ -128,14 +128,13 @@ class Walker {
     const Halfedge_index h(place.index);
     const Vertex_index a = mesh_.source(h), b = mesh_.target(h);
     if (side(a) == Orientation::zero && side(b) == Orientation::zero) {
-      const Halfedge_index forward = (t_of(a) < t_of(b)) ? h : mesh_.opposite(h);
+      const Halfedge_index forward = (along(at(a), at(b)) < 0) ? h : mesh_.opposite(h);
       const Vertex_index w = mesh_.target(forward);
       add_piece(Place::Kind::edge, forward.idx());
-      Exact_rational t_w = t_of(w);
-      const int compare = CGAL::compare(t_w, Exact_rational(1));
+      const int compare = along(at(w), q_);
       if (compare > 0) return end_at({Place::Kind::edge, forward.idx()});
       if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
-      add_station(Place::Kind::vertex, w.idx(), std::move(t_w));
+      add_station(Place::Kind::vertex, w.idx());
       place = {Place::Kind::vertex, w.idx()};
       return false;
     }
@@ -147,36 +146,23 @@ class Walker {
   }
 
   bool end_at(const Place& place) {
-    trace_.end = place;
+    end_ = place;
     return true;
   }
 
   const Mesh& mesh_;
   const std::vector<Point_2>& uv_;
   const Point_2 p_, q_;
-  SegmentTrace trace_;
+  TraceBuffers& out_;
+  Place end_;
 };
 
 }  // namespace
 
-Exact_rational exact_det(const Point_2& a, const Point_2& b, const Point_2& c) {
-  const Exact_rational ax(a.x()), ay(a.y());
-  return (Exact_rational(b.x()) - ax) * (Exact_rational(c.y()) - ay) -
-         (Exact_rational(b.y()) - ay) * (Exact_rational(c.x()) - ax);
-}
-
-Exact_rational segment_parameter(const Point_2& p, const Point_2& q, const Point_2& c) {
-  const Exact_rational dx = Exact_rational(q.x()) - Exact_rational(p.x());
-  const Exact_rational dy = Exact_rational(q.y()) - Exact_rational(p.y());
-  const Exact_rational cx = Exact_rational(c.x()) - Exact_rational(p.x());
-  const Exact_rational cy = Exact_rational(c.y()) - Exact_rational(p.y());
-  return (cx * dx + cy * dy) / (dx * dx + dy * dy);
-}
-
-SegmentTrace trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                           const Place& start) {
+Place trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                    const Place& start, TraceBuffers& out) {
   if (p == q) throw PreconditionError("trace_segment: the segment has zero length");
-  return Walker(mesh, uv, p, q).run(start);
+  return Walker(mesh, uv, p, q, out).run(start);
 }
 
 Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {

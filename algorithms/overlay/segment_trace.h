@@ -25,11 +25,11 @@ struct Place {
 
 // A point where the segment meets the triangulation's edges, strictly between its
 // endpoints: a vertex, or a crossing of an edge's interior. A crossed halfedge is
-// oriented from the segment's right side to its left side.
+// oriented from the segment's right side to its left side. Stations come in order
+// along the segment; their exact parameters are constructed by whoever needs them.
 struct TraceStation {
   Place::Kind kind = Place::Kind::vertex;  // vertex or edge
   std::uint32_t index = 0;                 // vertex index or crossed halfedge index
-  Exact_rational t;                        // the parameter along the segment, in (0, 1)
 };
 
 // The open part of the segment between two consecutive stations (or endpoints):
@@ -39,27 +39,22 @@ struct TracePiece {
   std::uint32_t index = 0;
 };
 
-struct SegmentTrace {
-  std::vector<TraceStation> stations;  // increasing t
-  std::vector<TracePiece> pieces;      // stations.size() + 1 of them, in order
-  Place end;                           // where q lies
+// Flat buffers that traces append to (one allocation for all the edges of a mesh).
+struct TraceBuffers {
+  std::vector<TraceStation> stations;
+  std::vector<TracePiece> pieces;
 };
 
-// Traces p -> q through the triangulation (mesh, uv) starting from the place of p.
+// Traces p -> q through the triangulation (mesh, uv) starting from the place of p,
+// appends its stations (in order along the segment) and its pieces (one more than
+// the stations) to `out`, and returns the place of q.
 // \pre the embedding is valid (every face strictly counterclockwise), p lies in
-//      `start`, p != q, and the segment stays inside the triangulated domain;
-//      \throw PreconditionError when the segment leaves the domain.
-SegmentTrace trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                           const Place& start);
+//      `start`, p != q; \throw PreconditionError when the segment leaves the domain.
+Place trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                    const Place& start, TraceBuffers& out);
 
 // The place of p found by visiting every element (for seeding walks). \throw
 // PreconditionError when p is outside the triangulation.
 Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
-
-// Exact helpers shared with the overlay.
-// The parameter of c's projection on the line p -> q: ((c - p) . (q - p)) / |q - p|^2.
-Exact_rational segment_parameter(const Point_2& p, const Point_2& q, const Point_2& c);
-// det[b - a, c - a], exactly.
-Exact_rational exact_det(const Point_2& a, const Point_2& b, const Point_2& c);
 
 }  // namespace ism

@@ -14,7 +14,7 @@
 
 namespace {
 
-using ism::Exact_rational;
+using Number = ism::Exact_rational;
 using ism::Mesh;
 using ism::Point_2;
 
@@ -121,12 +121,12 @@ Counts cgal_arrangement_counts(const Triangulation& a, const Triangulation& b) {
   return {arrangement.number_of_vertices(), arrangement.number_of_edges(), arrangement.number_of_faces() - 1};
 }
 
-bool inside_closed_triangle(const Triangulation& t, std::uint32_t face, const Exact_rational& u, const Exact_rational& v) {
+bool inside_closed_triangle(const Triangulation& t, std::uint32_t face, const Number& u, const Number& v) {
   const auto c = ism::face_corners(ism::Face_index(face), t.mesh);
   for (int k = 0; k < 3; ++k) {
     const Point_2& p = t.uv[c[k].idx()];
     const Point_2& q = t.uv[c[(k + 1) % 3].idx()];
-    const Exact_rational det = (Exact_rational(q.x()) - p.x()) * (v - p.y()) - (Exact_rational(q.y()) - p.y()) * (u - p.x());
+    const Number det = (Number(q.x()) - p.x()) * (v - p.y()) - (Number(q.y()) - p.y()) * (u - p.x());
     if (det < 0) return false;
   }
   return true;
@@ -137,16 +137,16 @@ std::size_t last_crossings = 0;
 // Checks the overlay's own invariants and returns its counts.
 Counts check_overlay(const Triangulation& a, const Triangulation& b) {
   const ism::MutualTessellation m = ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv});
-  Exact_rational total = 0;
+  Number total = 0;
   for (const ism::TessellationCell& cell : m.cells) {
-    Exact_rational twice = 0;
+    Number twice = 0;
     for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
-      const ism::TessellationNode& p = m.nodes[cell.nodes[k]];
-      const ism::TessellationNode& q = m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]];
-      twice += p.u * q.v - p.v * q.u;
+      const auto [pu, pv] = ism::exact_position(m, m.nodes[cell.nodes[k]]);
+      const auto [qu, qv] = ism::exact_position(m, m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]]);
+      twice += pu * qv - pv * qu;
       // Every cell corner lies in the cell's face of A and its face of B, exactly.
-      CHECK(inside_closed_triangle(a, cell.face_a, p.u, p.v));
-      CHECK(inside_closed_triangle(b, cell.face_b, p.u, p.v));
+      CHECK(inside_closed_triangle(a, cell.face_a, pu, pv));
+      CHECK(inside_closed_triangle(b, cell.face_b, pu, pv));
     }
     CHECK(twice > 0);  // counterclockwise, positive area
     total += twice / 2;
@@ -204,21 +204,42 @@ TEST_CASE("fans sharing their centre match CGAL", "[algorithms][overlay][degener
 }
 
 TEST_CASE("vertices are located exactly in the other mesh", "[algorithms][overlay]") {
-  const Triangulation coarse = grid(2), fine = grid(4);
+  // A 3-grid over a 2-grid: the corners coincide, side and diagonal points fall on
+  // coarse edges, two points fall inside coarse faces.
+  const Triangulation coarse = grid(2), fine = grid(3);
   const ism::MutualTessellation m = ism::overlay_planar({coarse.mesh, coarse.uv}, {fine.mesh, fine.uv});
-  for (const ism::MeshPlace& p : m.a_vertex_in_b) CHECK(p.kind == ism::MeshPlace::Kind::vertex);
-  std::size_t on_edges = 0, in_faces = 0;
-  for (const ism::MeshPlace& p : m.b_vertex_in_a) {
-    if (p.kind == ism::MeshPlace::Kind::edge) {
+  std::size_t shared = 0, on_edges = 0, in_faces = 0;
+  for (std::uint32_t v = 0; v < m.b_vertex_in_a.size(); ++v) {
+    const ism::MeshPlace& p = m.b_vertex_in_a[v];
+    const Point_2& point = fine.uv[v];
+    if (p.kind == ism::MeshPlace::Kind::vertex) {
+      ++shared;
+      CHECK(coarse.uv[p.element] == point);
+    } else if (p.kind == ism::MeshPlace::Kind::edge) {
       ++on_edges;
-      CHECK(p.t == Exact_rational(1, 2));  // midpoints of the coarse edges
-    }
-    if (p.kind == ism::MeshPlace::Kind::face) {
+      // (1 - t) c0 + t c1 is the vertex, exactly.
+      const Number t = ism::exact_edge_parameter(m, m.nodes[m.node_of_b_vertex[v]], 0);
+      CHECK(t > 0);
+      CHECK(t < 1);
+      const Point_2& c0 = coarse.uv[p.corners[0]];
+      const Point_2& c1 = coarse.uv[p.corners[1]];
+      CHECK((1 - t) * Number(c0.x()) + t * Number(c1.x()) == Number(point.x()));
+      CHECK((1 - t) * Number(c0.y()) + t * Number(c1.y()) == Number(point.y()));
+    } else {
       ++in_faces;
-      const Exact_rational sum = p.weights[0] + p.weights[1] + p.weights[2];
-      CHECK(sum == 1);
-      for (const Exact_rational& w : p.weights) CHECK(w > 0);
+      const auto w = ism::exact_face_weights(m, p, 0, point);
+      CHECK(w[0] + w[1] + w[2] == 1);
+      for (const Number& x : w) CHECK(x > 0);
+      Number x = 0, y = 0;
+      for (int k = 0; k < 3; ++k) {
+        x += w[k] * Number(coarse.uv[p.corners[k]].x());
+        y += w[k] * Number(coarse.uv[p.corners[k]].y());
+      }
+      CHECK(x == Number(point.x()));
+      CHECK(y == Number(point.y()));
     }
   }
-  CHECK(on_edges + in_faces + 9 == fine.mesh.number_of_vertices());
+  CHECK(shared == 4);
+  CHECK(on_edges == 10);
+  CHECK(in_faces == 2);
 }

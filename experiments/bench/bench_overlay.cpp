@@ -1,0 +1,136 @@
+// Benchmark: ISM's exact planar overlay against CGAL's Arrangement_2 overlay (exact
+// constructions kernel) of the same two embeddings, as time ratios from one run. The
+// pairs are shared disk meshes mapped onto the unit square by a certified Tutte map
+// (so both cover exactly the same domain). CGAL's arrangements of each mesh are built
+// outside the timed loop; only CGAL::overlay is timed against ISM's whole overlay.
+//
+// Usage: ism_bench_overlay [--shared DIR] [Google Benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <CGAL/Arr_overlay_2.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <cstring>
+#include <iostream>
+#include <map>
+
+#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/parameterization/disk_map.h"
+#include "kernel/io/read_mesh.h"
+
+namespace {
+
+using Traits = CGAL::Arr_segment_traits_2<ism::Exact_kernel>;
+using Arrangement = CGAL::Arrangement_2<Traits>;
+
+std::string shared_dir = ISM_SHARED_DIR;
+
+struct Embedded {
+  ism::Mesh mesh;
+  std::vector<ism::Point_2> uv;
+};
+
+const std::vector<std::pair<std::string, std::string>> pairs{
+    {"cgal/nefertiti.off", "cgal/blob.off"},
+    {"common-3d-test-models/alligator.obj", "common-3d-test-models/woody.obj"},
+    {"libigl-tutorial-data/camelhead.off", "libigl-tutorial-data/face.obj"},
+};
+
+const Embedded& embedded(const std::string& file) {
+  static std::map<std::string, Embedded> cache;
+  auto it = cache.find(file);
+  if (it != cache.end()) return it->second;
+  Embedded e{ism::read_mesh(shared_dir + "/data/meshes/" + file), {}};
+  ism::DiskMapOptions options;
+  options.method = ism::DiskMethod::tutte;
+  options.boundary.shape = ism::BoundaryShape::square;
+  const ism::DiskMap map = ism::map_to_disk(e.mesh, options);
+  if (!map.locally_injective) throw std::runtime_error(file + ": no valid square map");
+  e.uv = map.uv;
+  return cache.emplace(file, std::move(e)).first->second;
+}
+
+Arrangement arrangement_of(const Embedded& e) {
+  std::vector<Traits::X_monotone_curve_2> segments;
+  for (ism::Edge_index edge : e.mesh.edges()) {
+    const ism::Halfedge_index h = e.mesh.halfedge(edge);
+    const ism::Point_2& p = e.uv[e.mesh.source(h).idx()];
+    const ism::Point_2& q = e.uv[e.mesh.target(h).idx()];
+    segments.emplace_back(ism::Exact_point_2(p.x(), p.y()), ism::Exact_point_2(q.x(), q.y()));
+  }
+  Arrangement arrangement;
+  CGAL::insert_non_intersecting_curves(arrangement, segments.begin(), segments.end());
+  return arrangement;
+}
+
+std::string label(const std::pair<std::string, std::string>& pair) { return pair.first + "+" + pair.second; }
+
+void ism_overlay(benchmark::State& state, const std::pair<std::string, std::string>& pair) {
+  const Embedded& a = embedded(pair.first);
+  const Embedded& b = embedded(pair.second);
+  std::size_t cells = 0;
+  for (auto _ : state) {
+    const ism::MutualTessellation m = ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv});
+    cells = m.cells.size();
+    benchmark::DoNotOptimize(m.nodes.data());
+  }
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
+void cgal_overlay(benchmark::State& state, const std::pair<std::string, std::string>& pair) {
+  const Arrangement a = arrangement_of(embedded(pair.first));
+  const Arrangement b = arrangement_of(embedded(pair.second));
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    Arrangement result;
+    CGAL::overlay(a, b, result);
+    faces = result.number_of_faces() - 1;
+  }
+  state.counters["cells"] = static_cast<double>(faces);
+}
+
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (!run.error_occurred && run.iterations > 0) seconds_[run.benchmark_name()] = run.GetAdjustedRealTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print_ratios() const {
+    std::cout << "\nSpeed-up of ISM's overlay over CGAL::overlay (same pair, same run; >= 5 is the target):\n";
+    for (const auto& pair : pairs) {
+      const auto ours = seconds_.find("ism_overlay/" + label(pair));
+      const auto cgal = seconds_.find("cgal_overlay/" + label(pair));
+      if (ours != seconds_.end() && cgal != seconds_.end()) {
+        std::cout << "  " << label(pair) << ": " << cgal->second / ours->second << "x\n";
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--shared") == 0) {
+      shared_dir = argv[i + 1];
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      break;
+    }
+  }
+  for (const auto& pair : pairs) {
+    benchmark::RegisterBenchmark(("ism_overlay/" + label(pair)).c_str(), ism_overlay, pair)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("cgal_overlay/" + label(pair)).c_str(), cgal_overlay, pair)->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_ratios();
+  benchmark::Shutdown();
+  return 0;
+}
