@@ -3,6 +3,7 @@
 add_executable(ism
   cli/main.cpp
   cli/command_info.cpp
+  cli/command_overlay.cpp
   cli/command_param.cpp
 )
 target_link_libraries(ism PRIVATE ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)

@@ -13,5 +13,6 @@ using Action = std::function<int()>;
 
 void add_info_command(CLI::App& app, Action& run);
 void add_param_command(CLI::App& app, Action& run);
+void add_overlay_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

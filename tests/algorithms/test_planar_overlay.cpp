@@ -9,8 +9,13 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <random>
 
+#include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/parameterization/disk_map.h"
+#include "kernel/io/read_mesh.h"
+#include "kernel/error.h"
 #include "kernel/predicates.h"
+#include "tests/test_paths.h"
 
 namespace {
 
@@ -242,4 +247,61 @@ TEST_CASE("vertices are located exactly in the other mesh", "[algorithms][overla
   CHECK(shared == 4);
   CHECK(on_edges == 10);
   CHECK(in_faces == 2);
+}
+
+TEST_CASE("Tutte maps of shared disk meshes onto the square overlay like CGAL's arrangement",
+          "[algorithms][overlay][shared]") {
+  const auto square_map = [](const std::string& file) {
+    Triangulation t{ism::read_mesh(ism::test::shared_mesh(file)), {}};
+    ism::DiskMapOptions o;
+    o.method = ism::DiskMethod::tutte;
+    o.boundary.shape = ism::BoundaryShape::square;
+    const ism::DiskMap map = ism::map_to_disk(t.mesh, o);
+    REQUIRE(map.locally_injective);
+    t.uv = map.uv;
+    return t;
+  };
+  const Triangulation nefertiti = square_map("cgal/nefertiti.off");
+  const Triangulation blob = square_map("cgal/blob.off");
+  const Triangulation woody = square_map("common-3d-test-models/woody.obj");
+  check_against_cgal(nefertiti, blob);
+  CHECK(last_crossings > 500);
+  check_against_cgal(woody, nefertiti);
+  check_against_cgal(blob, blob);  // a mesh with itself: every node and edge shared
+}
+
+TEST_CASE("embeddings of different domains are refused", "[algorithms][overlay]") {
+  Triangulation small = grid(2);
+  for (Point_2& p : small.uv) p = Point_2(0.5 * p.x(), 0.5 * p.y());  // [0, 1/2]^2
+  const Triangulation big = grid(2);
+  CHECK_THROWS_AS(ism::overlay_planar({big.mesh, big.uv}, {small.mesh, small.uv}), ism::PreconditionError);
+}
+
+TEST_CASE("the interpolation mesh keeps both meshes' vertices and tiles the domain", "[algorithms][overlay]") {
+  const Triangulation a = delaunay(random_square_points(7, 60, 2));
+  const Triangulation b = delaunay(random_square_points(8, 45, 3));
+  const ism::MutualTessellation m = ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv});
+  const ism::InterpolationMesh merged = ism::interpolation_mesh(m, a.mesh, b.mesh);
+  REQUIRE(merged.on_a.size() == merged.on_b.size());
+  // Every vertex of A sits at its own point in geometry 0; likewise for B.
+  for (ism::Vertex_index v : a.mesh.vertices()) CHECK(merged.on_a[m.node_of_a_vertex[v.idx()]] == a.mesh.point(v));
+  for (ism::Vertex_index v : b.mesh.vertices()) CHECK(merged.on_b[m.node_of_b_vertex[v.idx()]] == b.mesh.point(v));
+  // The triangles are positive in the domain and their areas add up to the square's.
+  Number total = 0;
+  for (const ism::Triangle& t : merged.triangles) {
+    std::array<std::pair<Number, Number>, 3> p;
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] < m.nodes.size()) {
+        p[k] = ism::exact_position(m, m.nodes[t[k]]);
+      } else {
+        // A cell centroid: its position on A (a flat mesh here) is the domain point.
+        p[k] = {Number(merged.on_a[t[k]].x()), Number(merged.on_a[t[k]].y())};
+      }
+    }
+    const Number twice = (p[1].first - p[0].first) * (p[2].second - p[0].second) -
+                         (p[1].second - p[0].second) * (p[2].first - p[0].first);
+    CHECK(twice > 0);
+    total += twice / 2;
+  }
+  if (merged.centroids == 0) CHECK(total == 1);
 }

@@ -1,0 +1,79 @@
+#include "algorithms/overlay/interpolation_mesh.h"
+
+namespace ism {
+namespace {
+
+using Q = Exact_rational;
+
+Q det(const std::pair<Q, Q>& a, const std::pair<Q, Q>& b, const std::pair<Q, Q>& c) {
+  return (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
+}
+
+// The surface point of an exact domain position inside (or on) face `face` of a mesh.
+Point_3 on_surface(const Mesh& mesh, const std::vector<Point_2>& uv, std::uint32_t face, const std::pair<Q, Q>& p) {
+  const auto c = face_corners(Face_index(face), mesh);
+  std::array<std::pair<Q, Q>, 3> corner;
+  for (int k = 0; k < 3; ++k) corner[k] = {Q(uv[c[k].idx()].x()), Q(uv[c[k].idx()].y())};
+  const Q whole = det(corner[0], corner[1], corner[2]);
+  const std::array<Q, 3> w{det(corner[1], corner[2], p) / whole, det(corner[2], corner[0], p) / whole,
+                           det(corner[0], corner[1], p) / whole};
+  Q x = 0, y = 0, z = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Point_3& q = mesh.point(c[k]);
+    x += w[k] * Q(q.x());
+    y += w[k] * Q(q.y());
+    z += w[k] * Q(q.z());
+  }
+  return {round_to_double(x), round_to_double(y), round_to_double(z)};
+}
+
+// A node's position on one surface, from its combinatorial place there.
+Point_3 node_on_surface(const MutualTessellation& m, const TessellationNode& node, int side, const Mesh& mesh) {
+  const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
+  if (place.kind == MeshPlace::Kind::vertex) return mesh.point(Vertex_index(place.corners[0]));
+  if (place.kind == MeshPlace::Kind::edge) {
+    const Q t = exact_edge_parameter(m, node, side);
+    const Point_3& p = mesh.point(Vertex_index(place.corners[0]));
+    const Point_3& q = mesh.point(Vertex_index(place.corners[1]));
+    return {round_to_double(Q(p.x()) + t * (Q(q.x()) - Q(p.x()))), round_to_double(Q(p.y()) + t * (Q(q.y()) - Q(p.y()))),
+            round_to_double(Q(p.z()) + t * (Q(q.z()) - Q(p.z())))};
+  }
+  return on_surface(mesh, side == 0 ? m.uv_a : m.uv_b, place.element, exact_position(m, node));
+}
+
+}  // namespace
+
+InterpolationMesh interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b) {
+  InterpolationMesh out;
+  std::vector<std::pair<Q, Q>> position(m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    position[i] = exact_position(m, m.nodes[i]);
+    out.on_a.push_back(node_on_surface(m, m.nodes[i], 0, mesh_a));
+    out.on_b.push_back(node_on_surface(m, m.nodes[i], 1, mesh_b));
+  }
+  for (const TessellationCell& cell : m.cells) {
+    const std::size_t n = cell.nodes.size();
+    bool strictly_convex = true;
+    for (std::size_t k = 0; k < n && strictly_convex; ++k) {
+      strictly_convex = det(position[cell.nodes[k]], position[cell.nodes[(k + 1) % n]], position[cell.nodes[(k + 2) % n]]) > 0;
+    }
+    if (strictly_convex) {
+      for (std::size_t k = 1; k + 1 < n; ++k) out.triangles.push_back({cell.nodes[0], cell.nodes[k], cell.nodes[k + 1]});
+      continue;
+    }
+    Q x = 0, y = 0;
+    for (std::uint32_t v : cell.nodes) {
+      x += position[v].first;
+      y += position[v].second;
+    }
+    const std::pair<Q, Q> centre{x / Q(static_cast<int>(n)), y / Q(static_cast<int>(n))};
+    const auto index = static_cast<std::uint32_t>(out.on_a.size());
+    out.on_a.push_back(on_surface(mesh_a, m.uv_a, cell.face_a, centre));
+    out.on_b.push_back(on_surface(mesh_b, m.uv_b, cell.face_b, centre));
+    ++out.centroids;
+    for (std::size_t k = 0; k < n; ++k) out.triangles.push_back({index, cell.nodes[k], cell.nodes[(k + 1) % n]});
+  }
+  return out;
+}
+
+}  // namespace ism

@@ -1,0 +1,31 @@
+// Kanai's interpolation mesh F_c (Kanai et al. 2000, "Combining two embeddings"): the
+// mutual tessellation's cells triangulated, with two 3D geometries for the same
+// connectivity: geometry 0 on A's surface, geometry 1 on B's. Linear interpolation
+// between them is the morph.
+//
+// Cells are convex. A cell whose corners are strictly convex is split by a fan from
+// its first corner; a cell with a corner on a straight side (a node in the middle of
+// an edge) would give a flat fan triangle, so it is split by a fan from its centroid
+// instead, which lies strictly inside both of its faces. Positions are evaluated
+// exactly and rounded once, to doubles, for output.
+#pragma once
+
+#include <vector>
+
+#include "kernel/kernels.h"
+#include "kernel/mesh.h"
+#include "kernel/mutual_tessellation.h"
+#include "kernel/triangle_soup.h"
+
+namespace ism {
+
+struct InterpolationMesh {
+  std::vector<Point_3> on_a, on_b;  // per vertex: its position on A's and on B's surface
+  std::vector<Triangle> triangles;  // counterclockwise in the common domain
+  std::size_t centroids = 0;        // vertices added at cell centroids
+};
+
+// \pre `m` was built from embeddings of mesh_a and mesh_b (same vertex numbering).
+InterpolationMesh interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b);
+
+}  // namespace ism

@@ -1,0 +1,135 @@
+// `ism overlay A_UV.obj B_UV.obj --meshes A B --out merged.obj`: the exact mutual
+// tessellation of two planar embeddings (as written by `ism param`) of one domain,
+// written as Kanai's interpolation mesh: merged.obj carries the geometry on A's
+// surface, merged.b.obj the same connectivity on B's surface.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/overlay/interpolation_mesh.h"
+#include "algorithms/overlay/planar_overlay.h"
+#include "experiments/cli/commands.h"
+#include "kernel/error.h"
+#include "kernel/io/read_mesh.h"
+#include "kernel/io/write_mesh.h"
+#include "validation/embedding_certificate.h"
+
+namespace ism::cli {
+namespace {
+
+struct OverlayArgs {
+  std::string uv_a, uv_b, out;
+  std::vector<std::string> meshes;
+  bool json = false;
+};
+
+bool same_cycle(const Triangle& a, const Triangle& b) {
+  for (int shift = 0; shift < 3; ++shift) {
+    if (a[0] == b[shift] && a[1] == b[(shift + 1) % 3] && a[2] == b[(shift + 2) % 3]) return true;
+  }
+  return false;
+}
+
+// The planar embedding stored in a UV file, checked against its mesh and certified.
+std::vector<Point_2> read_embedding(const std::string& uv_file, const Mesh& mesh) {
+  const TriangleSoup soup = read_triangle_soup(uv_file);
+  if (soup.points.size() != mesh.number_of_vertices() || soup.triangles.size() != mesh.number_of_faces()) {
+    throw InputError(uv_file, "has " + std::to_string(soup.points.size()) + " vertices and " +
+                                  std::to_string(soup.triangles.size()) + " faces, its mesh " +
+                                  std::to_string(mesh.number_of_vertices()) + " and " +
+                                  std::to_string(mesh.number_of_faces()));
+  }
+  const std::vector<Triangle> faces = mesh_triangles(mesh);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (!same_cycle(soup.triangles[f], faces[f])) {
+      throw InputError(uv_file, "face " + std::to_string(f) + " differs from its mesh's face " + std::to_string(f));
+    }
+  }
+  std::vector<Point_2> uv;
+  for (std::size_t v = 0; v < soup.points.size(); ++v) {
+    const Point_3& p = soup.points[v];
+    if (p.z() != 0) throw InputError(uv_file, "vertex " + std::to_string(v) + " has z != 0 (not a planar embedding)");
+    uv.emplace_back(p.x(), p.y());
+  }
+  const EmbeddingCertificate certificate = certify_disk_embedding(mesh, uv);
+  if (!certificate.valid) throw InputError(uv_file, "not a certified embedding: " + certificate.failure);
+  return uv;
+}
+
+std::string second_geometry_path(const std::string& out) {
+  std::filesystem::path path(out);
+  const std::string extension = path.extension().string();
+  path.replace_extension();
+  return path.string() + ".b" + (extension.empty() ? ".obj" : extension);
+}
+
+int run_overlay(const OverlayArgs& args) {
+  const auto start = std::chrono::steady_clock::now();
+  const Mesh mesh_a = read_mesh(args.meshes.at(0));
+  const Mesh mesh_b = read_mesh(args.meshes.at(1));
+  const std::vector<Point_2> uv_a = read_embedding(args.uv_a, mesh_a);
+  const std::vector<Point_2> uv_b = read_embedding(args.uv_b, mesh_b);
+  std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces\n";
+  MutualTessellation m;
+  try {
+    m = overlay_planar({mesh_a, uv_a}, {mesh_b, uv_b});
+  } catch (const PreconditionError& e) {
+    throw InputError(args.uv_a, std::string("cannot be overlaid with ") + args.uv_b + ": " + e.what());
+  }
+  const auto overlaid = std::chrono::steady_clock::now();
+  std::vector<std::string> outputs;
+  std::size_t triangles = 0;
+  if (!args.out.empty()) {
+    for (const std::string& input : {args.uv_a, args.uv_b, args.meshes[0], args.meshes[1]}) {
+      std::error_code error;
+      if (args.out == input || second_geometry_path(args.out) == input ||
+          std::filesystem::equivalent(args.out, input, error)) {
+        throw InputError(args.out, "--out would overwrite an input");
+      }
+    }
+    const InterpolationMesh merged = interpolation_mesh(m, mesh_a, mesh_b);
+    triangles = merged.triangles.size();
+    const std::string out_b = second_geometry_path(args.out);
+    write_obj(args.out, merged.on_a, merged.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[0]});
+    write_obj(out_b, merged.on_b, merged.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[1]});
+    outputs = {args.out, out_b};
+  }
+  const double overlay_seconds = std::chrono::duration<double>(overlaid - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["vertices_a"] = mesh_a.number_of_vertices();
+    j["vertices_b"] = mesh_b.number_of_vertices();
+    j["crossings"] = m.crossings;
+    j["nodes"] = m.nodes.size();
+    j["edges"] = m.edges;
+    j["cells"] = m.cells.size();
+    j["triangles"] = triangles;
+    j["outputs"] = outputs;
+    j["overlay_seconds"] = overlay_seconds;
+    j["seconds"] = seconds;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "overlay: " << m.nodes.size() << " nodes (" << m.crossings << " crossings), " << m.edges
+              << " edges, " << m.cells.size() << " cells\n";
+    for (const std::string& o : outputs) std::cout << "  written: " << o << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_overlay_command(CLI::App& app, Action& run) {
+  CLI::App* cmd = app.add_subcommand("overlay", "Exact mutual tessellation of two planar embeddings of one domain "
+                                                "(e.g. two `ism param --boundary square` maps)");
+  auto args = std::make_shared<OverlayArgs>();
+  cmd->add_option("A_UV", args->uv_a, "planar embedding of mesh A (OBJ with x y 0 per vertex)")->required();
+  cmd->add_option("B_UV", args->uv_b, "planar embedding of mesh B")->required();
+  cmd->add_option("--meshes", args->meshes, "the meshes A and B the embeddings belong to")->required()->expected(2);
+  cmd->add_option("--out", args->out, "interpolation mesh: geometry on A here, on B in the same name with .b before the extension");
+  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->callback([&run, args] { run = [args] { return run_overlay(*args); }; });
+}
+
+}  // namespace ism::cli

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# `ism overlay` on two certified square maps: counts as JSON, an interpolation mesh
+# with two geometries of identical connectivity, deterministic bytes, clear errors.
+set -u
+ism=$1
+shared=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+checked=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+check() { checked=$((checked + 1)); }
+a=$shared/data/meshes/cgal/nefertiti.off
+b=$shared/data/meshes/cgal/blob.off
+
+check; "$ism" overlay --help >/dev/null || fail "overlay --help"
+"$ism" param "$a" --method tutte --boundary square --out "$tmp/a_uv.obj" >/dev/null 2>&1 || fail "square map of A"
+"$ism" param "$b" --method tutte --boundary square --out "$tmp/b_uv.obj" >/dev/null 2>&1 || fail "square map of B"
+check; "$ism" overlay "$tmp/a_uv.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" --out "$tmp/merged.obj" --json >"$tmp/out.json" 2>/dev/null || fail "overlay exit $?"
+for key in vertices_a vertices_b crossings cells seconds; do
+  check; grep -q "\"$key\":" "$tmp/out.json" || fail "overlay --json lacks $key"
+done
+check; grep -q '"vertices_a": 299,' "$tmp/out.json" && grep -q '"vertices_b": 138,' "$tmp/out.json" || fail "vertex counts"
+check; [ -s "$tmp/merged.obj" ] && [ -s "$tmp/merged.b.obj" ] || fail "both geometries written"
+check; cmp -s <(grep '^f' "$tmp/merged.obj") <(grep '^f' "$tmp/merged.b.obj") || fail "the two geometries differ in connectivity"
+check; "$ism" info --json "$tmp/merged.obj" >"$tmp/info.json" && grep -q '"genus": 0,' "$tmp/info.json" && grep -q '"manifold": true' "$tmp/info.json" || fail "merged mesh is not a manifold disk"
+check; "$ism" overlay "$tmp/a_uv.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" --out "$tmp/again.obj" >/dev/null 2>&1 && cmp -s <(tail -n +2 "$tmp/merged.obj") <(tail -n +2 "$tmp/again.obj") || fail "overlay output is not deterministic"
+# Circle maps inscribe different polygons: not one domain.
+"$ism" param "$a" --method tutte --out "$tmp/a_circle.obj" >/dev/null 2>&1
+check; "$ism" overlay "$tmp/a_circle.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*cannot be overlaid" "$tmp/err" || fail "different domains should exit 2 with a reason"
+check; "$ism" overlay "$tmp/b_uv.obj" "$tmp/a_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "a UV file of the wrong mesh should exit 2"
+echo "$((checked - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
