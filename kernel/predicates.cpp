@@ -30,6 +30,14 @@ bool are_collinear_3(const Point_3& a, const Point_3& b, const Point_3& c) {
   return CGAL::collinear(a, b, c);
 }
 
+int direction_quadrant(const Point_2& from, const Point_2& to) {
+  const CGAL::Comparison_result dx = CGAL::compare(to.x(), from.x());
+  const CGAL::Comparison_result dy = CGAL::compare(to.y(), from.y());
+  if (dy == CGAL::EQUAL) return dx == CGAL::LARGER ? 0 : 2;
+  if (dy == CGAL::LARGER) return dx == CGAL::LARGER ? 0 : 1;
+  return dx == CGAL::SMALLER ? 2 : 3;
+}
+
 Orientation orientation_3_origin(const Point_3& u, const Point_3& v, const Point_3& w) {
   return orientation_3(CGAL::ORIGIN, u, v, w);
 }

@@ -29,6 +29,11 @@ Orientation orientation_3(const Point_3& a, const Point_3& b, const Point_3& c,
 // True when the three points lie exactly on one line (including coincident points).
 bool are_collinear_3(const Point_3& a, const Point_3& b, const Point_3& c);
 
+// The half-open quadrant of the direction from -> to: 0 for angles in [0, pi/2), 1 for
+// [pi/2, pi), 2 for [pi, 3 pi/2), 3 for [3 pi/2, 2 pi). Exact (coordinate comparisons).
+// With orientation_2 inside one quadrant it orders directions by angle exactly.
+int direction_quadrant(const Point_2& from, const Point_2& to);
+
 // Sign of the 3x3 determinant det[u, v, w] of three vectors given as points
 // relative to the origin; for unit-sphere points this is the orientation of the
 // spherical triangle u, v, w (positive = counterclockwise seen from outside).

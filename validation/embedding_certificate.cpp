@@ -10,19 +10,9 @@
 namespace ism {
 namespace {
 
-// Half-open quadrant of the direction from o to p: 0 for angles in [0, pi/2), 1 for
-// [pi/2, pi), 2 for [pi, 3pi/2), 3 for [3pi/2, 2pi). Exact (coordinate comparisons).
-int quadrant(const Point_2& o, const Point_2& p) {
-  const CGAL::Comparison_result dx = CGAL::compare(p.x(), o.x());
-  const CGAL::Comparison_result dy = CGAL::compare(p.y(), o.y());
-  if (dy == CGAL::EQUAL) return dx == CGAL::LARGER ? 0 : 2;
-  if (dy == CGAL::LARGER) return dx == CGAL::LARGER ? 0 : 1;
-  return dx == CGAL::SMALLER ? 2 : 3;
-}
-
 // Whether the direction o -> a has a smaller angle in [0, 2 pi) than o -> b. Exact.
 bool angle_less(const Point_2& o, const Point_2& a, const Point_2& b) {
-  const int qa = quadrant(o, a), qb = quadrant(o, b);
+  const int qa = direction_quadrant(o, a), qb = direction_quadrant(o, b);
   if (qa != qb) return qa < qb;
   return orientation_2(o, a, b) == Orientation::positive;
 }

@@ -245,14 +245,6 @@ class Builder {
     return (half_piece % 2 == 0) ? std::make_pair(a, b) : std::make_pair(b, a);
   }
 
-  // Half-open quadrant of the direction a -> b: [0, pi/2), [pi/2, pi), ... Exact.
-  static int quadrant(const Point_2& a, const Point_2& b) {
-    const CGAL::Comparison_result dx = CGAL::compare(b.x(), a.x()), dy = CGAL::compare(b.y(), a.y());
-    if (dy == CGAL::EQUAL) return dx == CGAL::LARGER ? 0 : 2;
-    if (dy == CGAL::LARGER) return dx == CGAL::LARGER ? 0 : 1;
-    return dx == CGAL::SMALLER ? 2 : 3;
-  }
-
   // Whether direction a -> b comes before c -> d counterclockwise, both in the same
   // half-open quadrant: a vertical direction opens its quadrant (pi/2 or 3 pi/2);
   // otherwise angles grow with the slope in every quadrant. Exact (Epick's filtered
@@ -283,7 +275,7 @@ class Builder {
     std::vector<int> quadrants(2 * pieces_.size());
     for (std::uint32_t hp = 0; hp < 2 * pieces_.size(); ++hp) {
       const auto d = direction(hp);
-      quadrants[hp] = quadrant(*d.first, *d.second);
+      quadrants[hp] = direction_quadrant(*d.first, *d.second);
     }
     for (std::size_t v = 0; v < n; ++v) {
       std::sort(around.begin() + begin[v], around.begin() + begin[v + 1], [&](std::uint32_t x, std::uint32_t y) {

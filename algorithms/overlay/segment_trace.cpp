@@ -103,13 +103,7 @@ class Walker {
       const Vertex_index w = mesh_.target(h);
       if (side(w) != Orientation::zero) continue;
       if (along(at(v), at(w)) >= 0) continue;  // behind
-      add_piece(Place::Kind::edge, h.idx());
-      const int compare = along(at(w), q_);
-      if (compare > 0) return end_at({Place::Kind::edge, h.idx()});
-      if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
-      add_station(Place::Kind::vertex, w.idx());
-      place = {Place::Kind::vertex, w.idx()};
-      return false;
+      return along_edge_to_target(h, place);
     }
     for (std::size_t k = 0; k < out.size(); ++k) {
       const Halfedge_index h = out[k];
@@ -128,20 +122,25 @@ class Walker {
     const Halfedge_index h(place.index);
     const Vertex_index a = mesh_.source(h), b = mesh_.target(h);
     if (side(a) == Orientation::zero && side(b) == Orientation::zero) {
-      const Halfedge_index forward = (along(at(a), at(b)) < 0) ? h : mesh_.opposite(h);
-      const Vertex_index w = mesh_.target(forward);
-      add_piece(Place::Kind::edge, forward.idx());
-      const int compare = along(at(w), q_);
-      if (compare > 0) return end_at({Place::Kind::edge, forward.idx()});
-      if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
-      add_station(Place::Kind::vertex, w.idx());
-      place = {Place::Kind::vertex, w.idx()};
-      return false;
+      return along_edge_to_target((along(at(a), at(b)) < 0) ? h : mesh_.opposite(h), place);
     }
     const Orientation q_side = orientation_2(uv_[a.idx()], uv_[b.idx()], q_);
     const Halfedge_index towards = (q_side == Orientation::positive) ? h : mesh_.opposite(h);
     if (mesh_.is_border(towards)) throw PreconditionError("trace_segment: the segment leaves the triangulated domain");
     place = {Place::Kind::face, mesh_.face(towards).idx()};
+    return false;
+  }
+
+  // Moves along halfedge h to its target w, which lies ahead on the segment's line:
+  // the segment ends inside the edge, at w, or goes on from w.
+  bool along_edge_to_target(Halfedge_index h, Place& place) {
+    const Vertex_index w = mesh_.target(h);
+    add_piece(Place::Kind::edge, h.idx());
+    const int compare = along(at(w), q_);
+    if (compare > 0) return end_at({Place::Kind::edge, h.idx()});
+    if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
+    add_station(Place::Kind::vertex, w.idx());
+    place = {Place::Kind::vertex, w.idx()};
     return false;
   }
 

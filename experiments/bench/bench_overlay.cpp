@@ -10,11 +10,11 @@
 #include <CGAL/Arr_overlay_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
-#include <cstring>
 #include <iostream>
 #include <map>
 
 #include "algorithms/overlay/planar_overlay.h"
+#include "experiments/bench/bench_support.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "kernel/io/read_mesh.h"
 
@@ -89,48 +89,23 @@ void cgal_overlay(benchmark::State& state, const std::pair<std::string, std::str
   state.counters["cells"] = static_cast<double>(faces);
 }
 
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (!run.error_occurred && run.iterations > 0) seconds_[run.benchmark_name()] = run.GetAdjustedRealTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void print_ratios() const {
-    std::cout << "\nSpeed-up of ISM's overlay over CGAL::overlay (same pair, same run; >= 5 is the target):\n";
-    for (const auto& pair : pairs) {
-      const auto ours = seconds_.find("ism_overlay/" + label(pair));
-      const auto cgal = seconds_.find("cgal_overlay/" + label(pair));
-      if (ours != seconds_.end() && cgal != seconds_.end()) {
-        std::cout << "  " << label(pair) << ": " << cgal->second / ours->second << "x\n";
-      }
-    }
-  }
-
- private:
-  std::map<std::string, double> seconds_;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--shared") == 0) {
-      shared_dir = argv[i + 1];
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      break;
-    }
-  }
+  shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const auto& pair : pairs) {
     benchmark::RegisterBenchmark(("ism_overlay/" + label(pair)).c_str(), ism_overlay, pair)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("cgal_overlay/" + label(pair)).c_str(), cgal_overlay, pair)->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  ism::bench::TimeKeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print_ratios();
+  std::cout << "\nSpeed-up of ISM's overlay over CGAL::overlay (same pair, same run; >= 5 is the target):\n";
+  for (const auto& pair : pairs) {
+    const auto ours = reporter.time_of("ism_overlay/" + label(pair));
+    const auto cgal = reporter.time_of("cgal_overlay/" + label(pair));
+    if (ours && cgal) std::cout << "  " << label(pair) << ": " << *cgal / *ours << "x\n";
+  }
   benchmark::Shutdown();
   return 0;
 }

@@ -9,11 +9,11 @@
 #include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
-#include <cstring>
 #include <iostream>
 #include <map>
 
 #include "algorithms/parameterization/disk_map.h"
+#include "experiments/bench/bench_support.h"
 #include "kernel/io/read_mesh.h"
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -63,44 +63,10 @@ void cgal_tutte(benchmark::State& state, const std::string& file) {
   state.counters["faces"] = static_cast<double>(mesh.number_of_faces());
 }
 
-// Keeps each benchmark's time per iteration to print the ratios at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (!run.error_occurred && run.iterations > 0) seconds_[run.benchmark_name()] = run.GetAdjustedRealTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void print_ratios() const {
-    std::cout << "\nTime ratio ISM / CGAL Tutte (same mesh, same run; <= 1 means ISM is as fast or faster):\n";
-    for (const std::string& file : meshes) {
-      const auto cgal = seconds_.find("cgal_tutte/" + file);
-      if (cgal == seconds_.end()) continue;
-      for (const auto& [name, time] : seconds_) {
-        if (name.rfind("ism_", 0) == 0 && name.size() > file.size() &&
-            name.compare(name.size() - file.size(), file.size(), file) == 0) {
-          std::cout << "  " << name << ": " << time / cgal->second << "\n";
-        }
-      }
-    }
-  }
-
- private:
-  std::map<std::string, double> seconds_;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--shared") == 0) {
-      shared_dir = argv[i + 1];
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      break;
-    }
-  }
+  shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const std::string& file : meshes) {
     benchmark::RegisterBenchmark(("cgal_tutte/" + file).c_str(), cgal_tutte, file)->Unit(benchmark::kMillisecond);
     for (ism::DiskMethod method : {ism::DiskMethod::tutte, ism::DiskMethod::floater, ism::DiskMethod::harmonic,
@@ -110,9 +76,19 @@ int main(int argc, char** argv) {
     }
   }
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  ism::bench::TimeKeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.print_ratios();
+  std::cout << "\nTime ratio ISM / CGAL Tutte (same mesh, same run; <= 1 means ISM is as fast or faster):\n";
+  for (const std::string& file : meshes) {
+    const auto cgal = reporter.time_of("cgal_tutte/" + file);
+    if (!cgal) continue;
+    for (const auto& [name, time] : reporter.times()) {
+      if (name.rfind("ism_", 0) == 0 && name.size() > file.size() &&
+          name.compare(name.size() - file.size(), file.size(), file) == 0) {
+        std::cout << "  " << name << ": " << time / *cgal << "\n";
+      }
+    }
+  }
   benchmark::Shutdown();
   return 0;
 }

@@ -4,12 +4,7 @@
 set -u
 ism=$1
 shared=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-checked=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-check() { checked=$((checked + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 a=$shared/data/meshes/cgal/nefertiti.off
 b=$shared/data/meshes/cgal/blob.off
 
@@ -29,5 +24,4 @@ check; "$ism" overlay "$tmp/a_uv.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" --out "
 "$ism" param "$a" --method tutte --out "$tmp/a_circle.obj" >/dev/null 2>&1
 check; "$ism" overlay "$tmp/a_circle.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*cannot be overlaid" "$tmp/err" || fail "different domains should exit 2 with a reason"
 check; "$ism" overlay "$tmp/b_uv.obj" "$tmp/a_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "a UV file of the wrong mesh should exit 2"
-echo "$((checked - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

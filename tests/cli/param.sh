@@ -4,12 +4,7 @@
 set -u
 ism=$1
 shared=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-checked=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-check() { checked=$((checked + 1)); }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 disk=$shared/data/meshes/cgal/nefertiti.off
 check; "$ism" param --help >/dev/null || fail "param --help"
@@ -38,5 +33,4 @@ check; "$ism" param "$disk" --boundary polygon --polygon "0,0;1,0;0,1;1,1" --cor
 cp "$disk" "$tmp/input.off"
 check; "$ism" param "$tmp/input.off" --out "$tmp/input.off" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$disk" "$tmp/input.off" || fail "--out onto the input must be refused and leave it unchanged"
 check; "$ism" param "$disk" --corners 1,2,3 >/dev/null 2>&1; [ $? -eq 2 ] || fail "--corners with a circle boundary should exit 2"
-echo "$((checked - failures)) passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish
