@@ -44,7 +44,8 @@ struct TessellationCell {
 };
 
 struct MutualTessellation {
-  std::vector<Point_2> uv_a, uv_b;  // the two embeddings, per vertex
+  std::vector<Point_2> uv_a, uv_b;  // the two planar embeddings, per vertex (planar overlays)
+  std::vector<Point_3> sphere_a, sphere_b;  // the two sphere embeddings (sphere overlays)
   std::vector<TessellationNode> nodes;
   // node_of_a_vertex[i] is A-vertex i's node; likewise for B.
   std::vector<std::uint32_t> node_of_a_vertex, node_of_b_vertex;
@@ -55,7 +56,7 @@ struct MutualTessellation {
   std::vector<TessellationCell> cells;
 };
 
-// The exact position of a node in the common domain.
+// The exact position of a node in the common domain (planar overlays).
 std::pair<Exact_rational, Exact_rational> exact_position(const MutualTessellation& m, const TessellationNode& node);
 
 // For a node on an edge of mesh `side` (0 = A, 1 = B): its exact parameter t along

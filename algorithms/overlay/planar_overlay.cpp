@@ -3,6 +3,7 @@
 #include <CGAL/Kernel/global_functions.h>
 #include <algorithm>
 #include <queue>
+#include <type_traits>
 #include <unordered_map>
 
 #include "algorithms/overlay/segment_trace.h"
@@ -16,6 +17,26 @@ constexpr std::uint32_t none = UINT32_MAX;
 
 // Which mesh: 0 = A, 1 = B.
 using Side = int;
+
+// A mesh with one point per vertex: a planar map (Point_2) or a sphere map (Point_3).
+template <class Point>
+struct Embedded {
+  const Mesh& mesh;
+  const std::vector<Point>& points;
+};
+
+Place trace_between(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                    const Place& start, TraceBuffers& out) {
+  return trace_segment(m, uv, p, q, start, out);
+}
+Place trace_between(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
+                    const Place& start, TraceBuffers& out) {
+  return trace_arc(m, xyz, p, q, start, out);
+}
+Place locate_scan(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) { return locate_by_scan(m, uv, p); }
+Place locate_scan(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p) {
+  return locate_on_sphere_by_scan(m, xyz, p);
+}
 
 // The traces of every edge of one mesh through the other, in flat buffers.
 struct Traces {
@@ -31,7 +52,8 @@ struct Traces {
 // Locates every vertex of `from` in `in` and traces every edge of `from` once,
 // walking from an endpoint whose place is known (breadth first, one scan per
 // connected component to seed it).
-Traces trace_all(const PlanarEmbedding& from, const PlanarEmbedding& in) {
+template <class Point>
+Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
   Traces traces;
   const Mesh& m = from.mesh;
   traces.place_in_other.assign(m.number_of_vertices(), Place{});
@@ -42,7 +64,7 @@ Traces trace_all(const PlanarEmbedding& from, const PlanarEmbedding& in) {
   std::queue<Vertex_index> queue;
   for (Vertex_index seed : m.vertices()) {
     if (known[seed.idx()]) continue;
-    traces.place_in_other[seed.idx()] = locate_by_scan(in.mesh, in.uv, from.uv[seed.idx()]);
+    traces.place_in_other[seed.idx()] = locate_scan(in.mesh, in.points, from.points[seed.idx()]);
     known[seed.idx()] = true;
     queue.push(seed);
     while (!queue.empty()) {
@@ -55,7 +77,7 @@ Traces trace_all(const PlanarEmbedding& from, const PlanarEmbedding& in) {
         const Vertex_index w = m.target(h);
         traces.edges.push_back({h, static_cast<std::uint32_t>(traces.buffers.stations.size()),
                                 static_cast<std::uint32_t>(traces.buffers.pieces.size())});
-        const Place end = trace_segment(in.mesh, in.uv, from.uv[u.idx()], from.uv[w.idx()],
+        const Place end = trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()],
                                         traces.place_in_other[u.idx()], traces.buffers);
         if (!known[w.idx()]) {
           traces.place_in_other[w.idx()] = end;
@@ -83,13 +105,20 @@ struct Piece {
 
 std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
 
+template <class Point>
 class Builder {
  public:
-  Builder(const PlanarEmbedding& a, const PlanarEmbedding& b) : e_{&a, &b} {}
+  static constexpr bool planar = std::is_same_v<Point, Point_2>;
+  Builder(const Embedded<Point>& a, const Embedded<Point>& b) : e_{&a, &b} {}
 
   MutualTessellation build() {
-    out_.uv_a = e_[0]->uv;
-    out_.uv_b = e_[1]->uv;
+    if constexpr (planar) {
+      out_.uv_a = e_[0]->points;
+      out_.uv_b = e_[1]->points;
+    } else {
+      out_.sphere_a = e_[0]->points;
+      out_.sphere_b = e_[1]->points;
+    }
     const Traces ta = trace_all(*e_[0], *e_[1]);
     const Traces tb = trace_all(*e_[1], *e_[0]);
     make_vertex_nodes(ta, tb);
@@ -105,7 +134,7 @@ class Builder {
 
  private:
   const Mesh& mesh(Side s) const { return e_[s]->mesh; }
-  const std::vector<Point_2>& uv(Side s) const { return e_[s]->uv; }
+  const std::vector<Point>& uv(Side s) const { return e_[s]->points; }
 
   MeshPlace place_of(Side s, const Place& place) const {
     MeshPlace result;
@@ -236,13 +265,58 @@ class Builder {
   }
 
   // The direction of a half-piece, as its carrier's original endpoints.
-  std::pair<const Point_2*, const Point_2*> direction(std::uint32_t half_piece) const {
+  std::pair<const Point*, const Point*> direction(std::uint32_t half_piece) const {
     const Piece& p = pieces_[half_piece / 2];
     const Mesh& m = mesh(p.carrier_side);
     const Halfedge_index h(p.carrier);
-    const Point_2* a = &uv(p.carrier_side)[m.source(h).idx()];
-    const Point_2* b = &uv(p.carrier_side)[m.target(h).idx()];
+    const Point* a = &uv(p.carrier_side)[m.source(h).idx()];
+    const Point* b = &uv(p.carrier_side)[m.target(h).idx()];
     return (half_piece % 2 == 0) ? std::make_pair(a, b) : std::make_pair(b, a);
+  }
+
+  // Sorts the half-pieces leaving node v counterclockwise.
+  void sort_around(std::uint32_t v, std::vector<std::uint32_t>::iterator first, std::vector<std::uint32_t>::iterator last,
+                   const std::vector<int>& quadrants) const {
+    if constexpr (planar) {
+      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
+        if (quadrants[x] != quadrants[y]) return quadrants[x] < quadrants[y];
+        const auto dx = direction(x), dy = direction(y);
+        return before_in_quadrant(*dx.first, *dx.second, *dy.first, *dy.second);
+      });
+    } else {
+      const TessellationNode& node = out_.nodes[v];
+      if (node.is_crossing()) {
+        // Counterclockwise from the A-arc's forward end: the B end on its left, its
+        // backward end, the B end on its right.
+        const Point_3& a0 = uv(0)[node.on_a.corners[0]];
+        const Point_3& a1 = uv(0)[node.on_a.corners[1]];
+        const Point_3& b1 = uv(1)[node.on_b.corners[1]];
+        const bool b1_left = orientation_3_origin(a0, a1, b1) == Orientation::positive;
+        const auto rank = [&](std::uint32_t hp) {
+          const Point_3* target = direction(hp).second;
+          if (target == &a1) return 0;
+          if (target == &a0) return 2;
+          return (target == &b1) == b1_left ? 1 : 3;
+        };
+        std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
+        return;
+      }
+      // Around a vertex: half-turns relative to the first direction, then exact
+      // orientation inside each half.
+      const Point_3& centre = node.on_a.kind == MeshPlace::Kind::vertex ? uv(0)[node.on_a.corners[0]] : uv(1)[node.on_b.corners[0]];
+      const Point_3& reference = *direction(*first).second;
+      const auto rank = [&](std::uint32_t hp) {
+        const Point_3& x = *direction(hp).second;
+        if (&x == &reference) return 0;
+        const Orientation o = orientation_3_origin(centre, reference, x);
+        return o == Orientation::positive ? 1 : (o == Orientation::zero ? 2 : 3);
+      };
+      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
+        const int rx = rank(x), ry = rank(y);
+        if (rx != ry) return rx < ry;
+        return orientation_3_origin(centre, *direction(x).second, *direction(y).second) == Orientation::positive;
+      });
+    }
   }
 
   // Whether direction a -> b comes before c -> d counterclockwise, both in the same
@@ -272,17 +346,18 @@ class Builder {
       around[fill[pieces_[i].to]++] = 2 * i + 1;
     }
     std::vector<std::uint32_t> position(2 * pieces_.size());
-    std::vector<int> quadrants(2 * pieces_.size());
-    for (std::uint32_t hp = 0; hp < 2 * pieces_.size(); ++hp) {
-      const auto d = direction(hp);
-      quadrants[hp] = direction_quadrant(*d.first, *d.second);
+    std::vector<int> quadrants;
+    if constexpr (planar) {
+      quadrants.resize(2 * pieces_.size());
+      for (std::uint32_t hp = 0; hp < 2 * pieces_.size(); ++hp) {
+        const auto d = direction(hp);
+        quadrants[hp] = direction_quadrant(*d.first, *d.second);
+      }
     }
     for (std::size_t v = 0; v < n; ++v) {
-      std::sort(around.begin() + begin[v], around.begin() + begin[v + 1], [&](std::uint32_t x, std::uint32_t y) {
-        if (quadrants[x] != quadrants[y]) return quadrants[x] < quadrants[y];
-        const auto dx = direction(x), dy = direction(y);
-        return before_in_quadrant(*dx.first, *dx.second, *dy.first, *dy.second);
-      });
+      if (begin[v + 1] > begin[v]) {
+        sort_around(static_cast<std::uint32_t>(v), around.begin() + begin[v], around.begin() + begin[v + 1], quadrants);
+      }
       for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) position[around[k]] = k;
     }
     const auto head = [&](std::uint32_t hp) { return hp % 2 == 0 ? pieces_[hp / 2].to : pieces_[hp / 2].from; };
@@ -318,7 +393,7 @@ class Builder {
     }
   }
 
-  std::array<const PlanarEmbedding*, 2> e_;
+  std::array<const Embedded<Point>*, 2> e_;
   MutualTessellation out_;
   std::vector<Piece> pieces_;
   std::unordered_map<std::uint64_t, std::uint32_t> piece_of_;
@@ -327,6 +402,14 @@ class Builder {
 
 }  // namespace
 
-MutualTessellation overlay_planar(const PlanarEmbedding& a, const PlanarEmbedding& b) { return Builder(a, b).build(); }
+MutualTessellation overlay_planar(const PlanarEmbedding& a, const PlanarEmbedding& b) {
+  const Embedded<Point_2> ea{a.mesh, a.uv}, eb{b.mesh, b.uv};
+  return Builder<Point_2>(ea, eb).build();
+}
+
+MutualTessellation overlay_sphere(const SphereEmbedding& a, const SphereEmbedding& b) {
+  const Embedded<Point_3> ea{a.mesh, a.xyz}, eb{b.mesh, b.xyz};
+  return Builder<Point_3>(ea, eb).build();
+}
 
 }  // namespace ism

@@ -25,10 +25,22 @@ struct PlanarEmbedding {
   const std::vector<Point_2>& uv;  // per vertex
 };
 
+struct SphereEmbedding {
+  const Mesh& mesh;
+  const std::vector<Point_3>& xyz;  // per vertex: its ray from the centre
+};
+
 // \pre both embeddings are valid (every face strictly counterclockwise) and cover the
 //      same convex domain exactly: each boundary vertex of one lies on the other's
 //      boundary (true for two maps onto the unit square, whose sides are exact);
 // \throw PreconditionError when an edge of one leaves the other's domain.
 MutualTessellation overlay_planar(const PlanarEmbedding& a, const PlanarEmbedding& b);
+
+// The same on the sphere (Alexa 2002, section 4.4: great arcs, the same traversal):
+// edges are minor great arcs, every predicate is a sign of det[u, v, w] on the given
+// doubles. Nodes around a vertex are ordered by those signs; the four pieces at a
+// crossing by which side of one arc the other arc's end lies. Every face is a cell.
+// \pre both embeddings are valid sphere maps (certify_sphere_embedding).
+MutualTessellation overlay_sphere(const SphereEmbedding& a, const SphereEmbedding& b);
 
 }  // namespace ism

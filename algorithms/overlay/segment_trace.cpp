@@ -8,10 +8,60 @@
 namespace ism {
 namespace {
 
+// The plane: segments, sides by orientation_2, order along the line by the
+// coordinate in which the segment moves (x unless it is vertical).
+class PlanarGeometry {
+ public:
+  using Point = Point_2;
+  PlanarGeometry(const Point_2& p, const Point_2& q) : p_(p), q_(q) {}
+  Orientation side(const Point_2& x) const { return orientation_2(p_, q_, x); }
+  static Orientation orient(const Point_2& a, const Point_2& b, const Point_2& c) { return orientation_2(a, b, c); }
+  // Negative when a comes before b along the segment's line, zero when they coincide.
+  int along(const Point_2& a, const Point_2& b) const {
+    const CGAL::Comparison_result forward = CGAL::compare(p_.x(), q_.x());
+    if (forward != CGAL::EQUAL) {
+      const int c = static_cast<int>(CGAL::compare(a.x(), b.x()));
+      return forward == CGAL::SMALLER ? c : -c;
+    }
+    const int c = static_cast<int>(CGAL::compare(a.y(), b.y()));
+    return CGAL::compare(p_.y(), q_.y()) == CGAL::SMALLER ? c : -c;
+  }
+
+ private:
+  Point_2 p_, q_;
+};
+
+// The sphere: minor great arcs through the origin's rays, sides by the sign of
+// det[p, q, x], order along the arc's circle by the sign of (a x b) . (p x q), all
+// exact (the last in rationals, as it is needed only at vertices on the arc).
+class SphereGeometry {
+ public:
+  using Point = Point_3;
+  SphereGeometry(const Point_3& p, const Point_3& q) : p_(p), q_(q), normal_(cross(rational(p), rational(q))) {}
+  Orientation side(const Point_3& x) const { return orientation_3_origin(p_, q_, x); }
+  static Orientation orient(const Point_3& a, const Point_3& b, const Point_3& c) { return orientation_3_origin(a, b, c); }
+  // Negative when a comes before b along the arc's circle (within half a turn).
+  int along(const Point_3& a, const Point_3& b) const {
+    const std::array<Exact_rational, 3> ab = cross(rational(a), rational(b));
+    const Exact_rational d = ab[0] * normal_[0] + ab[1] * normal_[1] + ab[2] * normal_[2];
+    return d > 0 ? -1 : (d < 0 ? 1 : 0);
+  }
+
+ private:
+  static std::array<Exact_rational, 3> rational(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
+  static std::array<Exact_rational, 3> cross(const std::array<Exact_rational, 3>& a, const std::array<Exact_rational, 3>& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  }
+  Point_3 p_, q_;
+  std::array<Exact_rational, 3> normal_;
+};
+
+template <class Geometry>
 class Walker {
  public:
-  Walker(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q, TraceBuffers& out)
-      : mesh_(mesh), uv_(uv), p_(p), q_(q), out_(out) {}
+  using Point = typename Geometry::Point;
+  Walker(const Mesh& mesh, const std::vector<Point>& uv, const Point& p, const Point& q, TraceBuffers& out)
+      : mesh_(mesh), uv_(uv), q_(q), geometry_(p, q), out_(out) {}
 
   Place run(Place place) {
     // Each step strictly advances along the segment or moves from a vertex or edge
@@ -30,21 +80,9 @@ class Walker {
   }
 
  private:
-  Orientation side(Vertex_index v) const { return orientation_2(p_, q_, uv_[v.idx()]); }
-
-  // Order along the segment of two points on its line, exactly: along the line the
-  // order is that of the coordinate in which the segment moves (x unless vertical).
-  // Negative when a comes before b, zero when they coincide.
-  int along(const Point_2& a, const Point_2& b) const {
-    const CGAL::Comparison_result forward = CGAL::compare(p_.x(), q_.x());
-    if (forward != CGAL::EQUAL) {
-      const int c = static_cast<int>(CGAL::compare(a.x(), b.x()));
-      return forward == CGAL::SMALLER ? c : -c;
-    }
-    const int c = static_cast<int>(CGAL::compare(a.y(), b.y()));
-    return CGAL::compare(p_.y(), q_.y()) == CGAL::SMALLER ? c : -c;
-  }
-  const Point_2& at(Vertex_index v) const { return uv_[v.idx()]; }
+  Orientation side(Vertex_index v) const { return geometry_.side(uv_[v.idx()]); }
+  int along(const Point& a, const Point& b) const { return geometry_.along(a, b); }
+  const Point& at(Vertex_index v) const { return uv_[v.idx()]; }
 
   void add_piece(Place::Kind kind, std::uint32_t index) { out_.pieces.push_back({kind, index}); }
   void add_station(Place::Kind kind, std::uint32_t index) { out_.stations.push_back({kind, index}); }
@@ -83,7 +121,7 @@ class Walker {
     for (int k = 0; k < 3; ++k) {
       const int n = (k + 1) % 3;
       if (s[k] == Orientation::negative && s[n] == Orientation::positive) {  // exit edge h[k]
-        const Orientation q_side = orientation_2(uv_[mesh_.source(h[k]).idx()], uv_[mesh_.target(h[k]).idx()], q_);
+        const Orientation q_side = Geometry::orient(at(mesh_.source(h[k])), at(mesh_.target(h[k])), q_);
         if (q_side == Orientation::positive) return end_at({Place::Kind::face, f.idx()});
         if (q_side == Orientation::zero) return end_at({Place::Kind::edge, h[k].idx()});
         add_station(Place::Kind::edge, h[k].idx());
@@ -124,7 +162,7 @@ class Walker {
     if (side(a) == Orientation::zero && side(b) == Orientation::zero) {
       return along_edge_to_target((along(at(a), at(b)) < 0) ? h : mesh_.opposite(h), place);
     }
-    const Orientation q_side = orientation_2(uv_[a.idx()], uv_[b.idx()], q_);
+    const Orientation q_side = Geometry::orient(at(a), at(b), q_);
     const Halfedge_index towards = (q_side == Orientation::positive) ? h : mesh_.opposite(h);
     if (mesh_.is_border(towards)) throw PreconditionError("trace_segment: the segment leaves the triangulated domain");
     place = {Place::Kind::face, mesh_.face(towards).idx()};
@@ -150,8 +188,9 @@ class Walker {
   }
 
   const Mesh& mesh_;
-  const std::vector<Point_2>& uv_;
-  const Point_2 p_, q_;
+  const std::vector<Point>& uv_;
+  const Point q_;
+  Geometry geometry_;
   TraceBuffers& out_;
   Place end_;
 };
@@ -161,7 +200,39 @@ class Walker {
 Place trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
                     const Place& start, TraceBuffers& out) {
   if (p == q) throw PreconditionError("trace_segment: the segment has zero length");
-  return Walker(mesh, uv, p, q, out).run(start);
+  return Walker<PlanarGeometry>(mesh, uv, p, q, out).run(start);
+}
+
+Place trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
+                const Place& start, TraceBuffers& out) {
+  if (CGAL::collinear(Point_3(CGAL::ORIGIN), p, q)) {
+    throw PreconditionError("trace_arc: the endpoints are on one line through the centre (no unique minor arc)");
+  }
+  return Walker<SphereGeometry>(mesh, xyz, p, q, out).run(start);
+}
+
+Place locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p) {
+  const auto same_ray = [&](const Point_3& a) {
+    return a == p || (CGAL::collinear(Point_3(CGAL::ORIGIN), a, p) && CGAL::angle(a, Point_3(CGAL::ORIGIN), p) == CGAL::ACUTE);
+  };
+  for (Vertex_index v : mesh.vertices()) {
+    if (same_ray(xyz[v.idx()])) return {Place::Kind::vertex, v.idx()};
+  }
+  for (Face_index f : mesh.faces()) {
+    const auto c = face_corners(f, mesh);
+    std::array<Orientation, 3> s{};
+    for (int k = 0; k < 3; ++k) s[k] = orientation_3_origin(xyz[c[k].idx()], xyz[c[(k + 1) % 3].idx()], p);
+    const int zeros = (s[0] == Orientation::zero) + (s[1] == Orientation::zero) + (s[2] == Orientation::zero);
+    const bool no_negative = s[0] != Orientation::negative && s[1] != Orientation::negative && s[2] != Orientation::negative;
+    if (!no_negative) continue;
+    if (zeros == 0) return {Place::Kind::face, f.idx()};
+    if (zeros == 1) {  // inside the arc whose plane holds p
+      for (int k = 0; k < 3; ++k) {
+        if (s[k] == Orientation::zero) return {Place::Kind::edge, CGAL::halfedge(c[k], c[(k + 1) % 3], mesh).first.idx()};
+      }
+    }
+  }
+  throw PreconditionError("locate_on_sphere_by_scan: no face holds the point (is the embedding valid?)");
 }
 
 Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {

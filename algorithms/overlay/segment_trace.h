@@ -57,4 +57,12 @@ Place trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Poin
 // PreconditionError when p is outside the triangulation.
 Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
 
+// The same walk on the sphere: the minor great arc p -> q through a triangulation of
+// the sphere given by its vertices' rays xyz (faces counterclockwise seen from
+// outside, every face with det > 0). Points are rays: scaling one changes nothing.
+// \pre p and q are not on one ray.
+Place trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
+                const Place& start, TraceBuffers& out);
+Place locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p);
+
 }  // namespace ism

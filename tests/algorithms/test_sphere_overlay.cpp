@@ -1,0 +1,120 @@
+// The exact sphere overlay: a map with itself gives itself back; two different maps
+// give a subdivision of the sphere (V - E + F = 2) whose crossings are exactly the
+// pairs of arcs that cross (counted by brute force with exact predicates) and whose
+// cells lie exactly inside their two faces.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/parameterization/sphere_map.h"
+#include "kernel/io/read_mesh.h"
+#include "kernel/predicates.h"
+#include "tests/test_paths.h"
+#include "validation/embedding_certificate.h"
+
+namespace {
+
+using ism::Orientation;
+using ism::Point_3;
+
+struct SphereMapped {
+  ism::Mesh mesh;
+  std::vector<Point_3> xyz;
+};
+
+SphereMapped sphere_mapped(const std::string& file) {
+  SphereMapped s{ism::read_mesh(ism::test::shared_mesh(file)), {}};
+  s.xyz = ism::map_to_sphere(s.mesh).xyz;
+  REQUIRE(ism::certify_sphere_embedding(s.mesh, s.xyz).valid);
+  return s;
+}
+
+SphereMapped rotated(const SphereMapped& s, double angle) {
+  SphereMapped r{s.mesh, {}};
+  const double c = std::cos(angle), d = std::sin(angle);
+  for (const Point_3& p : s.xyz) {
+    // About the z axis, then about the x axis.
+    const double x = c * p.x() - d * p.y(), y = d * p.x() + c * p.y(), z = p.z();
+    r.xyz.emplace_back(x, c * y - d * z, d * y + c * z);
+  }
+  REQUIRE(ism::certify_sphere_embedding(r.mesh, r.xyz).valid);
+  return r;
+}
+
+// Minor arcs a0-a1 and b0-b1 cross in their interiors: each separates the other's
+// ends, and the crossing is on the near side (not the antipodal point).
+bool arcs_cross(const Point_3& a0, const Point_3& a1, const Point_3& b0, const Point_3& b1) {
+  const Orientation s1 = ism::orientation_3_origin(a0, a1, b0), s2 = ism::orientation_3_origin(a0, a1, b1);
+  const Orientation s3 = ism::orientation_3_origin(b0, b1, a0), s4 = ism::orientation_3_origin(b0, b1, a1);
+  if (s1 == Orientation::zero || s2 == Orientation::zero || s3 == Orientation::zero || s4 == Orientation::zero) return false;
+  return s1 != s2 && s3 != s4 && s1 == s4;
+}
+
+std::size_t brute_force_crossings(const SphereMapped& a, const SphereMapped& b) {
+  std::size_t count = 0;
+  for (ism::Edge_index ea : a.mesh.edges()) {
+    const ism::Halfedge_index ha = a.mesh.halfedge(ea);
+    const Point_3 &a0 = a.xyz[a.mesh.source(ha).idx()], &a1 = a.xyz[a.mesh.target(ha).idx()];
+    for (ism::Edge_index eb : b.mesh.edges()) {
+      const ism::Halfedge_index hb = b.mesh.halfedge(eb);
+      if (arcs_cross(a0, a1, b.xyz[b.mesh.source(hb).idx()], b.xyz[b.mesh.target(hb).idx()])) ++count;
+    }
+  }
+  return count;
+}
+
+bool in_closed_spherical_triangle(const SphereMapped& s, std::uint32_t face, const Point_3& p) {
+  const auto c = ism::face_corners(ism::Face_index(face), s.mesh);
+  for (int k = 0; k < 3; ++k) {
+    if (ism::orientation_3_origin(s.xyz[c[k].idx()], s.xyz[c[(k + 1) % 3].idx()], p) == Orientation::negative) return false;
+  }
+  return true;
+}
+
+void check_sphere_overlay(const SphereMapped& a, const SphereMapped& b) {
+  const ism::MutualTessellation m = ism::overlay_sphere({a.mesh, a.xyz}, {b.mesh, b.xyz});
+  const long long chi = static_cast<long long>(m.nodes.size()) - static_cast<long long>(m.edges) +
+                        static_cast<long long>(m.cells.size());
+  CHECK(chi == 2);
+  CHECK(m.crossings > 0);  // two different maps always cross somewhere
+  CHECK(m.crossings == brute_force_crossings(a, b));
+  std::size_t shared = 0;
+  for (const ism::MeshPlace& p : m.a_vertex_in_b) shared += (p.kind == ism::MeshPlace::Kind::vertex);
+  CHECK(m.nodes.size() == a.mesh.number_of_vertices() + b.mesh.number_of_vertices() - shared + m.crossings);
+  // Cell corners that are vertices of A or B lie in the cell's two faces.
+  for (const ism::TessellationCell& cell : m.cells) {
+    CHECK(cell.nodes.size() >= 3);
+    for (std::uint32_t n : cell.nodes) {
+      const ism::TessellationNode& node = m.nodes[n];
+      const ism::MeshPlace* vertex = node.on_a.kind == ism::MeshPlace::Kind::vertex ? &node.on_a
+                                     : node.on_b.kind == ism::MeshPlace::Kind::vertex ? &node.on_b : nullptr;
+      if (!vertex) continue;
+      const Point_3& p = vertex == &node.on_a ? a.xyz[vertex->corners[0]] : b.xyz[vertex->corners[0]];
+      CHECK(in_closed_spherical_triangle(a, cell.face_a, p));
+      CHECK(in_closed_spherical_triangle(b, cell.face_b, p));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a sphere map overlaid with itself gives itself back", "[algorithms][overlay][sphere]") {
+  const SphereMapped s = sphere_mapped("cgal/sphere.off");
+  const ism::MutualTessellation m = ism::overlay_sphere({s.mesh, s.xyz}, {s.mesh, s.xyz});
+  CHECK(m.nodes.size() == s.mesh.number_of_vertices());
+  CHECK(m.edges == s.mesh.number_of_edges());
+  CHECK(m.cells.size() == s.mesh.number_of_faces());
+  CHECK(m.crossings == 0);
+  for (const ism::TessellationCell& c : m.cells) CHECK(c.face_a == c.face_b);
+}
+
+TEST_CASE("sphere overlays of different maps subdivide the sphere exactly", "[algorithms][overlay][sphere][shared]") {
+  const SphereMapped sphere = sphere_mapped("cgal/sphere.off");
+  const SphereMapped ellipsoid = sphere_mapped("cgal/ellipsoid.off");
+  const SphereMapped knight = sphere_mapped("libigl-tutorial-data/decimated-knight.off");
+  check_sphere_overlay(sphere, ellipsoid);
+  check_sphere_overlay(sphere, rotated(sphere, 0.3));
+  check_sphere_overlay(knight, sphere);
+  check_sphere_overlay(rotated(knight, 1.1), knight);
+}
