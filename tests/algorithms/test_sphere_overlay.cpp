@@ -4,6 +4,9 @@
 // cells lie exactly inside their two faces.
 #include <catch2/catch.hpp>
 
+#include <CGAL/Arr_geodesic_arc_on_sphere_traits_2.h>
+#include <CGAL/Arr_spherical_topology_traits_2.h>
+#include <CGAL/Arrangement_on_surface_2.h>
 #include <cmath>
 
 #include "algorithms/overlay/planar_overlay.h"
@@ -97,7 +100,46 @@ void check_sphere_overlay(const SphereMapped& a, const SphereMapped& b) {
   }
 }
 
+// CGAL's arrangement of all arcs of both maps on the sphere (geodesic arcs, exact
+// kernel): its vertex, edge and face counts.
+std::array<std::size_t, 3> cgal_sphere_counts(const SphereMapped& a, const SphereMapped& b) {
+  using Traits = CGAL::Arr_geodesic_arc_on_sphere_traits_2<ism::Exact_kernel>;
+  using Topology = CGAL::Arr_spherical_topology_traits_2<Traits>;
+  using Arrangement = CGAL::Arrangement_on_surface_2<Traits, Topology>;
+  Traits traits;
+  auto point = traits.construct_point_2_object();  // call operators are not const
+  auto curve = traits.construct_curve_2_object();
+  std::vector<Traits::Curve_2> arcs;
+  for (const SphereMapped* s : {&a, &b}) {
+    for (ism::Edge_index e : s->mesh.edges()) {
+      const ism::Halfedge_index h = s->mesh.halfedge(e);
+      const Point_3& p = s->xyz[s->mesh.source(h).idx()];
+      const Point_3& q = s->xyz[s->mesh.target(h).idx()];
+      using FT = ism::Exact_kernel::FT;
+      arcs.push_back(curve(point(FT(p.x()), FT(p.y()), FT(p.z())), point(FT(q.x()), FT(q.y()), FT(q.z()))));
+    }
+  }
+  Arrangement arrangement(&traits);
+  CGAL::insert(arrangement, arcs.begin(), arcs.end());
+  return {arrangement.number_of_vertices(), arrangement.number_of_edges(), arrangement.number_of_faces()};
+}
+
 }  // namespace
+
+TEST_CASE("sphere overlays match CGAL's arrangement of geodesic arcs", "[algorithms][overlay][sphere][shared]") {
+  const SphereMapped sphere = sphere_mapped("cgal/sphere.off");
+  const SphereMapped ellipsoid = sphere_mapped("cgal/ellipsoid.off");
+  const SphereMapped knight = sphere_mapped("libigl-tutorial-data/decimated-knight.off");
+  const SphereMapped turned = rotated(sphere, 0.3);
+  for (const auto& [a, b] : {std::make_pair(&sphere, &ellipsoid), std::make_pair(&sphere, &sphere),
+                             std::make_pair(&knight, &sphere), std::make_pair(&turned, &sphere)}) {
+    const ism::MutualTessellation m = ism::overlay_sphere({a->mesh, a->xyz}, {b->mesh, b->xyz});
+    const auto cgal = cgal_sphere_counts(*a, *b);
+    CHECK(m.nodes.size() == cgal[0]);
+    CHECK(m.edges == cgal[1]);
+    CHECK(m.cells.size() == cgal[2]);
+  }
+}
 
 TEST_CASE("a sphere map overlaid with itself gives itself back", "[algorithms][overlay][sphere]") {
   const SphereMapped s = sphere_mapped("cgal/sphere.off");
