@@ -15,7 +15,26 @@ Q det(const Point_2& a, const Point_2& b, const Point_2& c) {
 const std::vector<Point_2>& uv_of(const MutualTessellation& m, int side) { return side == 0 ? m.uv_a : m.uv_b; }
 const MeshPlace& place_on(const TessellationNode& node, int side) { return side == 0 ? node.on_a : node.on_b; }
 
+using Q3 = std::array<Q, 3>;
+Q3 rational(const Point_3& p) { return {Q(p.x()), Q(p.y()), Q(p.z())}; }
+Q3 cross(const Q3& a, const Q3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Q dot(const Q3& a, const Q3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
 }  // namespace
+
+std::array<Exact_rational, 3> exact_direction(const MutualTessellation& m, const TessellationNode& node) {
+  if (node.on_a.kind == MeshPlace::Kind::vertex) return rational(m.sphere_a[node.on_a.corners[0]]);
+  if (node.on_b.kind == MeshPlace::Kind::vertex) return rational(m.sphere_b[node.on_b.corners[0]]);
+  const Q3 a0 = rational(m.sphere_a[node.on_a.corners[0]]), a1 = rational(m.sphere_a[node.on_a.corners[1]]);
+  const Q3 b0 = rational(m.sphere_b[node.on_b.corners[0]]), b1 = rational(m.sphere_b[node.on_b.corners[1]]);
+  Q3 d = cross(cross(a0, a1), cross(b0, b1));
+  // Of the two antipodal intersections, the one on the minor arc a0-a1.
+  const Q3 mid{a0[0] + a1[0], a0[1] + a1[1], a0[2] + a1[2]};
+  if (dot(d, mid) < 0) d = {-d[0], -d[1], -d[2]};
+  return d;
+}
 
 Exact_rational exact_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side) {
   const MeshPlace& here = place_on(node, side);

@@ -59,6 +59,11 @@ struct MutualTessellation {
 // The exact position of a node in the common domain (planar overlays).
 std::pair<Exact_rational, Exact_rational> exact_position(const MutualTessellation& m, const TessellationNode& node);
 
+// The exact direction of a node of a sphere overlay (a ray from the centre, not
+// normalized): a vertex's own point, or for a crossing the intersection of the two
+// arcs' planes on the side where both arcs are.
+std::array<Exact_rational, 3> exact_direction(const MutualTessellation& m, const TessellationNode& node);
+
 // For a node on an edge of mesh `side` (0 = A, 1 = B): its exact parameter t along
 // that edge, (1 - t) corners[0] + t corners[1]. \pre the node's place there is an edge.
 Exact_rational exact_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side);

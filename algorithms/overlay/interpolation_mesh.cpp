@@ -41,7 +41,82 @@ Point_3 node_on_surface(const MutualTessellation& m, const TessellationNode& nod
   return on_surface(mesh, side == 0 ? m.uv_a : m.uv_b, place.element, exact_position(m, node));
 }
 
+using Q3 = std::array<Q, 3>;
+Q3 rational(const Point_3& p) { return {Q(p.x()), Q(p.y()), Q(p.z())}; }
+Q det3(const Q3& a, const Q3& b, const Q3& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+// The surface point whose sphere image is the ray r, inside face `face`: r meets the
+// flat triangle of the face's sphere points with weights det[r, s1, s2] : det[s0, r,
+// s2] : det[s0, s1, r]; the same weights on the face's 3D corners give the point.
+Point_3 surface_of_ray(const Mesh& mesh, const std::vector<Point_3>& sphere, std::uint32_t face, const Q3& r) {
+  const auto c = face_corners(Face_index(face), mesh);
+  const Q3 s0 = rational(sphere[c[0].idx()]), s1 = rational(sphere[c[1].idx()]), s2 = rational(sphere[c[2].idx()]);
+  const std::array<Q, 3> w{det3(r, s1, s2), det3(s0, r, s2), det3(s0, s1, r)};
+  const Q sum = w[0] + w[1] + w[2];
+  Q x = 0, y = 0, z = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Point_3& p = mesh.point(c[k]);
+    x += w[k] * Q(p.x());
+    y += w[k] * Q(p.y());
+    z += w[k] * Q(p.z());
+  }
+  return {round_to_double(x / sum), round_to_double(y / sum), round_to_double(z / sum)};
+}
+
+// The surface point of a sphere-overlay node on one mesh.
+Point_3 sphere_node_on_surface(const MutualTessellation& m, const TessellationNode& node, int side, const Mesh& mesh) {
+  const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
+  const std::vector<Point_3>& sphere = side == 0 ? m.sphere_a : m.sphere_b;
+  if (place.kind == MeshPlace::Kind::vertex) return mesh.point(Vertex_index(place.corners[0]));
+  const Q3 r = exact_direction(m, node);
+  if (place.kind == MeshPlace::Kind::face) return surface_of_ray(mesh, sphere, place.element, r);
+  // On the edge s0 -> s1: the chord point s0 + t (s1 - s0) on the ray r solves
+  // (s0 + t (s1 - s0)) x r = 0; dotted with n = s0 x s1, t = -det[s0, r, n] / det[s1 - s0, r, n].
+  const Q3 s0 = rational(sphere[place.corners[0]]), s1 = rational(sphere[place.corners[1]]);
+  const Q3 n{s0[1] * s1[2] - s0[2] * s1[1], s0[2] * s1[0] - s0[0] * s1[2], s0[0] * s1[1] - s0[1] * s1[0]};
+  const Q3 d{s1[0] - s0[0], s1[1] - s0[1], s1[2] - s0[2]};
+  const Q t = -det3(s0, r, n) / det3(d, r, n);
+  const Point_3& p = mesh.point(Vertex_index(place.corners[0]));
+  const Point_3& q = mesh.point(Vertex_index(place.corners[1]));
+  return {round_to_double(Q(p.x()) + t * (Q(q.x()) - Q(p.x()))), round_to_double(Q(p.y()) + t * (Q(q.y()) - Q(p.y()))),
+          round_to_double(Q(p.z()) + t * (Q(q.z()) - Q(p.z())))};
+}
+
 }  // namespace
+
+InterpolationMesh sphere_interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b) {
+  InterpolationMesh out;
+  std::vector<Q3> direction(m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    direction[i] = exact_direction(m, m.nodes[i]);
+    out.on_a.push_back(sphere_node_on_surface(m, m.nodes[i], 0, mesh_a));
+    out.on_b.push_back(sphere_node_on_surface(m, m.nodes[i], 1, mesh_b));
+  }
+  for (const TessellationCell& cell : m.cells) {
+    const std::size_t n = cell.nodes.size();
+    bool strictly_convex = true;
+    for (std::size_t k = 0; k < n && strictly_convex; ++k) {
+      strictly_convex = det3(direction[cell.nodes[k]], direction[cell.nodes[(k + 1) % n]], direction[cell.nodes[(k + 2) % n]]) > 0;
+    }
+    if (strictly_convex) {
+      for (std::size_t k = 1; k + 1 < n; ++k) out.triangles.push_back({cell.nodes[0], cell.nodes[k], cell.nodes[k + 1]});
+      continue;
+    }
+    // Directions are not normalized: their sum still points inside the convex cell.
+    Q3 centre{0, 0, 0};
+    for (std::uint32_t v : cell.nodes) {
+      for (int k = 0; k < 3; ++k) centre[k] += direction[v][k];
+    }
+    const auto index = static_cast<std::uint32_t>(out.on_a.size());
+    out.on_a.push_back(surface_of_ray(mesh_a, m.sphere_a, cell.face_a, centre));
+    out.on_b.push_back(surface_of_ray(mesh_b, m.sphere_b, cell.face_b, centre));
+    ++out.centroids;
+    for (std::size_t k = 0; k < n; ++k) out.triangles.push_back({index, cell.nodes[k], cell.nodes[(k + 1) % n]});
+  }
+  return out;
+}
 
 InterpolationMesh interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b) {
   InterpolationMesh out;

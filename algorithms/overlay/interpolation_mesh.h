@@ -28,4 +28,10 @@ struct InterpolationMesh {
 // \pre `m` was built from embeddings of mesh_a and mesh_b (same vertex numbering).
 InterpolationMesh interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b);
 
+// The same for a sphere overlay. A point of the sphere corresponds to the surface
+// point that its ray meets in the flat triangle of the face holding it (the central
+// projection that the sphere certificate checks), so an arc point maps to the mesh
+// edge at the parameter where its ray crosses the edge's chord.
+InterpolationMesh sphere_interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b);
+
 }  // namespace ism

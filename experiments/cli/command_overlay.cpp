@@ -21,7 +21,7 @@ namespace {
 struct OverlayArgs {
   std::string uv_a, uv_b, out;
   std::vector<std::string> meshes;
-  bool json = false;
+  bool json = false, sphere = false;
 };
 
 bool same_cycle(const Triangle& a, const Triangle& b) {
@@ -31,8 +31,8 @@ bool same_cycle(const Triangle& a, const Triangle& b) {
   return false;
 }
 
-// The planar embedding stored in a UV file, checked against its mesh and certified.
-std::vector<Point_2> read_embedding(const std::string& uv_file, const Mesh& mesh) {
+// The points of an embedding file whose faces must be its mesh's faces.
+std::vector<Point_3> read_embedding_points(const std::string& uv_file, const Mesh& mesh) {
   const TriangleSoup soup = read_triangle_soup(uv_file);
   if (soup.points.size() != mesh.number_of_vertices() || soup.triangles.size() != mesh.number_of_faces()) {
     throw InputError(uv_file, "has " + std::to_string(soup.points.size()) + " vertices and " +
@@ -46,15 +46,30 @@ std::vector<Point_2> read_embedding(const std::string& uv_file, const Mesh& mesh
       throw InputError(uv_file, "face " + std::to_string(f) + " differs from its mesh's face " + std::to_string(f));
     }
   }
+  return soup.points;
+}
+
+// A planar embedding (z = 0 everywhere), certified.
+std::vector<Point_2> read_planar_embedding(const std::string& uv_file, const Mesh& mesh) {
   std::vector<Point_2> uv;
-  for (std::size_t v = 0; v < soup.points.size(); ++v) {
-    const Point_3& p = soup.points[v];
-    if (p.z() != 0) throw InputError(uv_file, "vertex " + std::to_string(v) + " has z != 0 (not a planar embedding)");
-    uv.emplace_back(p.x(), p.y());
+  const std::vector<Point_3> points = read_embedding_points(uv_file, mesh);
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    if (points[v].z() != 0) {
+      throw InputError(uv_file, "vertex " + std::to_string(v) + " has z != 0 (not a planar embedding; --sphere?)");
+    }
+    uv.emplace_back(points[v].x(), points[v].y());
   }
   const EmbeddingCertificate certificate = certify_disk_embedding(mesh, uv);
   if (!certificate.valid) throw InputError(uv_file, "not a certified embedding: " + certificate.failure);
   return uv;
+}
+
+// A sphere embedding, certified.
+std::vector<Point_3> read_sphere_embedding(const std::string& file, const Mesh& mesh) {
+  std::vector<Point_3> xyz = read_embedding_points(file, mesh);
+  const EmbeddingCertificate certificate = certify_sphere_embedding(mesh, xyz);
+  if (!certificate.valid) throw InputError(file, "not a certified sphere embedding: " + certificate.failure);
+  return xyz;
 }
 
 std::string second_geometry_path(const std::string& out) {
@@ -68,12 +83,19 @@ int run_overlay(const OverlayArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   const Mesh mesh_a = read_mesh(args.meshes.at(0));
   const Mesh mesh_b = read_mesh(args.meshes.at(1));
-  const std::vector<Point_2> uv_a = read_embedding(args.uv_a, mesh_a);
-  const std::vector<Point_2> uv_b = read_embedding(args.uv_b, mesh_b);
-  std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces\n";
   MutualTessellation m;
   try {
-    m = overlay_planar({mesh_a, uv_a}, {mesh_b, uv_b});
+    if (args.sphere) {
+      const std::vector<Point_3> xyz_a = read_sphere_embedding(args.uv_a, mesh_a);
+      const std::vector<Point_3> xyz_b = read_sphere_embedding(args.uv_b, mesh_b);
+      std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces on the sphere\n";
+      m = overlay_sphere({mesh_a, xyz_a}, {mesh_b, xyz_b});
+    } else {
+      const std::vector<Point_2> uv_a = read_planar_embedding(args.uv_a, mesh_a);
+      const std::vector<Point_2> uv_b = read_planar_embedding(args.uv_b, mesh_b);
+      std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces\n";
+      m = overlay_planar({mesh_a, uv_a}, {mesh_b, uv_b});
+    }
   } catch (const PreconditionError& e) {
     throw InputError(args.uv_a, std::string("cannot be overlaid with ") + args.uv_b + ": " + e.what());
   }
@@ -88,7 +110,8 @@ int run_overlay(const OverlayArgs& args) {
         throw InputError(args.out, "--out would overwrite an input");
       }
     }
-    const InterpolationMesh merged = interpolation_mesh(m, mesh_a, mesh_b);
+    const InterpolationMesh merged =
+        args.sphere ? sphere_interpolation_mesh(m, mesh_a, mesh_b) : interpolation_mesh(m, mesh_a, mesh_b);
     triangles = merged.triangles.size();
     const std::string out_b = second_geometry_path(args.out);
     write_obj(args.out, merged.on_a, merged.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[0]});
@@ -121,13 +144,14 @@ int run_overlay(const OverlayArgs& args) {
 }  // namespace
 
 void add_overlay_command(CLI::App& app, Action& run) {
-  CLI::App* cmd = app.add_subcommand("overlay", "Exact mutual tessellation of two planar embeddings of one domain "
-                                                "(e.g. two `ism param --boundary square` maps)");
+  CLI::App* cmd = app.add_subcommand("overlay", "Exact mutual tessellation of two embeddings of one domain "
+                                                "(two `ism param --boundary square` maps, or two sphere maps)");
   auto args = std::make_shared<OverlayArgs>();
   cmd->add_option("A_UV", args->uv_a, "planar embedding of mesh A (OBJ with x y 0 per vertex)")->required();
   cmd->add_option("B_UV", args->uv_b, "planar embedding of mesh B")->required();
   cmd->add_option("--meshes", args->meshes, "the meshes A and B the embeddings belong to")->required()->expected(2);
   cmd->add_option("--out", args->out, "interpolation mesh: geometry on A here, on B in the same name with .b before the extension");
+  cmd->add_flag("--sphere", args->sphere, "the inputs are sphere maps (`ism param --sphere`) of closed genus-0 meshes");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_overlay(*args); }; });
 }

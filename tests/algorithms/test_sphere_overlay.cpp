@@ -8,7 +8,9 @@
 #include <CGAL/Arr_spherical_topology_traits_2.h>
 #include <CGAL/Arrangement_on_surface_2.h>
 #include <cmath>
+#include <map>
 
+#include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/planar_overlay.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "kernel/io/read_mesh.h"
@@ -159,4 +161,21 @@ TEST_CASE("sphere overlays of different maps subdivide the sphere exactly", "[al
   check_sphere_overlay(sphere, rotated(sphere, 0.3));
   check_sphere_overlay(knight, sphere);
   check_sphere_overlay(rotated(knight, 1.1), knight);
+}
+
+TEST_CASE("the sphere interpolation mesh is closed and keeps both meshes' vertices", "[algorithms][overlay][sphere][shared]") {
+  const SphereMapped sphere = sphere_mapped("cgal/sphere.off");
+  const SphereMapped knight = sphere_mapped("libigl-tutorial-data/decimated-knight.off");
+  const ism::MutualTessellation m = ism::overlay_sphere({knight.mesh, knight.xyz}, {sphere.mesh, sphere.xyz});
+  const ism::InterpolationMesh merged = ism::sphere_interpolation_mesh(m, knight.mesh, sphere.mesh);
+  for (ism::Vertex_index v : knight.mesh.vertices()) CHECK(merged.on_a[m.node_of_a_vertex[v.idx()]] == knight.mesh.point(v));
+  for (ism::Vertex_index v : sphere.mesh.vertices()) CHECK(merged.on_b[m.node_of_b_vertex[v.idx()]] == sphere.mesh.point(v));
+  // A closed triangulation of the sphere: every edge in exactly two triangles, chi = 2.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const ism::Triangle& t : merged.triangles) {
+    for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  }
+  for (const auto& [edge, count] : uses) CHECK(count == 2);
+  CHECK(static_cast<long long>(merged.on_a.size()) - static_cast<long long>(uses.size()) +
+            static_cast<long long>(merged.triangles.size()) == 2);
 }

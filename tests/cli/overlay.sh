@@ -24,4 +24,12 @@ check; "$ism" overlay "$tmp/a_uv.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" --out "
 "$ism" param "$a" --method tutte --out "$tmp/a_circle.obj" >/dev/null 2>&1
 check; "$ism" overlay "$tmp/a_circle.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*cannot be overlaid" "$tmp/err" || fail "different domains should exit 2 with a reason"
 check; "$ism" overlay "$tmp/b_uv.obj" "$tmp/a_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "a UV file of the wrong mesh should exit 2"
+# Sphere maps of the two genus-0 meshes sphere.off and ellipsoid.off.
+s=$shared/data/meshes/cgal/sphere.off
+e=$shared/data/meshes/cgal/ellipsoid.off
+"$ism" param "$s" --sphere --out "$tmp/s.obj" >/dev/null 2>&1 && "$ism" param "$e" --sphere --out "$tmp/e.obj" >/dev/null 2>&1 || fail "sphere maps"
+check; "$ism" overlay --sphere "$tmp/s.obj" "$tmp/e.obj" --meshes "$s" "$e" --out "$tmp/se.obj" --json >"$tmp/se.json" 2>/dev/null || fail "sphere overlay exit $?"
+check; grep -q '"vertices_a": 162,' "$tmp/se.json" && ! grep -q '"crossings": 0,' "$tmp/se.json" || fail "sphere overlay counts"
+check; "$ism" info --json "$tmp/se.b.obj" >"$tmp/info.json" && grep -q '"genus": 0,' "$tmp/info.json" && grep -q '"boundary_loops": 0,' "$tmp/info.json" || fail "sphere interpolation mesh is not a closed genus-0 mesh"
+check; "$ism" overlay --sphere "$tmp/a_uv.obj" "$tmp/e.obj" --meshes "$a" "$e" >/dev/null 2>&1; [ $? -eq 2 ] || fail "a planar map given as a sphere map should exit 2"
 finish
