@@ -87,9 +87,20 @@ void check_sphere_overlay(const SphereMapped& a, const SphereMapped& b) {
   std::size_t shared = 0;
   for (const ism::MeshPlace& p : m.a_vertex_in_b) shared += (p.kind == ism::MeshPlace::Kind::vertex);
   CHECK(m.nodes.size() == a.mesh.number_of_vertices() + b.mesh.number_of_vertices() - shared + m.crossings);
-  // Cell corners that are vertices of A or B lie in the cell's two faces.
+  // Every cell is a strictly convex spherical polygon, counterclockwise seen from
+  // outside (exact directions of its corners, crossings included), and its corners
+  // that are vertices of A or B lie in the cell's two faces.
+  const auto det = [](const std::array<ism::Exact_rational, 3>& u, const std::array<ism::Exact_rational, 3>& v,
+                      const std::array<ism::Exact_rational, 3>& w) -> ism::Exact_rational {
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  };
   for (const ism::TessellationCell& cell : m.cells) {
     CHECK(cell.nodes.size() >= 3);
+    const std::size_t n = cell.nodes.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      CHECK(det(ism::exact_direction(m, m.nodes[cell.nodes[k]]), ism::exact_direction(m, m.nodes[cell.nodes[(k + 1) % n]]),
+                ism::exact_direction(m, m.nodes[cell.nodes[(k + 2) % n]])) >= 0);
+    }
     for (std::uint32_t n : cell.nodes) {
       const ism::TessellationNode& node = m.nodes[n];
       const ism::MeshPlace* vertex = node.on_a.kind == ism::MeshPlace::Kind::vertex ? &node.on_a
