@@ -1,6 +1,7 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
 add_library(ism_algorithms STATIC
+  overlay/boundary_merge.cpp
   overlay/interpolation_mesh.cpp
   overlay/planar_overlay.cpp
   overlay/segment_trace.cpp

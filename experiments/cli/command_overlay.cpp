@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "algorithms/overlay/boundary_merge.h"
 #include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/planar_overlay.h"
 #include "experiments/cli/commands.h"
@@ -84,6 +86,7 @@ int run_overlay(const OverlayArgs& args) {
   const Mesh mesh_a = read_mesh(args.meshes.at(0));
   const Mesh mesh_b = read_mesh(args.meshes.at(1));
   MutualTessellation m;
+  std::optional<BoundaryMergedPair> merged;  // set when the boundaries had to be merged
   try {
     if (args.sphere) {
       const std::vector<Point_3> xyz_a = read_sphere_embedding(args.uv_a, mesh_a);
@@ -94,7 +97,15 @@ int run_overlay(const OverlayArgs& args) {
       const std::vector<Point_2> uv_a = read_planar_embedding(args.uv_a, mesh_a);
       const std::vector<Point_2> uv_b = read_planar_embedding(args.uv_b, mesh_b);
       std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces\n";
-      m = overlay_planar({mesh_a, uv_a}, {mesh_b, uv_b});
+      try {
+        m = overlay_planar({mesh_a, uv_a}, {mesh_b, uv_b});
+      } catch (const PreconditionError&) {
+        // The boundaries differ (e.g. two circle maps inscribe different polygons):
+        // merge them, then overlay the refined pair.
+        std::cerr << "overlay: merging the two boundaries first\n";
+        merged = merge_boundaries({mesh_a, uv_a}, {mesh_b, uv_b});
+        m = overlay_planar({merged->mesh_a, merged->uv_a}, {merged->mesh_b, merged->uv_b});
+      }
     }
   } catch (const PreconditionError& e) {
     throw InputError(args.uv_a, std::string("cannot be overlaid with ") + args.uv_b + ": " + e.what());
@@ -110,12 +121,14 @@ int run_overlay(const OverlayArgs& args) {
         throw InputError(args.out, "--out would overwrite an input");
       }
     }
-    const InterpolationMesh merged =
-        args.sphere ? sphere_interpolation_mesh(m, mesh_a, mesh_b) : interpolation_mesh(m, mesh_a, mesh_b);
-    triangles = merged.triangles.size();
+    const Mesh& used_a = merged ? merged->mesh_a : mesh_a;
+    const Mesh& used_b = merged ? merged->mesh_b : mesh_b;
+    const InterpolationMesh f_c =
+        args.sphere ? sphere_interpolation_mesh(m, used_a, used_b) : interpolation_mesh(m, used_a, used_b);
+    triangles = f_c.triangles.size();
     const std::string out_b = second_geometry_path(args.out);
-    write_obj(args.out, merged.on_a, merged.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[0]});
-    write_obj(out_b, merged.on_b, merged.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[1]});
+    write_obj(args.out, f_c.on_a, f_c.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[0]});
+    write_obj(out_b, f_c.on_b, f_c.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[1]});
     outputs = {args.out, out_b};
   }
   const double overlay_seconds = std::chrono::duration<double>(overlaid - start).count();
@@ -124,6 +137,8 @@ int run_overlay(const OverlayArgs& args) {
     nlohmann::ordered_json j;
     j["vertices_a"] = mesh_a.number_of_vertices();
     j["vertices_b"] = mesh_b.number_of_vertices();
+    j["boundary_merged"] = merged.has_value();
+    j["inserted_boundary_vertices"] = merged ? merged->inserted_into_a + merged->inserted_into_b : 0;
     j["crossings"] = m.crossings;
     j["nodes"] = m.nodes.size();
     j["edges"] = m.edges;

@@ -8,11 +8,14 @@
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <random>
+#include <set>
 
+#include "algorithms/overlay/boundary_merge.h"
 #include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/planar_overlay.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "kernel/io/read_mesh.h"
+#include "kernel/boundary_loops.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
 #include "tests/test_paths.h"
@@ -304,4 +307,56 @@ TEST_CASE("the interpolation mesh keeps both meshes' vertices and tiles the doma
     total += twice / 2;
   }
   if (merged.centroids == 0) CHECK(total == 1);
+}
+
+TEST_CASE("circle maps overlay once their boundaries are merged", "[algorithms][overlay][shared]") {
+  const auto circle_map = [](const std::string& file) {
+    Triangulation t{ism::read_mesh(ism::test::shared_mesh(file)), {}};
+    ism::DiskMapOptions o;
+    o.method = ism::DiskMethod::tutte;
+    const ism::DiskMap map = ism::map_to_disk(t.mesh, o);
+    REQUIRE(map.locally_injective);
+    t.uv = map.uv;
+    return t;
+  };
+  for (const auto& [fa, fb] : {std::make_pair("cgal/nefertiti.off", "cgal/blob.off"),
+                               std::make_pair("common-3d-test-models/woody.obj", "cgal/nefertiti.off")}) {
+    INFO(fa << " + " << fb);
+    const Triangulation a = circle_map(fa), b = circle_map(fb);
+    // Different inscribed polygons: not one domain as they are.
+    CHECK_THROWS_AS(ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv}), ism::PreconditionError);
+    const ism::BoundaryMergedPair merged = ism::merge_boundaries({a.mesh, a.uv}, {b.mesh, b.uv});
+    const std::vector<ism::Vertex_index> loop_a = ism::boundary_loops(a.mesh).at(0), loop_b = ism::boundary_loops(b.mesh).at(0);
+    std::set<Point_2> on_a;
+    for (ism::Vertex_index v : loop_a) on_a.insert(a.uv[v.idx()]);
+    std::size_t shared = 0;  // both circle maps put a vertex at angle 0
+    for (ism::Vertex_index v : loop_b) shared += on_a.count(b.uv[v.idx()]);
+    CHECK(shared == 1);
+    CHECK(merged.inserted_into_a == loop_b.size() - shared);
+    CHECK(merged.inserted_into_b == loop_a.size() - shared);
+    CHECK(ism::boundary_loops(merged.mesh_a).at(0).size() == loop_a.size() + loop_b.size() - shared);
+    CHECK(ism::boundary_loops(merged.mesh_b).at(0).size() == loop_a.size() + loop_b.size() - shared);
+    const ism::MutualTessellation m = ism::overlay_planar({merged.mesh_a, merged.uv_a}, {merged.mesh_b, merged.uv_b});
+    CHECK(static_cast<long long>(m.nodes.size()) - static_cast<long long>(m.edges) + static_cast<long long>(m.cells.size()) == 1);
+    // The cells are positive and tile the merged polygon exactly.
+    Number cells = 0;
+    for (const ism::TessellationCell& cell : m.cells) {
+      Number twice = 0;
+      for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
+        const auto [pu, pv] = ism::exact_position(m, m.nodes[cell.nodes[k]]);
+        const auto [qu, qv] = ism::exact_position(m, m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]]);
+        twice += pu * qv - pv * qu;
+      }
+      CHECK(twice > 0);
+      cells += twice;
+    }
+    Number polygon = 0;
+    const std::vector<ism::Vertex_index> loop = ism::boundary_loops(merged.mesh_a).at(0);
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const Point_2& p = merged.uv_a[loop[k].idx()];
+      const Point_2& q = merged.uv_a[loop[(k + 1) % loop.size()].idx()];
+      polygon += Number(p.x()) * q.y() - Number(p.y()) * q.x();
+    }
+    CHECK(cells == polygon);
+  }
 }

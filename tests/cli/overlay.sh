@@ -20,8 +20,12 @@ check; [ -s "$tmp/merged.obj" ] && [ -s "$tmp/merged.b.obj" ] || fail "both geom
 check; cmp -s <(grep '^f' "$tmp/merged.obj") <(grep '^f' "$tmp/merged.b.obj") || fail "the two geometries differ in connectivity"
 check; "$ism" info --json "$tmp/merged.obj" >"$tmp/info.json" && grep -q '"genus": 0,' "$tmp/info.json" && grep -q '"manifold": true' "$tmp/info.json" || fail "merged mesh is not a manifold disk"
 check; "$ism" overlay "$tmp/a_uv.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" --out "$tmp/again.obj" >/dev/null 2>&1 && cmp -s <(tail -n +2 "$tmp/merged.obj") <(tail -n +2 "$tmp/again.obj") || fail "overlay output is not deterministic"
-# Circle maps inscribe different polygons: not one domain.
+# Circle maps inscribe different polygons: their boundaries are merged first.
 "$ism" param "$a" --method tutte --out "$tmp/a_circle.obj" >/dev/null 2>&1
+"$ism" param "$b" --method tutte --out "$tmp/b_circle.obj" >/dev/null 2>&1
+check; "$ism" overlay "$tmp/a_circle.obj" "$tmp/b_circle.obj" --meshes "$a" "$b" --out "$tmp/circles.obj" --json >"$tmp/c.json" 2>/dev/null && grep -q '"boundary_merged": true' "$tmp/c.json" || fail "two circle maps should overlay after merging their boundaries"
+check; "$ism" info --json "$tmp/circles.obj" >"$tmp/info.json" && grep -q '"manifold": true' "$tmp/info.json" && grep -q '"boundary_loops": 1,' "$tmp/info.json" || fail "the circle interpolation mesh is not a manifold disk"
+# A circle map and a square map are not one domain, even after merging.
 check; "$ism" overlay "$tmp/a_circle.obj" "$tmp/b_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*cannot be overlaid" "$tmp/err" || fail "different domains should exit 2 with a reason"
 check; "$ism" overlay "$tmp/b_uv.obj" "$tmp/a_uv.obj" --meshes "$a" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "a UV file of the wrong mesh should exit 2"
 # Sphere maps of the two genus-0 meshes sphere.off and ellipsoid.off.
