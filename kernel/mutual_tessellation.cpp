@@ -79,4 +79,14 @@ std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, co
   return {det(p1, p2, point) / whole, det(p2, p0, point) / whole, det(p0, p1, point) / whole};
 }
 
+std::array<Exact_rational, 3> exact_sphere_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
+                                                       const std::array<Exact_rational, 3>& r) {
+  if (place.kind != MeshPlace::Kind::face) throw PreconditionError("exact_sphere_face_weights: the place is not a face");
+  const std::vector<Point_3>& sphere = side == 0 ? m.sphere_a : m.sphere_b;
+  const Q3 s0 = rational(sphere[place.corners[0]]), s1 = rational(sphere[place.corners[1]]), s2 = rational(sphere[place.corners[2]]);
+  const Q w0 = dot(r, cross(s1, s2)), w1 = dot(s0, cross(r, s2)), w2 = dot(s0, cross(s1, r));
+  const Q sum = w0 + w1 + w2;
+  return {w0 / sum, w1 / sum, w2 / sum};
+}
+
 }  // namespace ism

@@ -74,4 +74,11 @@ Exact_rational exact_edge_parameter(const MutualTessellation& m, const Tessellat
 std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
                                                 const Point_2& point);
 
+// The same for sphere overlays, where a direction r (a ray) lies in a face: the
+// weights of the point where r meets the flat triangle of the face's corner rays,
+// det[r, s1, s2] : det[s0, r, s2] : det[s0, s1, r], normalized to sum one (the central
+// projection the sphere certificate uses).
+std::array<Exact_rational, 3> exact_sphere_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
+                                                       const std::array<Exact_rational, 3>& direction);
+
 }  // namespace ism

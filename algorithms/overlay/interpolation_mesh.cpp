@@ -47,14 +47,15 @@ Q det3(const Q3& a, const Q3& b, const Q3& c) {
   return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
-// The surface point whose sphere image is the ray r, inside face `face`: r meets the
-// flat triangle of the face's sphere points with weights det[r, s1, s2] : det[s0, r,
-// s2] : det[s0, s1, r]; the same weights on the face's 3D corners give the point.
-Point_3 surface_of_ray(const Mesh& mesh, const std::vector<Point_3>& sphere, std::uint32_t face, const Q3& r) {
+// The surface point whose sphere image is the ray r, inside face `face` of mesh
+// `side`: the central-projection weights applied to the face's 3D corners.
+Point_3 surface_of_ray(const MutualTessellation& m, int side, const Mesh& mesh, std::uint32_t face, const Q3& r) {
   const auto c = face_corners(Face_index(face), mesh);
-  const Q3 s0 = rational(sphere[c[0].idx()]), s1 = rational(sphere[c[1].idx()]), s2 = rational(sphere[c[2].idx()]);
-  const std::array<Q, 3> w{det3(r, s1, s2), det3(s0, r, s2), det3(s0, s1, r)};
-  const Q sum = w[0] + w[1] + w[2];
+  MeshPlace place;
+  place.kind = MeshPlace::Kind::face;
+  place.element = face;
+  place.corners = {c[0].idx(), c[1].idx(), c[2].idx()};
+  const std::array<Q, 3> w = exact_sphere_face_weights(m, place, side, r);
   Q x = 0, y = 0, z = 0;
   for (int k = 0; k < 3; ++k) {
     const Point_3& p = mesh.point(c[k]);
@@ -62,7 +63,7 @@ Point_3 surface_of_ray(const Mesh& mesh, const std::vector<Point_3>& sphere, std
     y += w[k] * Q(p.y());
     z += w[k] * Q(p.z());
   }
-  return {round_to_double(x / sum), round_to_double(y / sum), round_to_double(z / sum)};
+  return {round_to_double(x), round_to_double(y), round_to_double(z)};
 }
 
 // The surface point of a sphere-overlay node on one mesh.
@@ -71,7 +72,7 @@ Point_3 sphere_node_on_surface(const MutualTessellation& m, const TessellationNo
   const std::vector<Point_3>& sphere = side == 0 ? m.sphere_a : m.sphere_b;
   if (place.kind == MeshPlace::Kind::vertex) return mesh.point(Vertex_index(place.corners[0]));
   const Q3 r = exact_direction(m, node);
-  if (place.kind == MeshPlace::Kind::face) return surface_of_ray(mesh, sphere, place.element, r);
+  if (place.kind == MeshPlace::Kind::face) return surface_of_ray(m, side, mesh, place.element, r);
   // On the edge s0 -> s1: the chord point s0 + t (s1 - s0) on the ray r solves
   // (s0 + t (s1 - s0)) x r = 0; dotted with n = s0 x s1, t = -det[s0, r, n] / det[s1 - s0, r, n].
   const Q3 s0 = rational(sphere[place.corners[0]]), s1 = rational(sphere[place.corners[1]]);
@@ -110,8 +111,8 @@ InterpolationMesh sphere_interpolation_mesh(const MutualTessellation& m, const M
       for (int k = 0; k < 3; ++k) centre[k] += direction[v][k];
     }
     const auto index = static_cast<std::uint32_t>(out.on_a.size());
-    out.on_a.push_back(surface_of_ray(mesh_a, m.sphere_a, cell.face_a, centre));
-    out.on_b.push_back(surface_of_ray(mesh_b, m.sphere_b, cell.face_b, centre));
+    out.on_a.push_back(surface_of_ray(m, 0, mesh_a, cell.face_a, centre));
+    out.on_b.push_back(surface_of_ray(m, 1, mesh_b, cell.face_b, centre));
     ++out.centroids;
     for (std::size_t k = 0; k < n; ++k) out.triangles.push_back({index, cell.nodes[k], cell.nodes[(k + 1) % n]});
   }

@@ -190,3 +190,34 @@ TEST_CASE("the sphere interpolation mesh is closed and keeps both meshes' vertic
   CHECK(static_cast<long long>(merged.on_a.size()) - static_cast<long long>(uses.size()) +
             static_cast<long long>(merged.triangles.size()) == 2);
 }
+
+TEST_CASE("vertices inside faces of the other sphere map have exact central-projection weights",
+          "[algorithms][overlay][sphere][shared]") {
+  const SphereMapped sphere = sphere_mapped("cgal/sphere.off");
+  const SphereMapped knight = sphere_mapped("libigl-tutorial-data/decimated-knight.off");
+  const ism::MutualTessellation m = ism::overlay_sphere({sphere.mesh, sphere.xyz}, {knight.mesh, knight.xyz});
+  std::size_t in_faces = 0;
+  for (std::uint32_t v = 0; v < m.b_vertex_in_a.size(); ++v) {
+    const ism::MeshPlace& place = m.b_vertex_in_a[v];
+    if (place.kind != ism::MeshPlace::Kind::face) continue;
+    ++in_faces;
+    const Point_3& p = knight.xyz[v];
+    const std::array<ism::Exact_rational, 3> r{p.x(), p.y(), p.z()};
+    const auto w = ism::exact_sphere_face_weights(m, place, 0, r);
+    CHECK(w[0] + w[1] + w[2] == 1);
+    std::array<ism::Exact_rational, 3> q{0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      CHECK(w[k] > 0);
+      const Point_3& s = sphere.xyz[place.corners[k]];
+      q[0] += w[k] * ism::Exact_rational(s.x());
+      q[1] += w[k] * ism::Exact_rational(s.y());
+      q[2] += w[k] * ism::Exact_rational(s.z());
+    }
+    // The weighted point lies on the vertex's ray: q x r = 0 and q . r > 0.
+    CHECK(q[1] * r[2] - q[2] * r[1] == 0);
+    CHECK(q[2] * r[0] - q[0] * r[2] == 0);
+    CHECK(q[0] * r[1] - q[1] * r[0] == 0);
+    CHECK(q[0] * r[0] + q[1] * r[1] + q[2] * r[2] > 0);
+  }
+  CHECK(in_faces > 400);
+}
