@@ -142,19 +142,28 @@ bool inside_closed_triangle(const Triangulation& t, std::uint32_t face, const Nu
 
 std::size_t last_crossings = 0;
 
+// Twice the exact signed area of a cell, from its nodes' exact positions.
+Number twice_area(const ism::MutualTessellation& m, const ism::TessellationCell& cell) {
+  Number twice = 0;
+  for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
+    const auto [pu, pv] = ism::exact_position(m, m.nodes[cell.nodes[k]]);
+    const auto [qu, qv] = ism::exact_position(m, m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]]);
+    twice += pu * qv - pv * qu;
+  }
+  return twice;
+}
+
 // Checks the overlay's own invariants and returns its counts.
 Counts check_overlay(const Triangulation& a, const Triangulation& b) {
   const ism::MutualTessellation m = ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv});
   Number total = 0;
   for (const ism::TessellationCell& cell : m.cells) {
-    Number twice = 0;
-    for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
-      const auto [pu, pv] = ism::exact_position(m, m.nodes[cell.nodes[k]]);
-      const auto [qu, qv] = ism::exact_position(m, m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]]);
-      twice += pu * qv - pv * qu;
+    const Number twice = twice_area(m, cell);
+    for (std::uint32_t n : cell.nodes) {
       // Every cell corner lies in the cell's face of A and its face of B, exactly.
-      CHECK(inside_closed_triangle(a, cell.face_a, pu, pv));
-      CHECK(inside_closed_triangle(b, cell.face_b, pu, pv));
+      const auto [u, v] = ism::exact_position(m, m.nodes[n]);
+      CHECK(inside_closed_triangle(a, cell.face_a, u, v));
+      CHECK(inside_closed_triangle(b, cell.face_b, u, v));
     }
     CHECK(twice > 0);  // counterclockwise, positive area
     total += twice / 2;
@@ -341,12 +350,7 @@ TEST_CASE("circle maps overlay once their boundaries are merged", "[algorithms][
     // The cells are positive and tile the merged polygon exactly.
     Number cells = 0;
     for (const ism::TessellationCell& cell : m.cells) {
-      Number twice = 0;
-      for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
-        const auto [pu, pv] = ism::exact_position(m, m.nodes[cell.nodes[k]]);
-        const auto [qu, qv] = ism::exact_position(m, m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]]);
-        twice += pu * qv - pv * qu;
-      }
+      const Number twice = twice_area(m, cell);
       CHECK(twice > 0);
       cells += twice;
     }
