@@ -3,7 +3,7 @@
 add_library(ism_algorithms STATIC
   overlay/boundary_merge.cpp
   overlay/interpolation_mesh.cpp
-  overlay/planar_overlay.cpp
+  overlay/overlay.cpp
   overlay/segment_trace.cpp
   parameterization/area_preserving.cpp
   parameterization/boundary_map.cpp

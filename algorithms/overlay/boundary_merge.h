@@ -15,7 +15,7 @@
 
 #include <vector>
 
-#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/overlay/overlay.h"
 #include "kernel/mesh.h"
 
 namespace ism {

@@ -17,7 +17,7 @@
 #include <iostream>
 #include <map>
 
-#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/overlay/overlay.h"
 #include "experiments/bench/bench_support.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"

@@ -10,7 +10,7 @@
 
 #include "algorithms/overlay/boundary_merge.h"
 #include "algorithms/overlay/interpolation_mesh.h"
-#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/overlay/overlay.h"
 #include "experiments/cli/commands.h"
 #include "kernel/error.h"
 #include "kernel/io/read_mesh.h"

@@ -12,7 +12,7 @@
 
 #include "algorithms/overlay/boundary_merge.h"
 #include "algorithms/overlay/interpolation_mesh.h"
-#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/overlay/overlay.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/boundary_loops.h"

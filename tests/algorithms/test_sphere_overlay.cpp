@@ -11,7 +11,7 @@
 #include <map>
 
 #include "algorithms/overlay/interpolation_mesh.h"
-#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/overlay/overlay.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/predicates.h"

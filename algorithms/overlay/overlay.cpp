@@ -1,4 +1,4 @@
-#include "algorithms/overlay/planar_overlay.h"
+#include "algorithms/overlay/overlay.h"
 
 #include <CGAL/Kernel/global_functions.h>
 #include <algorithm>

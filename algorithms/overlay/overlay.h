@@ -1,6 +1,6 @@
-// The exact planar overlay of two triangulations embedded in one convex domain: their
-// mutual tessellation (kernel/mutual_tessellation.h). Kanai et al. 2000, "Combining
-// two embeddings"; Alexa 2002, section 4.4.1.
+// The exact overlay of two triangulations embedded in one convex domain, or of two
+// sphere maps: their mutual tessellation (kernel/mutual_tessellation.h). Kanai et al.
+// 2000, "Combining two embeddings"; Alexa 2002, section 4.4.1.
 //
 // Every vertex of A is located in B (and vice versa) and every edge of A is traced
 // through B (and vice versa) by segment_trace.h, starting from the location of one
