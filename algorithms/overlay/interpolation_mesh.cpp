@@ -87,6 +87,28 @@ Point_3 sphere_node_on_surface(const MutualTessellation& m, const TessellationNo
 
 }  // namespace
 
+// Triangulates every cell into `out`: a fan from its first corner when all its
+// corners turn strictly left (`left_turn`, exact), otherwise a fan from a vertex at its
+// centroid, which `add_centroid(cell)` appends to `out` and returns.
+template <class Position, class LeftTurn, class AddCentroid>
+void triangulate_cells(const MutualTessellation& m, const std::vector<Position>& position, LeftTurn left_turn,
+                       AddCentroid add_centroid, InterpolationMesh& out) {
+  for (const TessellationCell& cell : m.cells) {
+    const std::size_t n = cell.nodes.size();
+    bool strictly_convex = true;
+    for (std::size_t k = 0; k < n && strictly_convex; ++k) {
+      strictly_convex = left_turn(position[cell.nodes[k]], position[cell.nodes[(k + 1) % n]], position[cell.nodes[(k + 2) % n]]);
+    }
+    if (strictly_convex) {
+      for (std::size_t k = 1; k + 1 < n; ++k) out.triangles.push_back({cell.nodes[0], cell.nodes[k], cell.nodes[k + 1]});
+      continue;
+    }
+    const std::uint32_t index = add_centroid(cell);
+    ++out.centroids;
+    for (std::size_t k = 0; k < n; ++k) out.triangles.push_back({index, cell.nodes[k], cell.nodes[(k + 1) % n]});
+  }
+}
+
 InterpolationMesh sphere_interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b) {
   InterpolationMesh out;
   std::vector<Q3> direction(m.nodes.size());
@@ -95,27 +117,18 @@ InterpolationMesh sphere_interpolation_mesh(const MutualTessellation& m, const M
     out.on_a.push_back(sphere_node_on_surface(m, m.nodes[i], 0, mesh_a));
     out.on_b.push_back(sphere_node_on_surface(m, m.nodes[i], 1, mesh_b));
   }
-  for (const TessellationCell& cell : m.cells) {
-    const std::size_t n = cell.nodes.size();
-    bool strictly_convex = true;
-    for (std::size_t k = 0; k < n && strictly_convex; ++k) {
-      strictly_convex = det3(direction[cell.nodes[k]], direction[cell.nodes[(k + 1) % n]], direction[cell.nodes[(k + 2) % n]]) > 0;
-    }
-    if (strictly_convex) {
-      for (std::size_t k = 1; k + 1 < n; ++k) out.triangles.push_back({cell.nodes[0], cell.nodes[k], cell.nodes[k + 1]});
-      continue;
-    }
+  const auto left_turn = [](const Q3& a, const Q3& b, const Q3& c) { return det3(a, b, c) > 0; };
+  const auto add_centroid = [&](const TessellationCell& cell) {
     // Directions are not normalized: their sum still points inside the convex cell.
     Q3 centre{0, 0, 0};
     for (std::uint32_t v : cell.nodes) {
       for (int k = 0; k < 3; ++k) centre[k] += direction[v][k];
     }
-    const auto index = static_cast<std::uint32_t>(out.on_a.size());
     out.on_a.push_back(surface_of_ray(m, 0, mesh_a, cell.face_a, centre));
     out.on_b.push_back(surface_of_ray(m, 1, mesh_b, cell.face_b, centre));
-    ++out.centroids;
-    for (std::size_t k = 0; k < n; ++k) out.triangles.push_back({index, cell.nodes[k], cell.nodes[(k + 1) % n]});
-  }
+    return static_cast<std::uint32_t>(out.on_a.size() - 1);
+  };
+  triangulate_cells(m, direction, left_turn, add_centroid, out);
   return out;
 }
 
@@ -127,28 +140,20 @@ InterpolationMesh interpolation_mesh(const MutualTessellation& m, const Mesh& me
     out.on_a.push_back(node_on_surface(m, m.nodes[i], 0, mesh_a));
     out.on_b.push_back(node_on_surface(m, m.nodes[i], 1, mesh_b));
   }
-  for (const TessellationCell& cell : m.cells) {
-    const std::size_t n = cell.nodes.size();
-    bool strictly_convex = true;
-    for (std::size_t k = 0; k < n && strictly_convex; ++k) {
-      strictly_convex = det(position[cell.nodes[k]], position[cell.nodes[(k + 1) % n]], position[cell.nodes[(k + 2) % n]]) > 0;
-    }
-    if (strictly_convex) {
-      for (std::size_t k = 1; k + 1 < n; ++k) out.triangles.push_back({cell.nodes[0], cell.nodes[k], cell.nodes[k + 1]});
-      continue;
-    }
+  using P = std::pair<Q, Q>;
+  const auto left_turn = [](const P& a, const P& b, const P& c) { return det(a, b, c) > 0; };
+  const auto add_centroid = [&](const TessellationCell& cell) {
     Q x = 0, y = 0;
     for (std::uint32_t v : cell.nodes) {
       x += position[v].first;
       y += position[v].second;
     }
-    const std::pair<Q, Q> centre{x / Q(static_cast<int>(n)), y / Q(static_cast<int>(n))};
-    const auto index = static_cast<std::uint32_t>(out.on_a.size());
+    const P centre{x / Q(static_cast<int>(cell.nodes.size())), y / Q(static_cast<int>(cell.nodes.size()))};
     out.on_a.push_back(on_surface(mesh_a, m.uv_a, cell.face_a, centre));
     out.on_b.push_back(on_surface(mesh_b, m.uv_b, cell.face_b, centre));
-    ++out.centroids;
-    for (std::size_t k = 0; k < n; ++k) out.triangles.push_back({index, cell.nodes[k], cell.nodes[(k + 1) % n]});
-  }
+    return static_cast<std::uint32_t>(out.on_a.size() - 1);
+  };
+  triangulate_cells(m, position, left_turn, add_centroid, out);
   return out;
 }
 

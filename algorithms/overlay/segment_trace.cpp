@@ -109,13 +109,7 @@ class Walker {
       // from the right to the left side it is the exit, and c was the entry.
       if (s[n] == Orientation::zero) {
         if (s[(k + 2) % 3] == Orientation::negative && s[k] == Orientation::positive) continue;  // entry vertex
-        const Vertex_index c = mesh_.source(h[n]);
-        const int compare = along(at(c), q_);
-        if (compare > 0) return end_at({Place::Kind::face, f.idx()});
-        if (compare == 0) return end_at({Place::Kind::vertex, c.idx()});
-        add_station(Place::Kind::vertex, c.idx());
-        place = {Place::Kind::vertex, c.idx()};
-        return false;
+        return reach_vertex(mesh_.source(h[n]), {Place::Kind::face, f.idx()}, place);
       }
     }
     for (int k = 0; k < 3; ++k) {
@@ -172,13 +166,18 @@ class Walker {
   // Moves along halfedge h to its target w, which lies ahead on the segment's line:
   // the segment ends inside the edge, at w, or goes on from w.
   bool along_edge_to_target(Halfedge_index h, Place& place) {
-    const Vertex_index w = mesh_.target(h);
     add_piece(Place::Kind::edge, h.idx());
-    const int compare = along(at(w), q_);
-    if (compare > 0) return end_at({Place::Kind::edge, h.idx()});
-    if (compare == 0) return end_at({Place::Kind::vertex, w.idx()});
-    add_station(Place::Kind::vertex, w.idx());
-    place = {Place::Kind::vertex, w.idx()};
+    return reach_vertex(mesh_.target(h), {Place::Kind::edge, h.idx()}, place);
+  }
+
+  // Vertex c lies ahead on the segment's line: the segment ends in `before` (when q
+  // comes first), at c, or passes c and goes on from it.
+  bool reach_vertex(Vertex_index c, const Place& before, Place& place) {
+    const int compare = along(at(c), q_);
+    if (compare > 0) return end_at(before);
+    if (compare == 0) return end_at({Place::Kind::vertex, c.idx()});
+    add_station(Place::Kind::vertex, c.idx());
+    place = {Place::Kind::vertex, c.idx()};
     return false;
   }
 
