@@ -9,6 +9,26 @@ Q det(const std::pair<Q, Q>& a, const std::pair<Q, Q>& b, const std::pair<Q, Q>&
   return (b.first - a.first) * (c.second - a.second) - (b.second - a.second) * (c.first - a.first);
 }
 
+// The 3D point with exact weights w over the face corners c, rounded once.
+Point_3 weighted_point(const Mesh& mesh, const std::array<Vertex_index, 3>& c, const std::array<Q, 3>& w) {
+  Q x = 0, y = 0, z = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Point_3& p = mesh.point(c[k]);
+    x += w[k] * Q(p.x());
+    y += w[k] * Q(p.y());
+    z += w[k] * Q(p.z());
+  }
+  return {round_to_double(x), round_to_double(y), round_to_double(z)};
+}
+
+// The 3D point (1 - t) c0 + t c1 on an edge place, rounded once.
+Point_3 point_on_edge(const Mesh& mesh, const MeshPlace& place, const Q& t) {
+  const Point_3& p = mesh.point(Vertex_index(place.corners[0]));
+  const Point_3& q = mesh.point(Vertex_index(place.corners[1]));
+  return {round_to_double(Q(p.x()) + t * (Q(q.x()) - Q(p.x()))), round_to_double(Q(p.y()) + t * (Q(q.y()) - Q(p.y()))),
+          round_to_double(Q(p.z()) + t * (Q(q.z()) - Q(p.z())))};
+}
+
 // The surface point of an exact domain position inside (or on) face `face` of a mesh.
 Point_3 on_surface(const Mesh& mesh, const std::vector<Point_2>& uv, std::uint32_t face, const std::pair<Q, Q>& p) {
   const auto c = face_corners(Face_index(face), mesh);
@@ -17,14 +37,7 @@ Point_3 on_surface(const Mesh& mesh, const std::vector<Point_2>& uv, std::uint32
   const Q whole = det(corner[0], corner[1], corner[2]);
   const std::array<Q, 3> w{det(corner[1], corner[2], p) / whole, det(corner[2], corner[0], p) / whole,
                            det(corner[0], corner[1], p) / whole};
-  Q x = 0, y = 0, z = 0;
-  for (int k = 0; k < 3; ++k) {
-    const Point_3& q = mesh.point(c[k]);
-    x += w[k] * Q(q.x());
-    y += w[k] * Q(q.y());
-    z += w[k] * Q(q.z());
-  }
-  return {round_to_double(x), round_to_double(y), round_to_double(z)};
+  return weighted_point(mesh, c, w);
 }
 
 // A node's position on one surface, from its combinatorial place there.
@@ -33,10 +46,7 @@ Point_3 node_on_surface(const MutualTessellation& m, const TessellationNode& nod
   if (place.kind == MeshPlace::Kind::vertex) return mesh.point(Vertex_index(place.corners[0]));
   if (place.kind == MeshPlace::Kind::edge) {
     const Q t = exact_edge_parameter(m, node, side);
-    const Point_3& p = mesh.point(Vertex_index(place.corners[0]));
-    const Point_3& q = mesh.point(Vertex_index(place.corners[1]));
-    return {round_to_double(Q(p.x()) + t * (Q(q.x()) - Q(p.x()))), round_to_double(Q(p.y()) + t * (Q(q.y()) - Q(p.y()))),
-            round_to_double(Q(p.z()) + t * (Q(q.z()) - Q(p.z())))};
+    return point_on_edge(mesh, place, t);
   }
   return on_surface(mesh, side == 0 ? m.uv_a : m.uv_b, place.element, exact_position(m, node));
 }
@@ -56,14 +66,7 @@ Point_3 surface_of_ray(const MutualTessellation& m, int side, const Mesh& mesh, 
   place.element = face;
   place.corners = {c[0].idx(), c[1].idx(), c[2].idx()};
   const std::array<Q, 3> w = exact_sphere_face_weights(m, place, side, r);
-  Q x = 0, y = 0, z = 0;
-  for (int k = 0; k < 3; ++k) {
-    const Point_3& p = mesh.point(c[k]);
-    x += w[k] * Q(p.x());
-    y += w[k] * Q(p.y());
-    z += w[k] * Q(p.z());
-  }
-  return {round_to_double(x), round_to_double(y), round_to_double(z)};
+  return weighted_point(mesh, c, w);
 }
 
 // The surface point of a sphere-overlay node on one mesh.
@@ -79,10 +82,7 @@ Point_3 sphere_node_on_surface(const MutualTessellation& m, const TessellationNo
   const Q3 n{s0[1] * s1[2] - s0[2] * s1[1], s0[2] * s1[0] - s0[0] * s1[2], s0[0] * s1[1] - s0[1] * s1[0]};
   const Q3 d{s1[0] - s0[0], s1[1] - s0[1], s1[2] - s0[2]};
   const Q t = -det3(s0, r, n) / det3(d, r, n);
-  const Point_3& p = mesh.point(Vertex_index(place.corners[0]));
-  const Point_3& q = mesh.point(Vertex_index(place.corners[1]));
-  return {round_to_double(Q(p.x()) + t * (Q(q.x()) - Q(p.x()))), round_to_double(Q(p.y()) + t * (Q(q.y()) - Q(p.y()))),
-          round_to_double(Q(p.z()) + t * (Q(q.z()) - Q(p.z())))};
+  return point_on_edge(mesh, place, t);
 }
 
 }  // namespace
