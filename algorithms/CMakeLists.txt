@@ -1,6 +1,9 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
 add_library(ism_algorithms STATIC
+  map/map_builder.cpp
+  map/map_from_overlay.cpp
+  morph/morph.cpp
   overlay/boundary_merge.cpp
   overlay/interpolation_mesh.cpp
   overlay/overlay.cpp

@@ -51,6 +51,13 @@ std::vector<Triangle> mesh_triangles(const Mesh& mesh) {
   return triangles;
 }
 
+std::vector<Point_3> mesh_points(const Mesh& mesh) {
+  std::vector<Point_3> points;
+  points.reserve(mesh.number_of_vertices());
+  for (Vertex_index v : mesh.vertices()) points.push_back(mesh.point(v));
+  return points;
+}
+
 Mesh read_mesh(const std::string& path) {
   const TriangleSoup soup = read_triangle_soup(path);
   const TopologyReport topology = analyze_topology(soup);

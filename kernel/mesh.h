@@ -40,6 +40,9 @@ std::array<Vertex_index, 3> face_corners(Face_index f, const Mesh& mesh);
 // The faces as 0-based vertex triples in face order, in face_corners' order.
 std::vector<Triangle> mesh_triangles(const Mesh& mesh);
 
+// The vertex positions in vertex order.
+std::vector<Point_3> mesh_points(const Mesh& mesh);
+
 // Reads a mesh file and builds its halfedge mesh; InputError when the file cannot
 // be read, PreconditionError (with the file name) when it is not a consistently
 // oriented manifold.

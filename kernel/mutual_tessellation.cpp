@@ -22,6 +22,8 @@ Q3 cross(const Q3& a, const Q3& b) {
 }
 Q dot(const Q3& a, const Q3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+Q3 minus(const Q3& a, const Q3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
 }  // namespace
 
 std::array<Exact_rational, 3> exact_direction(const MutualTessellation& m, const TessellationNode& node) {
@@ -53,6 +55,18 @@ Exact_rational exact_edge_parameter(const MutualTessellation& m, const Tessellat
   const Point_2& c = uv_of(m, 1 - side)[there.corners[0]];
   const Q dx = Q(p1.x()) - Q(p0.x()), dy = Q(p1.y()) - Q(p0.y());
   return ((Q(c.x()) - Q(p0.x())) * dx + (Q(c.y()) - Q(p0.y())) * dy) / (dx * dx + dy * dy);
+}
+
+Exact_rational exact_sphere_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side) {
+  const MeshPlace& here = place_on(node, side);
+  if (here.kind != MeshPlace::Kind::edge)
+    throw PreconditionError("exact_sphere_edge_parameter: the node is not on an edge there");
+  const std::vector<Point_3>& sphere = side == 0 ? m.sphere_a : m.sphere_b;
+  const Q3 r = exact_direction(m, node);
+  // (s0 + t (s1 - s0)) x r = 0; dotted with n = s0 x s1: t = -det[s0, r, n] / det[s1 - s0, r, n].
+  const Q3 s0 = rational(sphere[here.corners[0]]), s1 = rational(sphere[here.corners[1]]);
+  const Q3 n = cross(s0, s1);
+  return -dot(cross(s0, r), n) / dot(cross(minus(s1, s0), r), n);
 }
 
 std::pair<Exact_rational, Exact_rational> exact_position(const MutualTessellation& m, const TessellationNode& node) {

@@ -68,6 +68,12 @@ std::array<Exact_rational, 3> exact_direction(const MutualTessellation& m, const
 // that edge, (1 - t) corners[0] + t corners[1]. \pre the node's place there is an edge.
 Exact_rational exact_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side);
 
+// The same for a sphere overlay: the parameter t of the chord point s0 + t (s1 - s0)
+// of the edge's sphere images that the node's ray meets (the central projection the
+// sphere certificate checks), which is the parameter of the surface point on the
+// mesh edge. \pre the node's place on `side` is an edge.
+Exact_rational exact_sphere_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side);
+
 // For a vertex of one mesh inside a face of the other: its exact barycentric weights
 // over the face's corners (they sum to one). `place` is from a_vertex_in_b (side 1) or
 // b_vertex_in_a (side 0), `point` the vertex's position.

@@ -10,6 +10,7 @@ add_executable(ism_tests
   algorithms/test_cgal_parameterization.cpp
   algorithms/test_planar_overlay.cpp
   algorithms/test_sphere_overlay.cpp
+  algorithms/test_map_from_overlay.cpp
   validation/test_embedding_certificate.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)

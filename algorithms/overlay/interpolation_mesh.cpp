@@ -72,17 +72,10 @@ Point_3 surface_of_ray(const MutualTessellation& m, int side, const Mesh& mesh, 
 // The surface point of a sphere-overlay node on one mesh.
 Point_3 sphere_node_on_surface(const MutualTessellation& m, const TessellationNode& node, int side, const Mesh& mesh) {
   const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
-  const std::vector<Point_3>& sphere = side == 0 ? m.sphere_a : m.sphere_b;
   if (place.kind == MeshPlace::Kind::vertex) return mesh.point(Vertex_index(place.corners[0]));
   const Q3 r = exact_direction(m, node);
   if (place.kind == MeshPlace::Kind::face) return surface_of_ray(m, side, mesh, place.element, r);
-  // On the edge s0 -> s1: the chord point s0 + t (s1 - s0) on the ray r solves
-  // (s0 + t (s1 - s0)) x r = 0; dotted with n = s0 x s1, t = -det[s0, r, n] / det[s1 - s0, r, n].
-  const Q3 s0 = rational(sphere[place.corners[0]]), s1 = rational(sphere[place.corners[1]]);
-  const Q3 n{s0[1] * s1[2] - s0[2] * s1[1], s0[2] * s1[0] - s0[0] * s1[2], s0[0] * s1[1] - s0[1] * s1[0]};
-  const Q3 d{s1[0] - s0[0], s1[1] - s0[1], s1[2] - s0[2]};
-  const Q t = -det3(s0, r, n) / det3(d, r, n);
-  return point_on_edge(mesh, place, t);
+  return point_on_edge(mesh, place, exact_sphere_edge_parameter(m, node, side));
 }
 
 }  // namespace

@@ -1,0 +1,152 @@
+#include "algorithms/map/map_builder.h"
+
+#include "kernel/error.h"
+#include "kernel/mesh_hash.h"
+#include "kernel/predicates.h"
+
+namespace ism {
+namespace {
+
+using Q = Exact_rational;
+
+MapMesh embed(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles) {
+  return {points, triangles, mesh_hash(points, triangles)};
+}
+
+// A node's rounded homogeneous coordinates in the frame of face f (weights over f's
+// corners), as a point for the exact det[u, v, w] predicate. \pre the place is on f's
+// closure.
+Point_3 frame_coordinates(const MapPlace& place, const Triangle& face) {
+  std::array<double, 3> w{0.0, 0.0, 0.0};
+  switch (place.kind) {
+    case MapPlace::Kind::face:
+      w = place.weights;
+      break;
+    case MapPlace::Kind::edge:
+    case MapPlace::Kind::vertex: {
+      const int count = place.kind == MapPlace::Kind::edge ? 2 : 1;
+      for (int i = 0; i < count; ++i)
+        for (int k = 0; k < 3; ++k)
+          if (face[k] == place.ids[i]) w[k] = place.weights[i];
+      break;
+    }
+  }
+  return {w[0], w[1], w[2]};
+}
+
+// The bytes of a node's fields (not of the struct, whose padding is indeterminate).
+std::string node_key(const MapNode& node) {
+  std::string key;
+  for (const MapPlace* place : {&node.on_a, &node.on_b}) {
+    key += static_cast<char>(place->kind);
+    key.append(reinterpret_cast<const char*>(place->ids.data()), sizeof place->ids);
+    key.append(reinterpret_cast<const char*>(place->weights.data()), sizeof place->weights);
+  }
+  return key;
+}
+
+}  // namespace
+
+MapBuilder::MapBuilder(const std::vector<Point_3>& points_a, const std::vector<Triangle>& triangles_a,
+                       const std::vector<Point_3>& points_b, const std::vector<Triangle>& triangles_b) {
+  map_.mesh_a = embed(points_a, triangles_a);
+  map_.mesh_b = embed(points_b, triangles_b);
+}
+
+MapPlace MapBuilder::canonical(const ExactPlace& place, const std::vector<Triangle>& triangles) const {
+  const Triangle& corners = triangles.at(place.face);
+  std::array<int, 3> nonzero{};
+  int count = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (CGAL::sign(place.weights[k]) < 0) throw PreconditionError("MapBuilder: negative place weight");
+    if (CGAL::sign(place.weights[k]) > 0) nonzero[count++] = k;
+  }
+  if (count == 0) throw PreconditionError("MapBuilder: place weights are all zero");
+  if (count == 1) return MapPlace::vertex(corners[nonzero[0]]);
+  if (count == 2) {
+    // Edges are written with the smaller vertex first, so the same point reached from
+    // either face gets the same text.
+    int first = nonzero[0], second = nonzero[1];
+    if (corners[first] > corners[second]) std::swap(first, second);
+    return MapPlace::edge(corners[first], corners[second], round_to_double(place.weights[first]),
+                          round_to_double(place.weights[second]));
+  }
+  return MapPlace::face(place.face, round_to_double(place.weights[0]), round_to_double(place.weights[1]),
+                        round_to_double(place.weights[2]));
+}
+
+std::uint32_t MapBuilder::add_node(const ExactPlace& on_a, const ExactPlace& on_b) {
+  MapNode node{canonical(on_a, map_.mesh_a.triangles), canonical(on_b, map_.mesh_b.triangles)};
+  // A rounded weight can underflow to zero only for absurdly small exact weights; such
+  // a place is not canonical and the certificate would refuse it, so say so here.
+  for (const MapPlace* place : {&node.on_a, &node.on_b})
+    for (int k = 0; k < (place->kind == MapPlace::Kind::face ? 3 : place->kind == MapPlace::Kind::edge ? 2 : 0); ++k)
+      if (!(place->weights[k] > 0.0)) throw PreconditionError("MapBuilder: a place weight rounds to zero");
+  // Nodes on tile or cell boundaries are reached from several sides; equal places are
+  // one node (the places are canonical, so equal points give equal keys).
+  std::string key = node_key(node);
+  const auto [found, is_new] = node_index_.emplace(std::move(key), static_cast<std::uint32_t>(map_.nodes.size()));
+  if (!is_new) return found->second;
+  map_.nodes.push_back(node);
+  exact_.push_back({on_a, on_b});
+  return static_cast<std::uint32_t>(map_.nodes.size() - 1);
+}
+
+void MapBuilder::add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw) {
+  cells_.push_back({face_a, face_b, nodes_ccw});
+}
+
+bool MapBuilder::fan_is_positive(const PendingCell& cell, std::size_t first) const {
+  const std::size_t n = cell.nodes.size();
+  for (int side = 0; side < 2; ++side) {
+    const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
+    const auto coordinates = [&](std::size_t k) {
+      const MapNode& node = map_.nodes[cell.nodes[(first + k) % n]];
+      return frame_coordinates(side == 0 ? node.on_a : node.on_b, face);
+    };
+    const Point_3 apex = coordinates(0);
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      if (orientation_3_origin(apex, coordinates(k), coordinates(k + 1)) != Orientation::positive) return false;
+  }
+  return true;
+}
+
+InterSurfaceMap MapBuilder::finish(std::string options_json) {
+  map_.options_json = std::move(options_json);
+  for (const PendingCell& cell : cells_) {
+    const std::size_t n = cell.nodes.size();
+    std::size_t first = n;
+    for (std::size_t k = 0; k < n && first == n; ++k)
+      if (fan_is_positive(cell, k)) first = k;
+    if (first < n) {
+      std::vector<std::uint32_t> rotated(n);
+      for (std::size_t k = 0; k < n; ++k) rotated[k] = cell.nodes[(first + k) % n];
+      map_.add_cell(cell.face_a, cell.face_b, rotated);
+      continue;
+    }
+    // Split around the exact centroid, which lies strictly inside both faces' parts
+    // of the (convex) cell; its places are face places of the cell's two faces.
+    std::array<ExactPlace, 2> centre{ExactPlace{cell.face_a, {0, 0, 0}}, ExactPlace{cell.face_b, {0, 0, 0}}};
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<Triangle>& triangles = side == 0 ? map_.mesh_a.triangles : map_.mesh_b.triangles;
+      const Triangle& face = triangles[centre[side].face];
+      for (std::uint32_t node : cell.nodes) {
+        const ExactPlace& place = exact_[node][side];
+        const Triangle& from = triangles[place.face];
+        for (int i = 0; i < 3; ++i) {
+          if (CGAL::sign(place.weights[i]) == 0) continue;
+          for (int k = 0; k < 3; ++k)
+            if (face[k] == from[i]) centre[side].weights[k] += place.weights[i];
+        }
+      }
+      for (Q& w : centre[side].weights) w /= Q(static_cast<int>(n));
+    }
+    const std::uint32_t middle = add_node(centre[0], centre[1]);
+    for (std::size_t k = 0; k < n; ++k) map_.add_cell(cell.face_a, cell.face_b, {middle, cell.nodes[k], cell.nodes[(k + 1) % n]});
+    ++centroid_splits_;
+  }
+  cells_.clear();
+  return std::move(map_);
+}
+
+}  // namespace ism

@@ -1,0 +1,73 @@
+// MapBuilder: turns an exact mutual tessellation into an InterSurfaceMap
+// (kernel/inter_surface_map.h), the one place where the overlay's exact rationals are
+// rounded to the doubles a map file stores.
+//
+// Callers give each node's exact place on the original meshes as weights over the
+// corners of one face (ExactPlace; zeros allowed) and each cell as a counterclockwise
+// node list. The builder
+//  - makes places canonical: a zero weight moves the node to the edge or vertex it
+//    lies on, so a point on an edge is one node shared by the faces on both sides;
+//  - rounds each weight once, to nearest; the rounded doubles then define the map;
+//  - chooses each cell's first node so that its fan is strictly counterclockwise in
+//    both faces after rounding (decided by exact predicates on the rounded weights);
+//    a cell without such a corner (straight angles, or a sliver that rounding bent) is
+//    split into triangles around a new node at its exact centroid.
+// Whether the result is bijective is decided afterwards by the certificate, never
+// here: a cell that no choice repairs is emitted as it is and the map will fail to
+// certify.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "kernel/inter_surface_map.h"
+#include "kernel/kernels.h"
+
+namespace ism {
+
+// An exact point of a mesh: weights over the corners of face `face` (in the mesh's
+// triangle order), non-negative, summing to one.
+struct ExactPlace {
+  std::uint32_t face = 0;
+  std::array<Exact_rational, 3> weights;
+};
+
+class MapBuilder {
+ public:
+  // The meshes the places refer to (embedded in the map, hashed).
+  MapBuilder(const std::vector<Point_3>& points_a, const std::vector<Triangle>& triangles_a,
+             const std::vector<Point_3>& points_b, const std::vector<Triangle>& triangles_b);
+
+  // Adds a node and returns its index; a node whose canonical places equal an earlier
+  // node's is that node. \pre weights non-negative, summing to one.
+  std::uint32_t add_node(const ExactPlace& on_a, const ExactPlace& on_b);
+
+  // Adds a cell lying in face_a of A and face_b of B, nodes counterclockwise.
+  void add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw);
+
+  // The map; cells whose fans are fixed up as described above. The builder is spent.
+  InterSurfaceMap finish(std::string options_json);
+
+  std::size_t centroid_splits() const { return centroid_splits_; }
+  const std::vector<Triangle>& triangles_a() const { return map_.mesh_a.triangles; }
+  const std::vector<Triangle>& triangles_b() const { return map_.mesh_b.triangles; }
+
+ private:
+  struct PendingCell {
+    std::uint32_t face_a, face_b;
+    std::vector<std::uint32_t> nodes;
+  };
+  MapPlace canonical(const ExactPlace& place, const std::vector<Triangle>& triangles) const;
+  bool fan_is_positive(const PendingCell& cell, std::size_t first) const;
+
+  InterSurfaceMap map_;
+  std::vector<std::array<ExactPlace, 2>> exact_;  // per node: exact places on A and B
+  std::vector<PendingCell> cells_;
+  std::unordered_map<std::string, std::uint32_t> node_index_;
+  std::size_t centroid_splits_ = 0;
+};
+
+}  // namespace ism

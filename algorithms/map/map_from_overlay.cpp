@@ -1,0 +1,127 @@
+#include "algorithms/map/map_from_overlay.h"
+
+#include "kernel/error.h"
+
+namespace ism {
+namespace {
+
+using Q = Exact_rational;
+
+// A non-border face at vertex v (every vertex of a valid mesh has one).
+Face_index face_at(const Mesh& mesh, Vertex_index v) {
+  for (Halfedge_index h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+    if (!mesh.is_border(h)) return mesh.face(h);
+  throw PreconditionError("add_overlay: an isolated vertex");
+}
+
+// The exact place, on the tessellated mesh, of an overlay node: weights over the
+// corners of one of its faces.
+ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationNode& node, int side,
+                                OverlayDomain domain, const Mesh& mesh) {
+  const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
+  const auto over_face = [&](Face_index f, const std::array<std::uint32_t, 3>& ids, const std::array<Q, 3>& w) {
+    ExactPlace out{static_cast<std::uint32_t>(f.idx()), {0, 0, 0}};
+    const auto corners = face_corners(f, mesh);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k)
+        if (corners[k].idx() == ids[i]) out.weights[k] += w[i];
+    return out;
+  };
+  switch (place.kind) {
+    case MeshPlace::Kind::vertex:
+      return over_face(face_at(mesh, Vertex_index(place.corners[0])), {place.corners[0], place.corners[0], place.corners[0]},
+                       {1, 0, 0});
+    case MeshPlace::Kind::edge: {
+      const Q t = domain == OverlayDomain::planar ? exact_edge_parameter(m, node, side)
+                                                  : exact_sphere_edge_parameter(m, node, side);
+      Halfedge_index h(place.element);
+      if (mesh.is_border(h)) h = mesh.opposite(h);
+      return over_face(mesh.face(h), {place.corners[0], place.corners[1], place.corners[1]}, {Q(1) - t, t, 0});
+    }
+    case MeshPlace::Kind::face: {
+      std::array<Q, 3> w;
+      if (domain == OverlayDomain::planar) {
+        // The vertex of the other mesh inside this face: its own domain point.
+        const MeshPlace& there = side == 0 ? node.on_b : node.on_a;
+        const Point_2& p = (side == 0 ? m.uv_b : m.uv_a)[there.corners[0]];
+        w = exact_face_weights(m, place, side, p);
+      } else {
+        w = exact_sphere_face_weights(m, place, side, exact_direction(m, node));
+      }
+      return over_face(Face_index(place.element), place.corners, w);
+    }
+  }
+  throw PreconditionError("add_overlay: unknown place kind");
+}
+
+// Carries a place of a tessellated mesh to its original mesh.
+ExactPlace to_original(const ExactPlace& place, const Mesh& mesh, const Refinement& refine,
+                       const std::vector<Triangle>& original_triangles) {
+  ExactPlace out{refine.face_original.at(place.face), {0, 0, 0}};
+  const Triangle& frame = original_triangles.at(out.face);
+  const auto corners = face_corners(Face_index(place.face), mesh);
+  for (int i = 0; i < 3; ++i) {
+    if (CGAL::sign(place.weights[i]) == 0) continue;
+    const ExactPlace& corner = refine.vertex_place.at(corners[i].idx());
+    const Triangle& from = original_triangles.at(corner.face);
+    for (int j = 0; j < 3; ++j) {
+      if (CGAL::sign(corner.weights[j]) == 0) continue;
+      int slot = -1;
+      for (int k = 0; k < 3; ++k)
+        if (frame[k] == from[j]) slot = k;
+      if (slot < 0) throw PreconditionError("add_overlay: a refined face leaves its original face");
+      out.weights[slot] += place.weights[i] * corner.weights[j];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Refinement identity_refinement(const Mesh& mesh) {
+  Refinement out;
+  out.vertex_place.reserve(mesh.number_of_vertices());
+  for (Vertex_index v : mesh.vertices()) {
+    const Face_index f = face_at(mesh, v);
+    const auto c = face_corners(f, mesh);
+    ExactPlace place{static_cast<std::uint32_t>(f.idx()), {0, 0, 0}};
+    for (int k = 0; k < 3; ++k)
+      if (c[k] == v) place.weights[k] = 1;
+    out.vertex_place.push_back(place);
+  }
+  for (Face_index f : mesh.faces()) out.face_original.push_back(static_cast<std::uint32_t>(f.idx()));
+  return out;
+}
+
+std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessellation& m, OverlayDomain domain,
+                                       const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
+                                       const Refinement& refine_b) {
+  const std::vector<Triangle>& original_a = builder.triangles_a();
+  const std::vector<Triangle>& original_b = builder.triangles_b();
+  std::vector<std::uint32_t> index;
+  index.reserve(m.nodes.size());
+  for (const TessellationNode& node : m.nodes) {
+    const ExactPlace a = to_original(place_on_tessellated(m, node, 0, domain, mesh_a), mesh_a, refine_a, original_a);
+    const ExactPlace b = to_original(place_on_tessellated(m, node, 1, domain, mesh_b), mesh_b, refine_b, original_b);
+    index.push_back(builder.add_node(a, b));
+  }
+  std::vector<std::uint32_t> cell;
+  for (const TessellationCell& c : m.cells) {
+    cell.clear();
+    for (std::uint32_t node : c.nodes) cell.push_back(index[node]);
+    builder.add_cell(refine_a.face_original.at(c.face_a), refine_b.face_original.at(c.face_b), cell);
+  }
+  return index;
+}
+
+InterSurfaceMap map_from_sphere_overlay(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b,
+                                        std::string options_json, std::size_t* centroid_splits) {
+  MapBuilder builder(mesh_points(mesh_a), mesh_triangles(mesh_a), mesh_points(mesh_b), mesh_triangles(mesh_b));
+  add_overlay(builder, m, OverlayDomain::sphere, mesh_a, identity_refinement(mesh_a), mesh_b,
+              identity_refinement(mesh_b));
+  InterSurfaceMap map = builder.finish(std::move(options_json));
+  if (centroid_splits) *centroid_splits = builder.centroid_splits();
+  return map;
+}
+
+}  // namespace ism

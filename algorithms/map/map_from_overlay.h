@@ -1,0 +1,39 @@
+// From an exact overlay (algorithms/overlay/overlay.h) to an InterSurfaceMap on the
+// original meshes: every node's exact place on each tessellated mesh, carried to the
+// original mesh when the tessellated mesh is a refinement of it (boundary merging,
+// partition tiles), then rounded once by MapBuilder.
+#pragma once
+
+#include <vector>
+
+#include "algorithms/map/map_builder.h"
+#include "kernel/mesh.h"
+#include "kernel/mutual_tessellation.h"
+
+namespace ism {
+
+// How a tessellated mesh sits in an original mesh: each of its vertices as an exact
+// place of the original, and each of its faces inside one original face. The identity
+// refinement of a mesh is `identity_refinement(mesh)`.
+struct Refinement {
+  std::vector<ExactPlace> vertex_place;      // per tessellated vertex
+  std::vector<std::uint32_t> face_original;  // per tessellated face
+};
+
+Refinement identity_refinement(const Mesh& mesh);
+
+enum class OverlayDomain { planar, sphere };
+
+// Adds the overlay's nodes and cells to `builder`. `mesh_a`, `mesh_b` are the meshes
+// the overlay was computed on (uv or sphere positions in `m`), `refine_a`, `refine_b`
+// how they sit in the builder's original meshes. Returns the builder index of every
+// overlay node.
+std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessellation& m, OverlayDomain domain,
+                                       const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
+                                       const Refinement& refine_b);
+
+// The map of a sphere overlay of two meshes (Alexa 2002, section 4.4).
+InterSurfaceMap map_from_sphere_overlay(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b,
+                                        std::string options_json, std::size_t* centroid_splits = nullptr);
+
+}  // namespace ism

@@ -1,0 +1,62 @@
+#include "algorithms/morph/morph.h"
+
+#include "kernel/error.h"
+
+namespace ism {
+
+Point_3 place_position(const MapPlace& place, const MapMesh& mesh) {
+  using Q = Exact_rational;
+  if (place.kind == MapPlace::Kind::vertex) return mesh.points.at(place.ids[0]);
+  std::array<std::uint32_t, 3> corners{};
+  int count = 0;
+  if (place.kind == MapPlace::Kind::edge) {
+    corners = {place.ids[0], place.ids[1], 0};
+    count = 2;
+  } else {
+    const Triangle& t = mesh.triangles.at(place.ids[0]);
+    corners = {t[0], t[1], t[2]};
+    count = 3;
+  }
+  Q sum = 0, x = 0, y = 0, z = 0;
+  for (int k = 0; k < count; ++k) {
+    const Q w(place.weights[k]);
+    const Point_3& p = mesh.points.at(corners[k]);
+    sum += w;
+    x += w * Q(p.x());
+    y += w * Q(p.y());
+    z += w * Q(p.z());
+  }
+  return {round_to_double(x / sum), round_to_double(y / sum), round_to_double(z / sum)};
+}
+
+MorphMesh morph_mesh(const InterSurfaceMap& map) {
+  MorphMesh out;
+  out.on_a.reserve(map.nodes.size());
+  out.on_b.reserve(map.nodes.size());
+  for (const MapNode& node : map.nodes) {
+    out.on_a.push_back(place_position(node.on_a, map.mesh_a));
+    out.on_b.push_back(place_position(node.on_b, map.mesh_b));
+  }
+  for (std::size_t c = 0; c < map.cell_count(); ++c) {
+    const std::uint32_t begin = map.cell_offsets[c], end = map.cell_offsets[c + 1];
+    for (std::uint32_t k = begin + 1; k + 1 < end; ++k)
+      out.triangles.push_back({map.cell_nodes[begin], map.cell_nodes[k], map.cell_nodes[k + 1]});
+  }
+  return out;
+}
+
+std::vector<Point_3> morph_frame(const MorphMesh& morph, double t) {
+  if (!(t >= 0.0 && t <= 1.0)) throw PreconditionError("morph_frame: t must lie in [0, 1]");
+  if (t == 0.0) return morph.on_a;
+  if (t == 1.0) return morph.on_b;
+  std::vector<Point_3> frame;
+  frame.reserve(morph.on_a.size());
+  const double s = 1.0 - t;
+  for (std::size_t i = 0; i < morph.on_a.size(); ++i) {
+    const Point_3 &a = morph.on_a[i], &b = morph.on_b[i];
+    frame.emplace_back(s * a.x() + t * b.x(), s * a.y() + t * b.y(), s * a.z() + t * b.z());
+  }
+  return frame;
+}
+
+}  // namespace ism
