@@ -3,6 +3,7 @@
 add_library(ism_algorithms STATIC
   map/map_builder.cpp
   map/map_from_overlay.cpp
+  map/stretch.cpp
   morph/morph.cpp
   overlay/boundary_merge.cpp
   overlay/interpolation_mesh.cpp

@@ -38,7 +38,8 @@ std::vector<Point_2> polygon_for(const BoundarySpec& spec, std::size_t corners) 
       return p;
     }
     case BoundaryShape::convex_polygon: return spec.polygon;
-    case BoundaryShape::circle: break;
+    case BoundaryShape::circle:
+    case BoundaryShape::fixed: break;
   }
   return {};
 }
@@ -131,6 +132,15 @@ std::vector<Vertex_index> default_square_corners(const Mesh& mesh, const std::ve
 std::vector<Point_2> place_boundary(const Mesh& mesh, const std::vector<Vertex_index>& loop_in,
                                     const BoundarySpec& spec) {
   if (loop_in.size() < 3) throw PreconditionError("boundary loop has fewer than 3 vertices");
+  if (spec.shape == BoundaryShape::fixed) {
+    if (spec.positions.size() < loop_in.size()) throw PreconditionError("fixed boundary: positions are missing");
+    std::vector<Point_2> given;
+    for (Vertex_index v : loop_in) {
+      if (v.idx() >= spec.positions.size()) throw PreconditionError("fixed boundary: a vertex has no position");
+      given.push_back(spec.positions[v.idx()]);
+    }
+    return given;
+  }
   std::vector<Vertex_index> corners = spec.corners;
   std::vector<Vertex_index> loop = loop_in;
   if (spec.shape == BoundaryShape::circle) {

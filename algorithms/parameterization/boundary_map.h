@@ -15,6 +15,7 @@ enum class BoundaryShape {
   square,           // the unit square [0,1]^2; four corner vertices
   regular_polygon,  // the regular n-gon inscribed in the unit circle, corner k at angle 2 pi k / n
   convex_polygon,   // a caller-given strictly convex polygon, counterclockwise
+  fixed,            // caller-given positions, one per boundary vertex (tiles of a partition)
 };
 
 struct BoundarySpec {
@@ -26,6 +27,9 @@ struct BoundarySpec {
   std::vector<Vertex_index> corners;
   // convex_polygon only: the corners' positions, counterclockwise, one per corner.
   std::vector<Point_2> polygon;
+  // fixed only: per mesh vertex (indexed by vertex), the position of every boundary
+  // vertex; the caller guarantees they form a strictly convex polygon in loop order.
+  std::vector<Point_2> positions;
   // circle only: the vertex placed at angle 0 (default: the loop's first vertex).
   std::optional<Vertex_index> start;
 };

@@ -1,0 +1,150 @@
+// `ism map A B --method sphere|kanai ... --out M.ismap`: a bijective map between two
+// meshes, certified exactly (validation/map_certificate.h) before it is written.
+//
+//  - sphere (genus 0, closed): both meshes mapped to the sphere and overlaid exactly
+//    (Alexa 2002, sections 3.2 and 4.4); feature points are not used.
+//  - kanai (any genus, with or without boundary): a consistent partition from the
+//    feature correspondences, each pair of tiles embedded in one disk and overlaid
+//    exactly, the tiles stitched into one mutual tessellation (Kanai et al. 2000).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/map/map_from_overlay.h"
+#include "algorithms/overlay/overlay.h"
+#include "algorithms/parameterization/sphere_map.h"
+#include "experiments/cli/commands.h"
+#include "experiments/cli/map_pipeline.h"
+#include "kernel/error.h"
+#include "kernel/io/map_file.h"
+#include "kernel/mesh_hash.h"
+#include "validation/embedding_certificate.h"
+#include "validation/map_certificate.h"
+
+namespace ism::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct MapArgs {
+  std::string a, b, out, method = "kanai", sphere_method = "auto", disk_method = "eck";
+  FeatureArgs features;
+  bool json = false, write_uncertified = false;
+};
+
+std::vector<Point_3> certified_sphere_map(const Mesh& mesh, const std::string& file, const std::string& method) {
+  SphereMapOptions options;
+  options.method = sphere_method_from_string(method);
+  const SphereMap map = map_to_sphere(mesh, options);
+  const EmbeddingCertificate certificate = certify_sphere_embedding(mesh, map.xyz);
+  if (!certificate.valid) throw InputError(file, "no certified sphere map: " + certificate.failure);
+  return map.xyz;
+}
+
+MapBuild build_sphere_map(const MapArgs& args, const Mesh& mesh_a, const Mesh& mesh_b) {
+  MapBuild build;
+  for (const auto& [mesh, file] : {std::pair<const Mesh&, const std::string&>{mesh_a, args.a}, {mesh_b, args.b}}) {
+    if (!CGAL::is_closed(mesh) ||
+        static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                static_cast<long>(mesh.number_of_faces()) != 2)
+      throw InputError(file, "--method sphere needs a closed genus-0 mesh (use --method kanai)");
+  }
+  auto start = Clock::now();
+  std::cerr << "map: sphere maps of " << args.a << " and " << args.b << "\n";
+  const std::vector<Point_3> xyz_a = certified_sphere_map(mesh_a, args.a, args.sphere_method);
+  const std::vector<Point_3> xyz_b = certified_sphere_map(mesh_b, args.b, args.sphere_method);
+  build.seconds["parameterize"] = seconds_since(start);
+  start = Clock::now();
+  std::cerr << "map: exact overlay on the sphere\n";
+  const MutualTessellation m = overlay_sphere({mesh_a, xyz_a}, {mesh_b, xyz_b});
+  build.crossings = m.crossings;
+  build.seconds["overlay"] = seconds_since(start);
+  start = Clock::now();
+  nlohmann::ordered_json options;
+  options["method"] = "sphere";
+  options["sphere_method"] = args.sphere_method;
+  build.map = map_from_sphere_overlay(m, mesh_a, mesh_b, options.dump(), &build.centroid_splits);
+  build.seconds["build_map"] = seconds_since(start);
+  return build;
+}
+
+int run_map(const MapArgs& args) {
+  const auto start = Clock::now();
+  for (const std::string& input : {args.a, args.b}) {
+    std::error_code error;
+    if (args.out == input || std::filesystem::equivalent(args.out, input, error))
+      throw InputError(args.out, "--out would overwrite an input");
+  }
+  auto stage = Clock::now();
+  const Mesh mesh_a = read_mesh(args.a);
+  const Mesh mesh_b = read_mesh(args.b);
+  const double read_seconds = seconds_since(stage);
+  MapBuild build = args.method == "sphere" ? build_sphere_map(args, mesh_a, mesh_b)
+                                           : build_kanai_map(args.a, args.b, mesh_a, mesh_b, args.features, args.disk_method);
+  stage = Clock::now();
+  std::cerr << "map: certifying " << build.map.cell_count() << " cells\n";
+  const MapCertificate certificate = certify_map(build.map);
+  const double certify_seconds = seconds_since(stage);
+  stage = Clock::now();
+  const bool write = certificate.valid || args.write_uncertified;
+  if (write) write_map(args.out, build.map);
+  const double write_seconds = seconds_since(stage);
+
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["method"] = args.method;
+    j["mesh_a"] = {{"file", args.a}, {"hash", hash_hex(build.map.mesh_a.hash)}};
+    j["mesh_b"] = {{"file", args.b}, {"hash", hash_hex(build.map.mesh_b.hash)}};
+    j["nodes"] = build.map.nodes.size();
+    j["cells"] = build.map.cell_count();
+    j["crossings"] = build.crossings;
+    j["patches"] = build.map.has_partition ? build.map.partition.patches : 0;
+    j["paths"] = build.map.has_partition ? build.map.partition.paths.size() : 0;
+    j["inserted_features"] = build.inserted_features;
+    j["centroid_splits"] = build.centroid_splits;
+    j["certified"] = certificate.valid;
+    j["certificate"] = certificate_summary(certificate);
+    nlohmann::ordered_json seconds;
+    seconds["read"] = read_seconds;
+    for (const auto& [name, value] : build.seconds) seconds[name] = value;
+    seconds["certify"] = certify_seconds;
+    seconds["write"] = write_seconds;
+    j["seconds"] = seconds;
+    j["total_seconds"] = seconds_since(start);
+    j["output"] = write ? nlohmann::ordered_json(args.out) : nlohmann::ordered_json(nullptr);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << (certificate.valid ? "certified" : "NOT certified") << ": " << build.map.cell_count() << " cells, "
+              << build.map.nodes.size() << " nodes";
+    if (build.map.has_partition) std::cout << ", " << build.map.partition.patches << " patches";
+    std::cout << "\n";
+    if (!certificate.valid) std::cout << "  " << certificate.message << "\n";
+    if (write) std::cout << "wrote " << args.out << "\n";
+  }
+  return certificate.valid ? 0 : 1;
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, Action& run) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* cmd = app.add_subcommand("map", "compute and certify a bijective map between two meshes");
+  cmd->add_option("A", args->a, "first mesh (OBJ, OFF, PLY, STL)")->required();
+  cmd->add_option("B", args->b, "second mesh, same genus and boundary count")->required();
+  cmd->add_option("--method", args->method, "kanai (any genus, needs features) or sphere (closed genus 0)")
+      ->capture_default_str()->check(CLI::IsMember({"kanai", "sphere"}));
+  add_feature_options(*cmd, args->features);
+  cmd->add_option("--disk-method", args->disk_method, "tile embedding: eck, tutte, floater, harmonic, meanvalue, area")
+      ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));
+  cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, simplify, tutte-lift")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "simplify", "tutte-lift"}));
+  cmd->add_option("--out", args->out, "the map file to write (.ismap, docs/map-format.md)")->required();
+  cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");
+  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->callback([&run, args] { run = [args] { return run_map(*args); }; });
+}
+
+}  // namespace ism::cli
