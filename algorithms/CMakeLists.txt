@@ -1,10 +1,16 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
 add_library(ism_algorithms STATIC
+  geodesic/shortest_path.cpp
+  geodesic/steiner_graph.cpp
   overlay/boundary_merge.cpp
   overlay/interpolation_mesh.cpp
   overlay/overlay.cpp
   overlay/segment_trace.cpp
+  partition/consistent_partition.cpp
+  partition/feature_input.cpp
+  partition/path_network.cpp
+  partition/refined_mesh.cpp
   parameterization/area_preserving.cpp
   parameterization/boundary_map.cpp
   parameterization/disk_map.cpp

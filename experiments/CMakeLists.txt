@@ -5,6 +5,7 @@ add_executable(ism
   cli/command_info.cpp
   cli/command_overlay.cpp
   cli/command_param.cpp
+  cli/command_partition.cpp
 )
 target_link_libraries(ism PRIVATE ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.

@@ -7,6 +7,7 @@ add_library(ism_kernel STATIC
   mutual_tessellation.cpp
   surface_point.cpp
   boundary_loops.cpp
+  face_barycentric.cpp
   io/read_mesh.cpp
   io/write_mesh.cpp
   io/read_obj.cpp

@@ -14,5 +14,6 @@ using Action = std::function<int()>;
 void add_info_command(CLI::App& app, Action& run);
 void add_param_command(CLI::App& app, Action& run);
 void add_overlay_command(CLI::App& app, Action& run);
+void add_partition_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

@@ -27,4 +27,27 @@ void write_obj(const std::string& path, const std::vector<Point_3>& points, cons
   if (!out) throw InputError(path, "write error");
 }
 
+void write_ply(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
+               const std::vector<std::pair<std::string, std::vector<int>>>& face_ints,
+               const std::vector<std::string>& comment) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, "cannot be opened for writing");
+  out << "ply\nformat ascii 1.0\n";
+  for (const std::string& line : comment) out << "comment " << line << "\n";
+  out << "element vertex " << points.size() << "\nproperty double x\nproperty double y\nproperty double z\n";
+  out << "element face " << triangles.size() << "\nproperty list uchar int vertex_indices\n";
+  for (const auto& property : face_ints) out << "property int " << property.first << "\n";
+  out << "end_header\n";
+  for (const Point_3& p : points) {
+    out << exact_decimal(p.x()) << " " << exact_decimal(p.y()) << " " << exact_decimal(p.z()) << "\n";
+  }
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    out << "3 " << triangles[f][0] << " " << triangles[f][1] << " " << triangles[f][2];
+    for (const auto& property : face_ints) out << " " << property.second[f];
+    out << "\n";
+  }
+  out.flush();
+  if (!out) throw InputError(path, "write error");
+}
+
 }  // namespace ism

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kernel/kernels.h"
@@ -20,5 +21,12 @@ std::string exact_decimal(double x);
 void write_obj(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
                const std::vector<std::string>& header = {});
 
+// Writes an ascii PLY with `points` (doubles as exact_decimal) and 0-based `triangles`,
+// plus one integer face property per entry of `face_ints` (name, one value per
+// triangle), e.g. {"patch", ...}, after `comment` lines. \throw InputError when the
+// file cannot be written. \pre every property has one value per triangle.
+void write_ply(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
+               const std::vector<std::pair<std::string, std::vector<int>>>& face_ints = {},
+               const std::vector<std::string>& comment = {});
 
 }  // namespace ism

@@ -1,0 +1,59 @@
+// The Steiner graph of a triangle mesh for approximate geodesics (Kanai et al. 2000,
+// "Approximate shortest path", after Lanthier et al.): nodes are the mesh vertices plus
+// k Steiner points on every edge, arcs join two nodes on the boundary of a common face
+// (never two points of one edge unless they are neighbours along it), weighted by their
+// Euclidean 3D distance. Arcs are enumerated on the fly, nothing is stored per arc.
+//
+// k = clamp(round(2 len / mean), 1, max_points_per_edge) for an edge of length len,
+// where mean is the mean edge length of the ORIGINAL mesh (passed in, so that a refined
+// mesh keeps the original density instead of refining forever). Points are spaced
+// evenly, t = i / (k + 1) along halfedge(e).
+//
+// Network edges (blocked) get no Steiner point and no arc along them, so a path in this
+// graph can never cross or run along them: crossing becomes a combinatorial fact.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "kernel/mesh.h"
+
+namespace ism {
+
+struct SteinerGraphOptions {
+  double mean_edge_length = 0.0;  // 0: the mean edge length of the mesh given
+  int max_points_per_edge = 4;
+};
+
+struct SteinerGraph {
+  const Mesh* mesh = nullptr;
+  std::vector<char> blocked_edge;          // by edge index
+  std::vector<std::uint32_t> first_node;   // by edge index: first Steiner node id
+  std::vector<std::uint8_t> points;        // by edge index: its number of Steiner points
+  std::vector<std::uint32_t> node_edge;    // by node id - vertices: the edge of a Steiner node
+  std::vector<double> node_t;              // same: parameter along halfedge(edge)
+  std::vector<Point_3> node_position;      // by node id (vertices first)
+
+  std::size_t size() const { return node_position.size(); }
+  bool is_vertex(std::uint32_t node) const { return node < mesh->number_of_vertices(); }
+};
+
+// One arc leaving a node: the node reached, and either the face it crosses (interior
+// arc) or the halfedge it runs along (edge arc, face = null).
+struct SteinerArc {
+  std::uint32_t to;
+  Face_index face;
+  Halfedge_index along;
+};
+
+// \pre mesh is a triangle mesh; blocked_edge is empty or has one entry per edge.
+SteinerGraph build_steiner_graph(const Mesh& mesh, const std::vector<char>& blocked_edge,
+                                 const SteinerGraphOptions& options = {});
+
+// Calls visit(arc) for every arc leaving `node`, in a deterministic order.
+void for_each_arc(const SteinerGraph& graph, std::uint32_t node, const std::function<void(const SteinerArc&)>& visit);
+
+double mean_edge_length(const Mesh& mesh);
+
+}  // namespace ism

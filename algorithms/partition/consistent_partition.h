@@ -1,0 +1,52 @@
+// Consistent partitioning of two meshes from corresponding features (Schreiner et al.,
+// Inter-Surface Mapping 2004, slides 10-14 / Sec. 3, after Praun et al. 2001).
+//
+// Candidate paths between all feature pairs are traced on A (Steiner-graph Dijkstra,
+// network edges and vertices blocked) and tried in increasing length. A candidate is
+// accepted only on both meshes at once:
+//  (1) no crossing: traced with the network blocked; a stored trace cut by a newer path
+//      is re-traced (counters.retraced_crossing);
+//  (2) same sector: B's path is traced inside the sectors (gaps between consecutive
+//      path ends) that A's path uses at both endpoints;
+//  (3) spanning tree first (union-find), then only paths that split no network face
+//      (checked on both meshes) until every network face is a disk, then separating
+//      paths until every face is a triangle (3 sides, none with fewer).
+// Boundary loops are paths from the start (a loop without a feature gets one; loops
+// without features are matched by decreasing vertex count). When the queue runs dry
+// before every face is a triangle, a feature is inserted on both meshes at the centre
+// of the first unfinished network face (the refined face farthest from its boundary,
+// found on each mesh inside the corresponding face) and tracing resumes.
+//
+// Preconditions: A and B are connected, closed or bounded, oriented manifolds of the
+// same genus and boundary count; features are distinct vertex ids on each mesh.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "algorithms/geodesic/steiner_graph.h"
+#include "kernel/mesh.h"
+#include "kernel/mesh_partition.h"
+
+namespace ism {
+
+struct PartitionOptions {
+  SteinerGraphOptions steiner;  // mean_edge_length is taken per original mesh
+  bool validate_every_step = false;
+  // The certificate (validation/partition_certificate.h cannot be linked here): returns
+  // an empty string when the partition is legal, the failure otherwise. Called at the
+  // end always (when set) and after every accepted path with validate_every_step.
+  std::function<std::string(const MeshPartition&)> validate;
+  std::function<void(const std::string&)> progress;  // one line per event, may be empty
+  std::size_t max_inserted_features = 64;
+};
+
+// Feature pairs (vertex of A, vertex of B); feature id = position in the list.
+MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
+                                     const std::vector<std::pair<std::uint32_t, std::uint32_t>>& features,
+                                     const PartitionOptions& options = {});
+
+}  // namespace ism

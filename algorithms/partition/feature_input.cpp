@@ -1,0 +1,150 @@
+#include "algorithms/partition/feature_input.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "kernel/boundary_loops.h"
+#include "kernel/error.h"
+
+namespace ism {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::uint32_t parse_id(const std::string& token, const std::string& file, std::size_t line) {
+  std::size_t used = 0;
+  unsigned long long v = 0;
+  try {
+    v = std::stoull(token, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != token.size() || token[0] == '-' || v > 0xffffffffull) {
+    throw InputError(file, "'" + token + "' is not a vertex id", "line " + std::to_string(line));
+  }
+  return static_cast<std::uint32_t>(v);
+}
+
+std::ifstream open(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot be opened");
+  return in;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> read_landmarks(const std::string& path) {
+  std::ifstream in = open(path);
+  const bool vts = ends_with(path, ".vts"), pinned = ends_with(path, ".pinned");
+  std::vector<std::uint32_t> ids;
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::string token;
+    if (vts || !pinned) {
+      if (!(words >> token)) continue;
+      ids.push_back(parse_id(token, path, n));
+      if (!vts && (words >> token)) throw InputError(path, "expected one id per line", "line " + std::to_string(n));
+      continue;
+    }
+    while (words >> token) {
+      if (token.rfind("lk", 0) == 0) token = token.substr(2);
+      if (token.empty()) continue;
+      ids.push_back(parse_id(token, path, n));
+    }
+  }
+  if (ids.empty()) throw InputError(path, "lists no landmark");
+  return ids;
+}
+
+FeaturePairs read_feature_pairs(const std::string& path) {
+  std::ifstream in = open(path);
+  FeaturePairs pairs;
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::string a, b, extra;
+    if (!(words >> a)) continue;
+    if (!(words >> b) || (words >> extra)) throw InputError(path, "expected 'iA iB'", "line " + std::to_string(n));
+    pairs.push_back({parse_id(a, path, n), parse_id(b, path, n)});
+  }
+  if (pairs.empty()) throw InputError(path, "lists no feature pair");
+  return pairs;
+}
+
+FeaturePairs pair_landmarks(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, const std::string& file_b) {
+  if (a.size() != b.size()) {
+    throw InputError(file_b, "lists " + std::to_string(b.size()) + " landmarks, the other list " + std::to_string(a.size()));
+  }
+  FeaturePairs pairs;
+  for (std::size_t k = 0; k < a.size(); ++k) pairs.push_back({a[k], b[k]});
+  return pairs;
+}
+
+void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file) {
+  std::set<std::uint32_t> seen[2];
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t id[2] = {pairs[k].first, pairs[k].second};
+    const Mesh* m[2] = {&a, &b};
+    for (int s = 0; s < 2; ++s) {
+      const std::string where = "feature " + std::to_string(k) + " on mesh " + (s == 0 ? "A" : "B");
+      if (id[s] >= m[s]->number_of_vertices()) {
+        throw InputError(file, "vertex " + std::to_string(id[s]) + " is out of range (" + std::to_string(m[s]->number_of_vertices()) + " vertices)", where);
+      }
+      if (!seen[s].insert(id[s]).second) throw InputError(file, "vertex " + std::to_string(id[s]) + " is repeated", where);
+    }
+  }
+}
+
+namespace {
+
+std::size_t components(const Mesh& m) {
+  std::vector<char> seen(m.number_of_vertices(), 0);
+  std::size_t n = 0;
+  for (Vertex_index v0 : m.vertices()) {
+    if (seen[v0.idx()] || m.is_isolated(v0)) continue;
+    ++n;
+    std::vector<Vertex_index> stack{v0};
+    seen[v0.idx()] = 1;
+    while (!stack.empty()) {
+      const Vertex_index v = stack.back();
+      stack.pop_back();
+      for (Vertex_index w : CGAL::vertices_around_target(m.halfedge(v), m)) {
+        if (!seen[w.idx()]) {
+          seen[w.idx()] = 1;
+          stack.push_back(w);
+        }
+      }
+    }
+  }
+  return n;
+}
+
+long long euler(const Mesh& m) {
+  return static_cast<long long>(m.number_of_vertices()) - static_cast<long long>(m.number_of_edges()) +
+         static_cast<long long>(m.number_of_faces());
+}
+
+}  // namespace
+
+void check_partitionable(const Mesh& a, const std::string& file_a, const Mesh& b, const std::string& file_b) {
+  for (const auto& [m, file] : {std::pair<const Mesh*, const std::string*>{&a, &file_a}, {&b, &file_b}}) {
+    if (components(*m) != 1) throw InputError(*file, "has " + std::to_string(components(*m)) + " connected components, partitioning needs one");
+    for (Vertex_index v : m->vertices()) {
+      if (m->is_isolated(v)) throw InputError(*file, "has unreferenced vertex " + std::to_string(v.idx()));
+    }
+  }
+  const std::size_t la = boundary_loops(a).size(), lb = boundary_loops(b).size();
+  if (la != lb) {
+    throw InputError(file_b, "has " + std::to_string(lb) + " boundary loops, " + file_a + " has " + std::to_string(la));
+  }
+  const long long ga = (2 - euler(a) - static_cast<long long>(la)) / 2, gb = (2 - euler(b) - static_cast<long long>(lb)) / 2;
+  if (ga != gb) throw InputError(file_b, "has genus " + std::to_string(gb) + ", " + file_a + " has genus " + std::to_string(ga));
+}
+
+}  // namespace ism

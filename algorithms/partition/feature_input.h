@@ -1,0 +1,35 @@
+// Reading the feature correspondence of `ism partition` and checking that two meshes
+// can be partitioned consistently. Formats (../shared/data/meshes/MANIFEST.md; all ids
+// 0-based vertex indices in file order):
+//  - pair file: one `iA iB` per line, `#` starts a comment;
+//  - landmark list: `.vts` = `id x y z` per line (the id is used), `.pinned` = ids
+//    separated by whitespace, optionally prefixed `lk`, anything else = one id per line;
+//    two lists correspond row by row.
+// Every problem is an InputError(file, problem, where) naming the file at fault.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "kernel/mesh.h"
+
+namespace ism {
+
+using FeaturePairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+std::vector<std::uint32_t> read_landmarks(const std::string& path);
+FeaturePairs read_feature_pairs(const std::string& path);
+// Pairs row by row; InputError(file_b) when the lists differ in length.
+FeaturePairs pair_landmarks(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
+                            const std::string& file_b);
+
+// Out-of-range or repeated ids (InputError naming `file`).
+void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file);
+
+// One connected component each, same genus, same number of boundary loops
+// (InputError naming file_b, or file_a for a mesh that is unusable on its own).
+void check_partitionable(const Mesh& a, const std::string& file_a, const Mesh& b, const std::string& file_b);
+
+}  // namespace ism

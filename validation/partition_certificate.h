@@ -1,0 +1,41 @@
+// Exact certificate of a consistent partition (ISM 2004, "legality conditions";
+// Kanai 2000, tiles). Uses only kernel/ code and the MeshPartition value, never the
+// tracer that built it. Checks, on both meshes:
+//  - "refinement": every refined face is positively oriented in the barycentric
+//    coordinates of its original face (exact orientation_3_origin), so the refined
+//    mesh is a real subdivision of the original;
+//  - "path_endpoints": every path starts and ends at its features' refined vertices;
+//  - "paths_simple": consecutive path vertices are joined by a refined edge, no vertex
+//    or edge repeats inside a path;
+//  - "paths_disjoint": paths share no edge and no vertex except features at their ends,
+//    and no path passes through a feature;
+//  - "cyclic_order": the path ends around every feature come in the same cyclic order
+//    on A and B (combinatorial, from the halfedge rotation);
+//  - "patch_disk": every patch is one connected set of faces whose open interior has
+//    Euler characteristic 1 (a disk) and every face belongs to a patch;
+//  - "patch_sides": walking each patch's boundary with the patch on its left gives
+//    exactly its listed sides in order, on A and on B (isomorphic patch graphs with the
+//    same orientation), and every side of every path bounds exactly one patch.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "kernel/mesh.h"
+#include "kernel/mesh_partition.h"
+
+namespace ism {
+
+struct PartitionCertificate {
+  bool legal = false;
+  std::size_t faces_checked = 0, negative_faces = 0, paths_checked = 0, features_checked = 0, patches_checked = 0;
+  std::string failed_check;  // empty when legal; else one of the names above
+  int failure_side = -1;     // 0 = A, 1 = B
+  long long failure_index = -1;  // the face, path, feature or patch concerned
+  std::string failure;       // a sentence
+};
+
+// \pre original_a / original_b are the meshes the partition was computed from.
+PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b);
+
+}  // namespace ism
