@@ -23,7 +23,7 @@ struct Checker {
       c.failed_check = check;
       c.failure_side = side;
       c.failure_index = index;
-      c.failure = check + ": " + std::string(side == 0 ? "A" : "B") + " " + what;
+      c.failure = check + ": " + std::string(side == 0 ? "A" : "B") + " " + what + " (index " + std::to_string(index) + ")";
     }
     return false;
   }
@@ -102,7 +102,20 @@ struct Checker {
 
   std::vector<std::pair<int, int>> rotation(int s, Vertex_index v) const {
     std::vector<std::pair<int, int>> r;
-    for (Halfedge_index h : outgoing_halfedges_ccw(p.side[s].refined, v)) {
+    // Counterclockwise from the border when there is one (whatever halfedge(v) is).
+    const Mesh& m = p.side[s].refined;
+    Halfedge_index start = m.opposite(m.halfedge(v));
+    for (Halfedge_index h : CGAL::halfedges_around_source(v, m)) {
+      if (m.is_border(m.opposite(h))) start = h;
+    }
+    std::vector<Halfedge_index> out;
+    Halfedge_index h = start;
+    do {
+      out.push_back(h);
+      if (m.is_border(h)) break;
+      h = m.opposite(m.prev(h));
+    } while (h != start);
+    for (Halfedge_index h : out) {
       if (edge_path[s][p.side[s].refined.edge(h).idx()] >= 0) r.push_back(end_of(s, h));
     }
     return r;

@@ -148,6 +148,7 @@ struct Tracer {
   }
 
   void commit_path(int i, int j, NetworkSide&& a, NetworkSide&& b, bool boundary) {
+    // Boundary paths come one loop piece at a time: faces are read once the loops are closed.
     side[0] = std::move(a);
     side[1] = std::move(b);
     ++version;
@@ -158,7 +159,7 @@ struct Tracer {
           if (r.mesh.face(x) != Face_index()) r.face_stamp[r.mesh.face(x).idx()] = version;
         }
       }
-      faces[s] = network_faces(side[s]);
+      if (!boundary) faces[s] = network_faces(side[s]);
     }
     paths.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), boundary});
     parent[find(i)] = find(j);
@@ -174,6 +175,30 @@ struct Tracer {
     const Vertex_index va = side[0].feature_vertex[c.i], vb = side[0].feature_vertex[c.j];
     const auto key_i = sector_of(side[0], va, end_face(0, c.path, false));
     const auto key_j = sector_of(side[0], vb, end_face(0, c.path, true));
+    // A first: most rejections are decided on A alone, before B is traced or copied.
+    const int id = static_cast<int>(paths.size());
+    NetworkSide copy[2] = {side[0], NetworkSide()};
+    NetworkFaces after[2];
+    const auto insert_and_check = [&](int s, const TracedPath& traced) {
+      const InsertedPath ins = insert_path(copy[s].r, *original[s], traced, version + 1);
+      if (!ins.ok) {
+        ++counters.rejected_self_crossing;
+        return false;
+      }
+      add_network_path(copy[s], id, ins.halfedges);
+      after[s] = network_faces(copy[s]);
+      const bool splits = after[s].faces.size() > faces[s].faces.size();
+      if (splits && (!tree || !all_disks(faces[s]))) {
+        ++counters.rejected_separating;
+        return false;
+      }
+      if (splits && (!all_disks(after[s]) || thin_faces(after[s]) > thin_faces(faces[s]))) {
+        ++counters.rejected_face_shape;
+        return false;
+      }
+      return true;
+    };
+    if (!insert_and_check(0, c.path)) return false;
     const Vertex_index wa = side[1].feature_vertex[c.i], wb = side[1].feature_vertex[c.j];
     std::optional<TracedPath> on_b = trace(1, c.i, {c.j}, nullptr, nullptr, true)[0];
     if (on_b && !(sector_of(side[1], wa, end_face(1, *on_b, false)) == key_i &&
@@ -186,30 +211,8 @@ struct Tracer {
       ++counters.rejected_no_path_b;
       return false;
     }
-    NetworkSide copy[2] = {side[0], side[1]};
-    const TracedPath* traced[2] = {&c.path, &*on_b};
-    const int id = static_cast<int>(paths.size());
-    for (int s = 0; s < 2; ++s) {
-      const InsertedPath ins = insert_path(copy[s].r, *original[s], *traced[s], version + 1);
-      if (!ins.ok) {
-        ++counters.rejected_self_crossing;
-        return false;
-      }
-      add_network_path(copy[s], id, ins.halfedges);
-    }
-    const NetworkFaces after[2] = {network_faces(copy[0]), network_faces(copy[1])};
-    for (int s = 0; s < 2; ++s) {
-      const bool disks_before = all_disks(faces[s]);
-      const bool splits = after[s].faces.size() > faces[s].faces.size();
-      if (splits && (!tree || !disks_before)) {
-        ++counters.rejected_separating;
-        return false;
-      }
-      if (splits && (!all_disks(after[s]) || thin_faces(after[s]) > thin_faces(faces[s]))) {
-        ++counters.rejected_face_shape;
-        return false;
-      }
-    }
+    copy[1] = side[1];
+    if (!insert_and_check(1, *on_b)) return false;
     if (after[0].faces.size() - faces[0].faces.size() != after[1].faces.size() - faces[1].faces.size()) {
       ++counters.rejected_separating;
       return false;
@@ -294,6 +297,7 @@ struct Tracer {
         commit_path(fa[k], fa[(k + 1) % fa.size()], std::move(copy[0]), std::move(copy[1]), true);
       }
     }
+    for (int s = 0; s < 2; ++s) faces[s] = network_faces(side[s]);
   }
 
   // The refined face of region `label` farthest (face steps) from the region's boundary.
@@ -346,6 +350,7 @@ struct Tracer {
     r.place.resize(r.mesh.number_of_vertices());
     r.place[c.idx()] = place;
     r.mesh.point(c) = position_3(place, *original[s]);
+    r.mesh.set_vertex_halfedge_to_border_halfedge();
     r.face_original.resize(r.mesh.number_of_faces(), of.idx());
     r.face_stamp.resize(r.mesh.number_of_faces(), version + 1);
     for (Face_index g : CGAL::faces_around_target(h, r.mesh)) r.face_stamp[g.idx()] = version + 1;

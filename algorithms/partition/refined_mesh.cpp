@@ -227,6 +227,9 @@ InsertedPath insert_path(RefinedMesh& r, const Mesh& original, const TracedPath&
     out.halfedges.push_back(h);
   }
   ins.grow();
+  // Euler splits may leave a boundary vertex pointing at an inner halfedge; rotations
+  // (outgoing_halfedges_ccw) start at the border.
+  m.set_vertex_halfedge_to_border_halfedge();
   out.ok = true;
   return out;
 }
