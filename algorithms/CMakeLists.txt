@@ -5,6 +5,7 @@ add_library(ism_algorithms STATIC
   map/map_builder.cpp
   map/map_from_overlay.cpp
   map/stretch.cpp
+  map/tile_map.cpp
   morph/morph.cpp
 =======
   geodesic/shortest_path.cpp

@@ -92,8 +92,9 @@ std::uint32_t MapBuilder::add_node(const ExactPlace& on_a, const ExactPlace& on_
   return static_cast<std::uint32_t>(map_.nodes.size() - 1);
 }
 
-void MapBuilder::add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw) {
-  cells_.push_back({face_a, face_b, nodes_ccw});
+void MapBuilder::add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw,
+                          std::uint32_t tag) {
+  cells_.push_back({face_a, face_b, nodes_ccw, tag});
 }
 
 bool MapBuilder::fan_is_positive(const PendingCell& cell, std::size_t first) const {
@@ -122,6 +123,7 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
       std::vector<std::uint32_t> rotated(n);
       for (std::size_t k = 0; k < n; ++k) rotated[k] = cell.nodes[(first + k) % n];
       map_.add_cell(cell.face_a, cell.face_b, rotated);
+      cell_tags_.push_back(cell.tag);
       continue;
     }
     // Split around the exact centroid, which lies strictly inside both faces' parts
@@ -142,7 +144,10 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
       for (Q& w : centre[side].weights) w /= Q(static_cast<int>(n));
     }
     const std::uint32_t middle = add_node(centre[0], centre[1]);
-    for (std::size_t k = 0; k < n; ++k) map_.add_cell(cell.face_a, cell.face_b, {middle, cell.nodes[k], cell.nodes[(k + 1) % n]});
+    for (std::size_t k = 0; k < n; ++k) {
+      map_.add_cell(cell.face_a, cell.face_b, {middle, cell.nodes[k], cell.nodes[(k + 1) % n]});
+      cell_tags_.push_back(cell.tag);
+    }
     ++centroid_splits_;
   }
   cells_.clear();

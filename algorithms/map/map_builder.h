@@ -45,13 +45,17 @@ class MapBuilder {
   // node's is that node. \pre weights non-negative, summing to one.
   std::uint32_t add_node(const ExactPlace& on_a, const ExactPlace& on_b);
 
-  // Adds a cell lying in face_a of A and face_b of B, nodes counterclockwise.
-  void add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw);
+  // Adds a cell lying in face_a of A and face_b of B, nodes counterclockwise; `tag`
+  // (e.g. the cell's patch) follows the cell, and its pieces, into cell_tags().
+  void add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw,
+                std::uint32_t tag = 0);
 
   // The map; cells whose fans are fixed up as described above. The builder is spent.
   InterSurfaceMap finish(std::string options_json);
 
   std::size_t centroid_splits() const { return centroid_splits_; }
+  // After finish(): the tag of every cell of the map, in cell order.
+  const std::vector<std::uint32_t>& cell_tags() const { return cell_tags_; }
   const std::vector<Triangle>& triangles_a() const { return map_.mesh_a.triangles; }
   const std::vector<Triangle>& triangles_b() const { return map_.mesh_b.triangles; }
 
@@ -59,6 +63,7 @@ class MapBuilder {
   struct PendingCell {
     std::uint32_t face_a, face_b;
     std::vector<std::uint32_t> nodes;
+    std::uint32_t tag;
   };
   MapPlace canonical(const ExactPlace& place, const std::vector<Triangle>& triangles) const;
   bool fan_is_positive(const PendingCell& cell, std::size_t first) const;
@@ -67,6 +72,7 @@ class MapBuilder {
   std::vector<std::array<ExactPlace, 2>> exact_;  // per node: exact places on A and B
   std::vector<PendingCell> cells_;
   std::unordered_map<std::string, std::uint32_t> node_index_;
+  std::vector<std::uint32_t> cell_tags_;
   std::size_t centroid_splits_ = 0;
 };
 

@@ -14,29 +14,32 @@ Face_index face_at(const Mesh& mesh, Vertex_index v) {
   throw PreconditionError("add_overlay: an isolated vertex");
 }
 
+// Weights w over vertices `ids` (repeats allowed, zeros ignored) as a place in face f.
+ExactPlace over_face(const Mesh& mesh, Face_index f, const std::array<std::uint32_t, 3>& ids,
+                     const std::array<Q, 3>& w) {
+  ExactPlace out{static_cast<std::uint32_t>(f.idx()), {0, 0, 0}};
+  const auto corners = face_corners(f, mesh);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (corners[k].idx() == ids[i]) out.weights[k] += w[i];
+  return out;
+}
+
 // The exact place, on the tessellated mesh, of an overlay node: weights over the
 // corners of one of its faces.
 ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationNode& node, int side,
                                 OverlayDomain domain, const Mesh& mesh) {
   const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
-  const auto over_face = [&](Face_index f, const std::array<std::uint32_t, 3>& ids, const std::array<Q, 3>& w) {
-    ExactPlace out{static_cast<std::uint32_t>(f.idx()), {0, 0, 0}};
-    const auto corners = face_corners(f, mesh);
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k)
-        if (corners[k].idx() == ids[i]) out.weights[k] += w[i];
-    return out;
-  };
   switch (place.kind) {
     case MeshPlace::Kind::vertex:
-      return over_face(face_at(mesh, Vertex_index(place.corners[0])), {place.corners[0], place.corners[0], place.corners[0]},
+      return over_face(mesh, face_at(mesh, Vertex_index(place.corners[0])), {place.corners[0], place.corners[0], place.corners[0]},
                        {1, 0, 0});
     case MeshPlace::Kind::edge: {
       const Q t = domain == OverlayDomain::planar ? exact_edge_parameter(m, node, side)
                                                   : exact_sphere_edge_parameter(m, node, side);
       Halfedge_index h(place.element);
       if (mesh.is_border(h)) h = mesh.opposite(h);
-      return over_face(mesh.face(h), {place.corners[0], place.corners[1], place.corners[1]}, {Q(1) - t, t, 0});
+      return over_face(mesh, mesh.face(h), {place.corners[0], place.corners[1], place.corners[1]}, {Q(1) - t, t, 0});
     }
     case MeshPlace::Kind::face: {
       std::array<Q, 3> w;
@@ -48,7 +51,7 @@ ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationN
       } else {
         w = exact_sphere_face_weights(m, place, side, exact_direction(m, node));
       }
-      return over_face(Face_index(place.element), place.corners, w);
+      return over_face(mesh, Face_index(place.element), place.corners, w);
     }
   }
   throw PreconditionError("add_overlay: unknown place kind");
@@ -78,6 +81,25 @@ ExactPlace to_original(const ExactPlace& place, const Mesh& mesh, const Refineme
 
 }  // namespace
 
+ExactPlace exact_place(const SurfacePoint& point, const Mesh& mesh) {
+  if (const auto* v = std::get_if<SurfacePoint::OnVertex>(&point.where)) {
+    const std::uint32_t id = v->vertex.idx();
+    return over_face(mesh, face_at(mesh, v->vertex), {id, id, id}, {1, 0, 0});
+  }
+  if (const auto* e = std::get_if<SurfacePoint::OnEdge>(&point.where)) {
+    Halfedge_index h = e->halfedge;
+    const std::uint32_t from = mesh.source(h).idx(), to = mesh.target(h).idx();
+    if (mesh.is_border(h)) h = mesh.opposite(h);
+    const Q t(e->t);
+    return over_face(mesh, mesh.face(h), {from, to, to}, {Q(1) - t, t, 0});
+  }
+  const auto& f = std::get<SurfacePoint::InFace>(point.where);
+  const auto c = face_corners(f.face, mesh);
+  const Q sum = Q(f.weights[0]) + Q(f.weights[1]) + Q(f.weights[2]);
+  return over_face(mesh, f.face, {c[0].idx(), c[1].idx(), c[2].idx()},
+                   {Q(f.weights[0]) / sum, Q(f.weights[1]) / sum, Q(f.weights[2]) / sum});
+}
+
 Refinement identity_refinement(const Mesh& mesh) {
   Refinement out;
   out.vertex_place.reserve(mesh.number_of_vertices());
@@ -95,7 +117,7 @@ Refinement identity_refinement(const Mesh& mesh) {
 
 std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessellation& m, OverlayDomain domain,
                                        const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
-                                       const Refinement& refine_b) {
+                                       const Refinement& refine_b, std::uint32_t tag) {
   const std::vector<Triangle>& original_a = builder.triangles_a();
   const std::vector<Triangle>& original_b = builder.triangles_b();
   std::vector<std::uint32_t> index;
@@ -109,7 +131,7 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   for (const TessellationCell& c : m.cells) {
     cell.clear();
     for (std::uint32_t node : c.nodes) cell.push_back(index[node]);
-    builder.add_cell(refine_a.face_original.at(c.face_a), refine_b.face_original.at(c.face_b), cell);
+    builder.add_cell(refine_a.face_original.at(c.face_a), refine_b.face_original.at(c.face_b), cell, tag);
   }
   return index;
 }

@@ -9,12 +9,17 @@
 #include "algorithms/map/map_builder.h"
 #include "kernel/mesh.h"
 #include "kernel/mutual_tessellation.h"
+#include "kernel/surface_point.h"
 
 namespace ism {
 
 // How a tessellated mesh sits in an original mesh: each of its vertices as an exact
 // place of the original, and each of its faces inside one original face. The identity
 // refinement of a mesh is `identity_refinement(mesh)`.
+// Exact place of a surface point of an original mesh (the doubles of the point taken
+// exactly; face weights normalized exactly).
+ExactPlace exact_place(const SurfacePoint& point, const Mesh& mesh);
+
 struct Refinement {
   std::vector<ExactPlace> vertex_place;      // per tessellated vertex
   std::vector<std::uint32_t> face_original;  // per tessellated face
@@ -26,11 +31,11 @@ enum class OverlayDomain { planar, sphere };
 
 // Adds the overlay's nodes and cells to `builder`. `mesh_a`, `mesh_b` are the meshes
 // the overlay was computed on (uv or sphere positions in `m`), `refine_a`, `refine_b`
-// how they sit in the builder's original meshes. Returns the builder index of every
+// how they sit in the builder's original meshes; every cell gets `tag`. Returns the builder index of every
 // overlay node.
 std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessellation& m, OverlayDomain domain,
                                        const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
-                                       const Refinement& refine_b);
+                                       const Refinement& refine_b, std::uint32_t tag = 0);
 
 // The map of a sphere overlay of two meshes (Alexa 2002, section 4.4).
 InterSurfaceMap map_from_sphere_overlay(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b,

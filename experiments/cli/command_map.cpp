@@ -56,18 +56,18 @@ MapBuild build_sphere_map(const MapArgs& args, const Mesh& mesh_a, const Mesh& m
   std::cerr << "map: sphere maps of " << args.a << " and " << args.b << "\n";
   const std::vector<Point_3> xyz_a = certified_sphere_map(mesh_a, args.a, args.sphere_method);
   const std::vector<Point_3> xyz_b = certified_sphere_map(mesh_b, args.b, args.sphere_method);
-  build.seconds["parameterize"] = seconds_since(start);
+  build.seconds.emplace_back("parameterize", seconds_since(start));
   start = Clock::now();
   std::cerr << "map: exact overlay on the sphere\n";
   const MutualTessellation m = overlay_sphere({mesh_a, xyz_a}, {mesh_b, xyz_b});
   build.crossings = m.crossings;
-  build.seconds["overlay"] = seconds_since(start);
+  build.seconds.emplace_back("overlay", seconds_since(start));
   start = Clock::now();
   nlohmann::ordered_json options;
   options["method"] = "sphere";
   options["sphere_method"] = args.sphere_method;
   build.map = map_from_sphere_overlay(m, mesh_a, mesh_b, options.dump(), &build.centroid_splits);
-  build.seconds["build_map"] = seconds_since(start);
+  build.seconds.emplace_back("build_map", seconds_since(start));
   return build;
 }
 

@@ -10,6 +10,7 @@
 #include "algorithms/parameterization/sphere_map.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
+#include "kernel/io/read_mesh.h"
 #include "kernel/mesh_hash.h"
 #include "tests/test_paths.h"
 
@@ -125,4 +126,11 @@ TEST_CASE("map files: malformed content is refused with a located error", "[map]
   for (int token = 0; token < 2; ++token) w = zero_weight.find(' ', w) + 1;
   zero_weight.replace(w, zero_weight.find(' ', w) - w, "0");
   CHECK(refused(zero_weight).find("strictly positive") != std::string::npos);
+}
+
+TEST_CASE("a built mesh keeps the file's corner order, which map files and their hashes rely on", "[map][io]") {
+  for (const char* file : {"cgal/sphere.off", "libigl-tutorial-data/camelhead.off", "cgal/elephant.off"}) {
+    const ism::TriangleSoup soup = ism::read_triangle_soup(ism::test::shared_mesh(file));
+    CHECK(ism::mesh_triangles(ism::build_mesh(soup)) == soup.triangles);
+  }
 }

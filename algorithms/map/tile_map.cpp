@@ -1,0 +1,416 @@
+#include "algorithms/map/tile_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "algorithms/map/map_builder.h"
+#include "algorithms/map/map_from_overlay.h"
+#include "algorithms/overlay/overlay.h"
+#include "kernel/boundary_loops.h"
+#include "kernel/error.h"
+
+namespace ism {
+namespace {
+
+using Q = Exact_rational;
+constexpr double pi = 3.14159265358979323846;
+
+// One point of a path where either mesh has a vertex: its arc-length fraction and its
+// exact place on each ORIGINAL mesh. `vertex[s]` is the refined vertex of side s at
+// this point, or -1 when side s has an edge point here (between path vertices
+// segment[s] and segment[s] + 1).
+struct PathSample {
+  double s = 0;
+  std::array<long, 2> vertex{-1, -1};
+  std::array<std::size_t, 2> segment{0, 0};
+  std::array<ExactPlace, 2> place;
+};
+
+// Cumulative arc-length fractions of a refined vertex chain: 0 first, exactly 1 last.
+std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain) {
+  std::vector<double> s(chain.size(), 0.0);
+  for (std::size_t k = 1; k < chain.size(); ++k)
+    s[k] = s[k - 1] + std::sqrt(CGAL::to_double(
+                          CGAL::squared_distance(mesh.point(Vertex_index(chain[k - 1])), mesh.point(Vertex_index(chain[k])))));
+  const double total = s.back();
+  if (!(total > 0)) throw PreconditionError("map_tiles: a path has zero length");
+  for (double& x : s) x /= total;
+  s.back() = 1.0;
+  return s;
+}
+
+// The exact place of the point at exact parameter t of the refined segment u -> v.
+ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t, const std::vector<Triangle>& triangles) {
+  // Both ends lie on the closure of one original face: take u's face if it holds v's
+  // support, else v's.
+  const auto support_in = [&](const ExactPlace& p, const Triangle& frame) {
+    const Triangle& from = triangles.at(p.face);
+    for (int j = 0; j < 3; ++j)
+      if (CGAL::sign(p.weights[j]) != 0 && std::find(frame.begin(), frame.end(), from[j]) == frame.end()) return false;
+    return true;
+  };
+  const std::uint32_t face = support_in(v, triangles.at(u.face)) ? u.face : v.face;
+  const Triangle& frame = triangles.at(face);
+  if (!support_in(u, frame) || !support_in(v, frame))
+    throw PreconditionError("map_tiles: a refined path edge leaves every original face");
+  ExactPlace out{face, {0, 0, 0}};
+  for (const auto& [p, w] : {std::pair<const ExactPlace&, Q>{u, Q(1) - t}, {v, t}}) {
+    const Triangle& from = triangles.at(p.face);
+    for (int j = 0; j < 3; ++j) {
+      if (CGAL::sign(p.weights[j]) == 0) continue;
+      const int slot = static_cast<int>(std::find(frame.begin(), frame.end(), from[j]) - frame.begin());
+      out.weights[slot] += w * p.weights[j];
+    }
+  }
+  return out;
+}
+
+// Merges the vertex chains of one path on A and on B by arc-length fraction.
+std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t path,
+                                   const std::array<std::vector<ExactPlace>, 2>& refined_place,
+                                   const std::array<const std::vector<Triangle>*, 2>& triangles) {
+  std::array<std::vector<double>, 2> s;
+  std::array<const std::vector<std::uint32_t>*, 2> chain{};
+  for (int side = 0; side < 2; ++side) {
+    chain[side] = &partition.side[side].path_vertices.at(path);
+    s[side] = arc_fractions(partition.side[side].refined, *chain[side]);
+  }
+  std::vector<PathSample> out;
+  std::array<std::size_t, 2> next{0, 0};
+  while (next[0] < s[0].size() || next[1] < s[1].size()) {
+    PathSample sample;
+    const bool take_a = next[0] < s[0].size() && (next[1] >= s[1].size() || s[0][next[0]] <= s[1][next[1]]);
+    const bool take_b = next[1] < s[1].size() && (next[0] >= s[0].size() || s[1][next[1]] <= s[0][next[0]]);
+    sample.s = take_a ? s[0][next[0]] : s[1][next[1]];
+    for (int side = 0; side < 2; ++side) {
+      const bool here = side == 0 ? take_a : take_b;
+      if (here) {
+        sample.vertex[side] = (*chain[side])[next[side]];
+        sample.place[side] = refined_place[side].at((*chain[side])[next[side]]);
+        sample.segment[side] = next[side];
+      } else {
+        // Strictly inside segment (next - 1, next) of this side, at the exact fraction.
+        const std::size_t j = next[side] - 1;
+        const Q t = (Q(sample.s) - Q(s[side][j])) / (Q(s[side][j + 1]) - Q(s[side][j]));
+        sample.segment[side] = j;
+        sample.place[side] = place_on_segment(refined_place[side].at((*chain[side])[j]),
+                                              refined_place[side].at((*chain[side])[j + 1]), t, *triangles[side]);
+      }
+    }
+    if (take_a) ++next[0];
+    if (take_b) ++next[1];
+    out.push_back(std::move(sample));
+  }
+  return out;
+}
+
+// Union-find over face corners.
+struct CornerSets {
+  std::vector<std::uint32_t> parent;
+  explicit CornerSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void join(std::uint32_t x, std::uint32_t y) { parent[find(x)] = find(y); }
+};
+
+// One side (A or B) of one patch, cut out as its own mesh with both meshes' boundary
+// points and its fixed disk positions.
+struct TileSide {
+  Mesh mesh;
+  Refinement refine;             // tile vertex -> exact place on the original mesh
+  std::vector<Point_2> fixed;    // per tile vertex; boundary entries are set
+};
+
+TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id,
+                  const std::vector<std::vector<PathSample>>& samples, const std::vector<ExactPlace>& refined_place,
+                  const std::vector<Triangle>& original_triangles, const std::vector<char>& is_network_edge) {
+  const PartitionSide& part = partition.side[side];
+  const Mesh& refined = part.refined;
+  const PartitionPatch& patch = partition.patches.at(patch_id);
+  std::vector<Face_index> faces;
+  for (Face_index f : refined.faces())
+    if (part.face_patch.at(f.idx()) == static_cast<int>(patch_id)) faces.push_back(f);
+  if (faces.empty()) throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + " has no faces");
+
+  // Corners of the patch's faces, joined across edges that are not cut (not network,
+  // not border): each class is one tile vertex (a feature touched twice gives two).
+  std::vector<std::int64_t> local(refined.number_of_faces(), -1);
+  for (std::size_t i = 0; i < faces.size(); ++i) local[faces[i].idx()] = static_cast<std::int64_t>(i);
+  CornerSets sets(3 * faces.size());
+  const auto corner_of = [&](std::size_t face, Vertex_index v) -> std::uint32_t {
+    const auto c = face_corners(faces[face], refined);
+    for (int k = 0; k < 3; ++k)
+      if (c[k] == v) return static_cast<std::uint32_t>(3 * face + k);
+    throw PreconditionError("map_tiles: corner lookup failed");
+  };
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    for (Halfedge_index h : CGAL::halfedges_around_face(refined.halfedge(faces[i]), refined)) {
+      const Halfedge_index o = refined.opposite(h);
+      if (refined.is_border(o) || is_network_edge[refined.edge(h).idx()]) continue;
+      const std::int64_t j = local[refined.face(o).idx()];
+      if (j < 0) continue;
+      sets.join(corner_of(i, refined.source(h)), corner_of(static_cast<std::size_t>(j), refined.source(h)));
+      sets.join(corner_of(i, refined.target(h)), corner_of(static_cast<std::size_t>(j), refined.target(h)));
+    }
+  }
+  std::vector<std::int64_t> tile_vertex_of_class(3 * faces.size(), -1);
+  std::vector<std::uint32_t> refined_of_tile;  // tile vertex -> refined vertex
+  TriangleSoup soup;
+  std::vector<std::uint32_t> soup_face_original;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const auto c = face_corners(faces[i], refined);
+    Triangle t{};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t root = sets.find(static_cast<std::uint32_t>(3 * i + k));
+      if (tile_vertex_of_class[root] < 0) {
+        tile_vertex_of_class[root] = static_cast<std::int64_t>(refined_of_tile.size());
+        refined_of_tile.push_back(c[k].idx());
+        soup.points.push_back(refined.point(c[k]));
+      }
+      t[k] = static_cast<Index>(tile_vertex_of_class[root]);
+    }
+    soup.triangles.push_back(t);
+    soup_face_original.push_back(part.face_original.at(faces[i].idx()));
+  }
+  Mesh cut = build_mesh(soup);
+  const auto loops = boundary_loops(cut);
+  if (loops.size() != 1 ||
+      static_cast<long>(cut.number_of_vertices()) - static_cast<long>(cut.number_of_edges()) +
+              static_cast<long>(cut.number_of_faces()) != 1)
+    throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + " is not a disk on mesh " +
+                            (side == 0 ? "A" : "B"));
+  const std::vector<Vertex_index>& loop = loops[0];
+
+  // Align the loop with the patch's sides: side 0 starts at its corner and continues
+  // along its path.
+  const auto side_chain = [&](const PatchSide& ps) {
+    std::vector<std::uint32_t> chain = part.path_vertices.at(ps.path);
+    if (ps.reversed) std::reverse(chain.begin(), chain.end());
+    return chain;
+  };
+  const std::vector<std::uint32_t> first = side_chain(patch.sides.at(0));
+  std::size_t start = loop.size();
+  for (std::size_t i = 0; i < loop.size() && start == loop.size(); ++i)
+    if (refined_of_tile[loop[i].idx()] == first[0] && refined_of_tile[loop[(i + 1) % loop.size()].idx()] == first[1])
+      start = i;
+  if (start == loop.size())
+    throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + "'s boundary does not follow its sides");
+
+  // Walk the sides: every loop vertex gets its sample; between consecutive loop
+  // vertices, the other mesh's samples are inserted as new tile vertices.
+  const std::size_t n = patch.sides.size();
+  std::vector<Point_2> fixed(refined_of_tile.size(), Point_2(0, 0));
+  std::vector<ExactPlace> tile_place(refined_of_tile.size());
+  for (std::size_t v = 0; v < refined_of_tile.size(); ++v) tile_place[v] = refined_place.at(refined_of_tile[v]);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> inserted;  // directed loop edge -> new vertices
+  std::size_t at = start;
+  for (std::size_t k = 0; k < n; ++k) {
+    const PatchSide& ps = patch.sides[k];
+    std::vector<PathSample> along = samples.at(ps.path);
+    if (ps.reversed) std::reverse(along.begin(), along.end());
+    std::uint32_t previous = loop[at % loop.size()].idx();
+    std::vector<std::uint32_t> pending;
+    for (std::size_t q = 0; q < along.size(); ++q) {
+      const PathSample& sample = along[q];
+      // Side k spans angles [2 pi k / n, 2 pi (k + 1) / n] on the circle.
+      const double fraction = ps.reversed ? 1.0 - sample.s : sample.s;
+      const double angle = 2 * pi * (static_cast<double>(k) + fraction) / static_cast<double>(n);
+      const Point_2 position = fraction == 0.0 ? Point_2(std::cos(2 * pi * k / n), std::sin(2 * pi * k / n))
+                               : fraction == 1.0
+                                   ? Point_2(std::cos(2 * pi * ((k + 1) % n) / n), std::sin(2 * pi * ((k + 1) % n) / n))
+                                   : Point_2(std::cos(angle), std::sin(angle));
+      if (q + 1 == along.size()) break;  // the next side's first sample (its corner)
+      if (sample.vertex[side] >= 0) {
+        const std::uint32_t v = loop[at % loop.size()].idx();
+        if (refined_of_tile[v] != static_cast<std::uint32_t>(sample.vertex[side]))
+          throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + "'s boundary leaves its path");
+        if (q > 0) {
+          inserted[{previous, v}] = pending;
+          pending.clear();
+        }
+        fixed[v] = position;
+        previous = v;
+        ++at;
+      } else {
+        const std::uint32_t v = static_cast<std::uint32_t>(soup.points.size());
+        soup.points.push_back(Point_3(0, 0, 0));  // set from its exact place below
+        fixed.push_back(position);
+        tile_place.push_back(sample.place[side]);
+        pending.push_back(v);
+      }
+    }
+    // Close the side at the next corner.
+    const std::uint32_t corner = loop[at % loop.size()].idx();
+    inserted[{previous, corner}] = pending;
+    const PathSample& last = along.back();
+    if (last.vertex[side] < 0 || refined_of_tile[corner] != static_cast<std::uint32_t>(last.vertex[side]))
+      throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + "'s corners do not match its sides");
+  }
+  if (at != start + loop.size())
+    throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + "'s sides do not cover its boundary");
+
+  // Rebuild the tile's triangles with the inserted boundary points: a face with points
+  // on one side becomes a fan from its opposite corner, a face with points on several
+  // sides a fan around a new vertex at its centroid.
+  TriangleSoup refined_soup;
+  refined_soup.points = soup.points;
+  Refinement refine;
+  refine.vertex_place = tile_place;
+  for (std::size_t i = 0; i < soup.triangles.size(); ++i) {
+    const Triangle& t = soup.triangles[i];
+    std::array<const std::vector<std::uint32_t>*, 3> on_side{};
+    int sides_with_points = 0, the_side = -1;
+    for (int k = 0; k < 3; ++k) {
+      const auto found = inserted.find({t[k], t[(k + 1) % 3]});
+      if (found != inserted.end() && !found->second.empty()) {
+        on_side[k] = &found->second;
+        ++sides_with_points;
+        the_side = k;
+      }
+    }
+    const std::uint32_t original = soup_face_original[i];
+    if (sides_with_points == 0) {
+      refined_soup.triangles.push_back(t);
+      refine.face_original.push_back(original);
+      continue;
+    }
+    std::vector<std::uint32_t> polygon;
+    for (int k = 0; k < 3; ++k) {
+      polygon.push_back(t[k]);
+      if (on_side[k]) polygon.insert(polygon.end(), on_side[k]->begin(), on_side[k]->end());
+    }
+    if (sides_with_points == 1) {
+      const std::uint32_t apex = t[(the_side + 2) % 3];
+      const std::size_t a = static_cast<std::size_t>(std::find(polygon.begin(), polygon.end(), apex) - polygon.begin());
+      for (std::size_t j = 1; j + 1 < polygon.size(); ++j)
+        refined_soup.triangles.push_back({apex, polygon[(a + j) % polygon.size()], polygon[(a + j + 1) % polygon.size()]});
+      for (std::size_t j = 1; j + 1 < polygon.size(); ++j) refine.face_original.push_back(original);
+      continue;
+    }
+    const std::uint32_t centre = static_cast<std::uint32_t>(refined_soup.points.size());
+    refined_soup.points.push_back(Point_3(0, 0, 0));
+    fixed.push_back(Point_2(0, 0));
+    ExactPlace middle{original, {0, 0, 0}};
+    const Triangle& frame = original_triangles.at(original);
+    for (int k = 0; k < 3; ++k) {
+      const ExactPlace& p = tile_place[t[k]];
+      const Triangle& from = original_triangles.at(p.face);
+      for (int j = 0; j < 3; ++j) {
+        if (CGAL::sign(p.weights[j]) == 0) continue;
+        const int slot = static_cast<int>(std::find(frame.begin(), frame.end(), from[j]) - frame.begin());
+        if (slot == 3) throw PreconditionError("map_tiles: a tile face leaves its original face");
+        middle.weights[slot] += p.weights[j] / Q(3);
+      }
+    }
+    refine.vertex_place.push_back(middle);
+    for (std::size_t j = 0; j < polygon.size(); ++j) {
+      refined_soup.triangles.push_back({centre, polygon[j], polygon[(j + 1) % polygon.size()]});
+      refine.face_original.push_back(original);
+    }
+  }
+  TileSide tile;
+  tile.mesh = build_mesh(refined_soup);
+  tile.refine = std::move(refine);
+  tile.fixed = std::move(fixed);
+  return tile;
+}
+
+}  // namespace
+
+TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
+                        std::string options_json, const TileMapOptions& options) {
+  if (!partition.legal) throw PreconditionError("map_tiles: the partition is not certified legal");
+  const std::array<const Mesh*, 2> original{&original_a, &original_b};
+  MapBuilder builder(mesh_points(original_a), mesh_triangles(original_a), mesh_points(original_b),
+                     mesh_triangles(original_b));
+  const std::array<const std::vector<Triangle>*, 2> triangles{&builder.triangles_a(), &builder.triangles_b()};
+
+  // Exact places of every refined vertex, and which refined edges carry paths.
+  std::array<std::vector<ExactPlace>, 2> refined_place;
+  std::array<std::vector<char>, 2> is_network_edge;
+  for (int side = 0; side < 2; ++side) {
+    const PartitionSide& part = partition.side[side];
+    for (const SurfacePoint& p : part.vertex_on_original) refined_place[side].push_back(exact_place(p, *original[side]));
+    is_network_edge[side].assign(part.refined.number_of_edges(), 0);
+    for (const std::vector<std::uint32_t>& chain : part.path_vertices) {
+      for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+        const auto h = part.refined.halfedge(Vertex_index(chain[k]), Vertex_index(chain[k + 1]));
+        if (!h.second) throw PreconditionError("map_tiles: a path step is not a refined edge");
+        is_network_edge[side][part.refined.edge(h.first).idx()] = 1;
+      }
+    }
+  }
+  std::vector<std::vector<PathSample>> samples;
+  for (std::size_t p = 0; p < partition.paths.size(); ++p)
+    samples.push_back(match_path(partition, p, refined_place, triangles));
+
+  TileMapResult result;
+  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
+    if (options.progress && (patch % 16 == 0 || patch + 1 == partition.patches.size()))
+      options.progress("tile " + std::to_string(patch + 1) + "/" + std::to_string(partition.patches.size()));
+    std::array<TileSide, 2> tile;
+    std::array<std::vector<Point_2>, 2> uv;
+    for (int side = 0; side < 2; ++side) {
+      tile[side] = cut_tile(partition, side, patch, samples, refined_place[side], *triangles[side], is_network_edge[side]);
+      // The tile's 3D geometry feeds the disk map's weights: every vertex at the
+      // position of its exact place on the original mesh, rounded.
+      for (Vertex_index v : tile[side].mesh.vertices()) {
+        const ExactPlace& place = tile[side].refine.vertex_place[v.idx()];
+        const Triangle& corners = triangles[side]->at(place.face);
+        Q x = 0, y = 0, z = 0;
+        for (int k = 0; k < 3; ++k) {
+          const Point_3& c = original[side]->point(Vertex_index(corners[k]));
+          x += place.weights[k] * Q(c.x());
+          y += place.weights[k] * Q(c.y());
+          z += place.weights[k] * Q(c.z());
+        }
+        tile[side].mesh.point(v) = Point_3(round_to_double(x), round_to_double(y), round_to_double(z));
+      }
+      DiskMapOptions disk;
+      disk.method = options.method;
+      disk.boundary.shape = BoundaryShape::fixed;
+      disk.boundary.positions = tile[side].fixed;
+      DiskMap map = map_to_disk(tile[side].mesh, disk);
+      for (const std::string& f : map.fallbacks)
+        result.fallbacks.push_back("patch " + std::to_string(patch) + (side == 0 ? " A: " : " B: ") + f);
+      if (!map.locally_injective)
+        throw PreconditionError("map_tiles: the embedding of patch " + std::to_string(patch) + " on mesh " +
+                                (side == 0 ? "A" : "B") + " is not locally injective");
+      uv[side] = std::move(map.uv);
+    }
+    const MutualTessellation m = overlay_planar({tile[0].mesh, uv[0]}, {tile[1].mesh, uv[1]});
+    result.crossings += m.crossings;
+    add_overlay(builder, m, OverlayDomain::planar, tile[0].mesh, tile[0].refine, tile[1].mesh, tile[1].refine,
+                static_cast<std::uint32_t>(patch));
+    ++result.tiles;
+  }
+
+  // The partition in map terms: features and path samples are nodes (added again,
+  // they are found, being equal places).
+  MapPartition map_partition;
+  for (std::size_t f = 0; f < partition.features; ++f) {
+    const ExactPlace a = refined_place[0].at(partition.side[0].feature_vertex.at(f));
+    const ExactPlace b = refined_place[1].at(partition.side[1].feature_vertex.at(f));
+    map_partition.feature_nodes.push_back(builder.add_node(a, b));
+  }
+  for (std::size_t p = 0; p < partition.paths.size(); ++p) {
+    MapPartition::Path path;
+    path.from = partition.paths[p].from;
+    path.to = partition.paths[p].to;
+    for (const PathSample& sample : samples[p]) path.nodes.push_back(builder.add_node(sample.place[0], sample.place[1]));
+    map_partition.paths.push_back(std::move(path));
+  }
+  result.map = builder.finish(std::move(options_json));
+  result.centroid_splits = builder.centroid_splits();
+  map_partition.cell_patch = builder.cell_tags();
+  map_partition.patches = partition.patches.size();
+  result.map.partition = std::move(map_partition);
+  result.map.has_partition = true;
+  return result;
+}
+
+}  // namespace ism

@@ -1,0 +1,54 @@
+// Kanai's tile-based map (Kanai et al. 2000, "Harmonic mapping" and "Combining two
+// embeddings"): a consistent partition (kernel/mesh_partition.h) turned into one
+// global mutual tessellation of the two original meshes.
+//
+// For every patch, the tile of A and the tile of B (the patch cut out along the path
+// network, a topological disk) are embedded in the same disk: corner k of an n-sided
+// patch at angle 2 pi k / n, the points of side k in between by their arc-length
+// fraction along the side's path. Kanai puts sides on the chords of the regular n-gon;
+// we put them on the arcs of its circumscribed circle instead, so that every boundary
+// point of both tiles lies on one circle and the merged boundary stays convex after
+// rounding to doubles, which the exact overlay needs (on a chord, rounded points turn
+// by tiny reflex angles). Corners, arc-length spacing and the shared circle are as in
+// the paper.
+//
+// The boundaries are matched once per path, not per tile: along a path, a vertex of A
+// at arc-length fraction s corresponds to B's point at the same fraction of B's path
+// (and vice versa), so the two tiles on either side of a path see the same points with
+// the same exact places. Each tile is refined to hold both meshes' boundary points, the
+// interiors are solved by the chosen disk method (Eck et al.'s harmonic weights by
+// default, uniform weights as Kanai's fallback, untangling in between), the two tiles
+// are overlaid exactly and their cells added to one MapBuilder with the patch as tag.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "algorithms/parameterization/disk_map.h"
+#include "kernel/inter_surface_map.h"
+#include "kernel/mesh.h"
+#include "kernel/mesh_partition.h"
+
+namespace ism {
+
+struct TileMapOptions {
+  DiskMethod method = DiskMethod::eck;  // Kanai's harmonic map
+  std::function<void(const std::string&)> progress;  // one line per event, may be empty
+};
+
+struct TileMapResult {
+  InterSurfaceMap map;  // with its partition (features, paths as node chains, cell patches)
+  std::size_t tiles = 0;
+  std::size_t crossings = 0;
+  std::size_t centroid_splits = 0;
+  std::vector<std::string> fallbacks;  // per tile side, repair steps of the disk maps
+};
+
+// \pre partition.legal; original_a and original_b are the meshes it was computed on.
+// \throw PreconditionError when a tile is not a disk bounded by its sides, or a tile
+//        embedding cannot be made locally injective (named in the message).
+TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
+                        std::string options_json, const TileMapOptions& options = {});
+
+}  // namespace ism

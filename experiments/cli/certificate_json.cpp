@@ -1,0 +1,37 @@
+#include "experiments/cli/certificate_json.h"
+
+#include "kernel/mesh_hash.h"
+
+namespace ism::cli {
+
+nlohmann::ordered_json certificate_summary(const MapCertificate& c) {
+  nlohmann::ordered_json j;
+  j["valid"] = c.valid;
+  j["kernel"] = c.kernel;
+  j["hash_a"] = hash_hex(c.hash_a);
+  j["hash_b"] = hash_hex(c.hash_b);
+  j["counts"] = {{"nodes", c.nodes},
+                 {"cells", c.cells},
+                 {"fan_triangles", c.fan_triangles},
+                 {"vertices_located", c.vertices_located},
+                 {"interior_edges_paired", c.interior_edges_paired},
+                 {"boundary_segments", c.boundary_segments},
+                 {"faces_tiled", c.faces_tiled},
+                 {"crossings", c.crossings},
+                 {"paths", c.paths},
+                 {"patches", c.patches}};
+  j["seconds"] = c.seconds;
+  if (!c.valid) {
+    const auto index = [](long long i) { return i < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(i); };
+    j["failure"] = {{"check", to_string(c.check)},
+                    {"meaning", describe(c.check)},
+                    {"cell", index(c.cell)},
+                    {"node", index(c.node)},
+                    {"face", index(c.face)},
+                    {"edge", c.edge_v0 < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json({c.edge_v0, c.edge_v1})},
+                    {"message", c.message}};
+  }
+  return j;
+}
+
+}  // namespace ism::cli

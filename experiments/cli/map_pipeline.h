@@ -1,0 +1,40 @@
+// The stages behind `ism map` and `ism experiment`, shared by both: feature options,
+// and the tile-based (Kanai) pipeline from two meshes and features to a map.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "algorithms/partition/feature_input.h"
+#include "kernel/inter_surface_map.h"
+#include "kernel/mesh.h"
+
+namespace ism::cli {
+
+struct FeatureArgs {
+  std::string features, landmarks_a, landmarks_b;
+};
+
+// --features PAIRS | --landmarks-a LA --landmarks-b LB.
+void add_feature_options(CLI::App& cmd, FeatureArgs& args);
+
+// The correspondence the options name, checked against both meshes (InputError
+// naming the file at fault).
+FeaturePairs read_features(const FeatureArgs& args, const Mesh& a, const std::string& file_a, const Mesh& b,
+                           const std::string& file_b);
+
+struct MapBuild {
+  InterSurfaceMap map;
+  std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
+  std::vector<std::pair<std::string, double>> seconds;  // per stage, in order
+};
+
+// Partition (certified legal) -> tiles -> exact overlays -> one map. InputError when
+// the inputs cannot be partitioned or a tile cannot be embedded.
+MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
+                         const FeatureArgs& features, const std::string& disk_method);
+
+}  // namespace ism::cli
