@@ -11,6 +11,7 @@ add_executable(ism_tests
   algorithms/test_planar_overlay.cpp
   algorithms/test_sphere_overlay.cpp
   validation/test_embedding_certificate.cpp
+  validation/test_map_certificate.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

@@ -2,5 +2,6 @@
 # only the kernel's predicates and queries, never the code that built what they check.
 add_library(ism_validation STATIC
   embedding_certificate.cpp
+  map_certificate.cpp
 )
 target_link_libraries(ism_validation PUBLIC ism_algorithms PRIVATE ism_warnings)

@@ -1,0 +1,77 @@
+// Benchmark: map certification throughput (cells per second, reported as
+// items_per_second; issue 7 asks for >= 1 million on this 2-core machine). Maps: the
+// identity maps of the largest shared meshes, and the exact brute-force overlay of two
+// dense triangulations of the square (tests/brute_force_overlay.h), built outside the
+// timed loop. Each run also requires the map to certify.
+//
+// Usage: ism_bench_certify [--shared DIR] [Google Benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <iostream>
+#include <map>
+
+#include "experiments/bench/bench_support.h"
+#include "kernel/io/read_mesh.h"
+#include "tests/brute_force_overlay.h"
+#include "validation/map_certificate.h"
+
+namespace {
+
+std::string shared_dir = ISM_SHARED_DIR;
+
+const std::vector<std::string> meshes{
+    "libigl-tutorial-data/face.obj",
+    "HomologyInference/komainu_b_31k.obj",
+    "cgal/elephant.off",
+};
+
+const ism::InterSurfaceMap& identity_of(const std::string& file) {
+  static std::map<std::string, ism::InterSurfaceMap> cache;
+  auto it = cache.find(file);
+  if (it != cache.end()) return it->second;
+  const ism::TriangleSoup soup = ism::read_triangle_soup(shared_dir + "/data/meshes/" + file);
+  return cache.emplace(file, ism::test::identity_map(soup.points, soup.triangles)).first->second;
+}
+
+void run(benchmark::State& state, const ism::InterSurfaceMap& map, int threads) {
+  ism::MapCertifyOptions options;
+  options.threads = threads;
+  for (auto _ : state) {
+    const ism::MapCertificate c = ism::certify_map(map, options);
+    if (!c.valid) {
+      state.SkipWithError(c.message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(c.fan_triangles);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * map.cell_count()));
+  state.counters["cells"] = static_cast<double>(map.cell_count());
+}
+
+void certify_identity(benchmark::State& state, const std::string& file, int threads) { run(state, identity_of(file), threads); }
+
+void certify_overlay(benchmark::State& state, int n, int m, int threads) {
+  static std::map<std::pair<int, int>, ism::InterSurfaceMap> cache;
+  auto it = cache.find({n, m});
+  if (it == cache.end()) it = cache.emplace(std::make_pair(n, m), ism::test::overlay_map(n, m)).first;
+  run(state, it->second, threads);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
+  for (int threads : {1, 2}) {
+    const std::string suffix = "/threads:" + std::to_string(threads);
+    for (const std::string& file : meshes)
+      benchmark::RegisterBenchmark(("certify_identity/" + file + suffix).c_str(), certify_identity, file, threads)
+          ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("certify_overlay/grid60_x_grid83" + suffix).c_str(), certify_overlay, 60, 83, threads)
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  ism::bench::TimeKeepingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

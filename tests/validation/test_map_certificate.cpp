@@ -1,0 +1,276 @@
+// The map certificate accepts valid maps (identity maps of real meshes, an exact
+// overlay of two triangulations of the square, a cell of area ~1e-30) and rejects
+// every corrupted map with the right check named.
+//
+// The overlay comes from tests/brute_force_overlay.h (exact clipping, independent of
+// ISM's overlay code).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+
+#include "kernel/io/read_mesh.h"
+#include "kernel/mesh_hash.h"
+#include "tests/brute_force_overlay.h"
+#include "tests/test_paths.h"
+#include "validation/map_certificate.h"
+
+namespace {
+
+using ism::test::embed;
+using ism::test::identity_map;
+using ism::test::overlay_map;
+using ism::Exact_rational;
+using ism::InterSurfaceMap;
+using ism::MapCheck;
+using ism::MapPlace;
+using ism::Point_3;
+using ism::Triangle;
+
+// One triangle A against a triangulation B of it with two inner vertices P, Q that,
+// placed in A, make cell (c2, P, Q) of area ~1.6e-30: det = 2^-24 * 2^-75. Lowering
+// Q's middle weight by one ulp makes it exactly degenerate.
+InterSurfaceMap sliver_map() {
+  InterSurfaceMap map;
+  embed(map.mesh_a, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+  embed(map.mesh_b, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.6, 0}, {0.3, 0.4, 0}},
+        {{2, 0, 3}, {2, 3, 4}, {2, 4, 1}, {0, 4, 3}, {0, 1, 4}});
+  for (std::uint32_t v = 0; v < 3; ++v) map.nodes.push_back({MapPlace::vertex(v), MapPlace::vertex(v)});
+  const double p = std::ldexp(1.0, -24), q = std::ldexp(1.0, -23);
+  map.nodes.push_back({MapPlace::face(0, p, p, 1), MapPlace::vertex(3)});
+  map.nodes.push_back({MapPlace::face(0, q, q + std::ldexp(1.0, -75), 1), MapPlace::vertex(4)});
+  for (std::uint32_t g = 0; g < 5; ++g) {
+    const Triangle& t = map.mesh_b.triangles[g];
+    map.add_cell(0, g, {t[0], t[1], t[2]});
+  }
+  return map;
+}
+
+ism::MapCertificate certify(const InterSurfaceMap& map) { return ism::certify_map(map); }
+
+// Mutations: each returns false when the map offers nothing to mutate.
+void flip_cell(InterSurfaceMap& map, std::size_t c) {
+  std::reverse(map.cell_nodes.begin() + map.cell_offsets[c], map.cell_nodes.begin() + map.cell_offsets[c + 1]);
+}
+
+void delete_cell(InterSurfaceMap& map, std::size_t c) {
+  const std::uint32_t b = map.cell_offsets[c], e = map.cell_offsets[c + 1];
+  map.cell_nodes.erase(map.cell_nodes.begin() + b, map.cell_nodes.begin() + e);
+  map.cell_offsets.erase(map.cell_offsets.begin() + long(c) + 1);
+  for (std::size_t i = c + 1; i < map.cell_offsets.size(); ++i) map.cell_offsets[i] -= e - b;
+  map.cell_face_a.erase(map.cell_face_a.begin() + long(c));
+  map.cell_face_b.erase(map.cell_face_b.begin() + long(c));
+}
+
+void duplicate_cell(InterSurfaceMap& map, std::size_t c) {
+  const std::vector<std::uint32_t> nodes(map.cell_nodes.begin() + map.cell_offsets[c], map.cell_nodes.begin() + map.cell_offsets[c + 1]);
+  map.add_cell(map.cell_face_a[c], map.cell_face_b[c], nodes);
+}
+
+// Moves node n's B-place (a face place) into a face of B adjacent to it.
+void move_across_edge(InterSurfaceMap& map, std::uint32_t n) {
+  MapPlace& place = map.nodes[n].on_b;
+  const Triangle& t = map.mesh_b.triangles[place.ids[0]];
+  for (std::uint32_t g = 0; g < map.mesh_b.triangles.size(); ++g) {
+    if (g == place.ids[0]) continue;
+    int shared = 0;
+    for (std::uint32_t v : map.mesh_b.triangles[g]) shared += v == t[0] || v == t[1] || v == t[2];
+    if (shared == 2) {
+      place = MapPlace::face(g, 1, 2, 3);
+      return;
+    }
+  }
+  FAIL("no neighbouring face");
+}
+
+const InterSurfaceMap& overlay_7_5() {
+  static const InterSurfaceMap map = overlay_map(5, 7);
+  return map;
+}
+
+}  // namespace
+
+TEST_CASE("the check names come from one list", "[map_certificate]") {
+  CHECK(std::string(ism::to_string(MapCheck::meshes)) == "meshes");
+  CHECK(std::string(ism::to_string(MapCheck::vertex_location)) == "vertex_location");
+  CHECK(std::string(ism::to_string(MapCheck::edge_crossings)) == "edge_crossings");
+  CHECK(std::string(ism::to_string(MapCheck::partition)) == "partition");
+  CHECK(!std::string(ism::describe(MapCheck::face_tiling)).empty());
+}
+
+TEST_CASE("identity maps of real meshes certify", "[map_certificate]") {
+  for (const std::string path : {std::string(ISM_TEST_DATA_DIR "/../../data/meshes/sphere.off"), ism::test::shared_mesh("cgal/elephant.off"),
+                                  ism::test::shared_mesh("libigl-tutorial-data/camelhead.off")}) {
+    INFO(path);
+    const ism::TriangleSoup soup = ism::read_triangle_soup(path);
+    const InterSurfaceMap map = identity_map(soup.points, soup.triangles);
+    const ism::MapCertificate c = ism::certify_map(map, soup.points, soup.triangles, soup.points, soup.triangles);
+    INFO(c.message);
+    CHECK(c.valid);
+    CHECK(c.cells == soup.triangles.size());
+    CHECK(c.fan_triangles == 2 * soup.triangles.size());
+    CHECK(c.faces_tiled == 2 * soup.triangles.size());
+    CHECK(c.hash_a == ism::mesh_hash(soup.points, soup.triangles));
+  }
+}
+
+TEST_CASE("the exact overlay of two square triangulations certifies", "[map_certificate]") {
+  for (const auto& [n, m] : std::vector<std::pair<int, int>>{{1, 1}, {2, 3}, {5, 7}, {8, 5}, {6, 6}}) {
+    INFO(n << " x " << m);
+    const InterSurfaceMap map = overlay_map(n, m);
+    const ism::MapCertificate c = certify(map);
+    INFO(c.message);
+    CHECK(c.valid);
+    CHECK(c.cells == map.cell_count());
+    if (n != m) CHECK(c.crossings > 0);
+  }
+}
+
+TEST_CASE("wrong meshes and malformed places are named", "[map_certificate]") {
+  InterSurfaceMap map = overlay_7_5();
+  std::vector<Point_3> moved = map.mesh_b.points;
+  moved[0] = Point_3(0, 0, 1);
+  ism::MapCertificate c = ism::certify_map(map, map.mesh_a.points, map.mesh_a.triangles, moved, map.mesh_b.triangles);
+  CHECK_FALSE(c.valid);
+  CHECK(c.check == MapCheck::meshes);
+  map.nodes[3].on_a.weights[0] = -1;
+  if (map.nodes[3].on_a.kind == MapPlace::Kind::vertex) map.nodes[3].on_a = MapPlace::edge(0, 1, -1, 1);
+  c = certify(map);
+  CHECK(c.check == MapCheck::places);
+  CHECK(c.node == 3);
+}
+
+TEST_CASE("a cell of area ~1e-30 certifies; one ulp less and it is degenerate", "[map_certificate]") {
+  InterSurfaceMap map = sliver_map();
+  ism::MapCertificate c = certify(map);
+  INFO(c.message);
+  CHECK(c.valid);
+  double& w = map.nodes[4].on_a.weights[1];
+  w = std::nextafter(w, 0.0);
+  c = certify(map);
+  CHECK_FALSE(c.valid);
+  CHECK(c.check == MapCheck::cell_orientation);
+  CHECK(c.cell == 1);
+  CHECK(c.message.find("degenerate") != std::string::npos);
+}
+
+TEST_CASE("every mutated map is rejected with the right check", "[map_certificate]") {
+  const InterSurfaceMap& base = overlay_7_5();
+  REQUIRE(certify(base).valid);
+  // Nodes to mutate: A vertices inside a B face; A edges with two crossings or more.
+  std::vector<std::uint32_t> in_b_face;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> on_a_edge;
+  for (std::uint32_t n = 0; n < base.nodes.size(); ++n) {
+    const ism::MapNode& node = base.nodes[n];
+    if (node.on_a.kind == MapPlace::Kind::vertex && node.on_b.kind == MapPlace::Kind::face) in_b_face.push_back(n);
+    if (node.on_a.kind == MapPlace::Kind::edge && node.on_b.kind == MapPlace::Kind::edge)
+      on_a_edge[std::minmax(node.on_a.ids[0], node.on_a.ids[1])].push_back(n);
+  }
+  std::vector<std::vector<std::uint32_t>> crowded;
+  for (const auto& [edge, nodes] : on_a_edge)
+    if (nodes.size() >= 2) crowded.push_back(nodes);
+  REQUIRE(!in_b_face.empty());
+  REQUIRE(!crowded.empty());
+
+  struct Mutation {
+    const char* name;
+    MapCheck expected;
+    std::function<void(InterSurfaceMap&, std::mt19937&)> apply;
+  };
+  const auto pick = [](std::size_t size, std::mt19937& rng) { return std::uniform_int_distribution<std::size_t>(0, size - 1)(rng); };
+  const std::vector<Mutation> mutations{
+      {"move a vertex across an edge", MapCheck::vertex_location,
+       [&](InterSurfaceMap& m, std::mt19937& rng) { move_across_edge(m, in_b_face[pick(in_b_face.size(), rng)]); }},
+      {"swap two crossings along an edge", MapCheck::edge_crossings,
+       [&](InterSurfaceMap& m, std::mt19937& rng) {
+         const std::vector<std::uint32_t>& nodes = crowded[pick(crowded.size(), rng)];
+         const std::size_t i = pick(nodes.size(), rng), j = (i + 1 + pick(nodes.size() - 1, rng)) % nodes.size();
+         std::swap(m.nodes[nodes[i]].on_a, m.nodes[nodes[j]].on_a);
+       }},
+      {"flip a cell", MapCheck::cell_orientation, [&](InterSurfaceMap& m, std::mt19937& rng) { flip_cell(m, pick(m.cell_count(), rng)); }},
+      {"delete a cell", MapCheck::face_tiling, [&](InterSurfaceMap& m, std::mt19937& rng) { delete_cell(m, pick(m.cell_count(), rng)); }},
+      {"duplicate a cell", MapCheck::face_tiling,
+       [&](InterSurfaceMap& m, std::mt19937& rng) { duplicate_cell(m, pick(m.cell_count(), rng)); }},
+  };
+  std::size_t tried = 0, rejected_right = 0;
+  for (const Mutation& mutation : mutations) {
+    for (unsigned seed = 0; seed < 50; ++seed) {
+      std::mt19937 rng(seed);
+      InterSurfaceMap map = base;
+      mutation.apply(map, rng);
+      const ism::MapCertificate c = certify(map);
+      INFO(mutation.name << ", seed " << seed << ": " << c.message);
+      CHECK_FALSE(c.valid);
+      CHECK(ism::to_string(c.check) == std::string(ism::to_string(mutation.expected)));
+      ++tried;
+      rejected_right += !c.valid && c.check == mutation.expected;
+    }
+  }
+  // The one-ulp degeneration, over the sliver map's near-degenerate weights.
+  for (unsigned seed = 0; seed < 50; ++seed) {
+    InterSurfaceMap map = sliver_map();
+    double& w = map.nodes[4].on_a.weights[1];
+    w = std::nextafter(w, 0.0);
+    std::mt19937 rng(seed);
+    // Also permute the cells: the witness must not depend on their order.
+    std::vector<std::size_t> order(map.cell_count());
+    for (std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+    std::shuffle(order.begin(), order.end(), rng);
+    InterSurfaceMap shuffled = map;
+    shuffled.cell_offsets = {0};
+    shuffled.cell_nodes.clear();
+    shuffled.cell_face_a.clear();
+    shuffled.cell_face_b.clear();
+    for (std::size_t c : order)
+      shuffled.add_cell(map.cell_face_a[c], map.cell_face_b[c],
+                        std::vector<std::uint32_t>(map.cell_nodes.begin() + map.cell_offsets[c], map.cell_nodes.begin() + map.cell_offsets[c + 1]));
+    const ism::MapCertificate c = certify(shuffled);
+    CHECK(c.check == MapCheck::cell_orientation);
+    ++tried;
+    rejected_right += !c.valid && c.check == MapCheck::cell_orientation;
+  }
+  INFO("rejected with the right check: " << rejected_right << " / " << tried);
+  CHECK(rejected_right == tried);
+  WARN("map certificate mutations rejected with the right check: " << rejected_right << " / " << tried);
+}
+
+TEST_CASE("local certification checks the cells of the given faces", "[map_certificate]") {
+  InterSurfaceMap map = overlay_7_5();
+  const std::uint32_t c = 17, f = map.cell_face_a[c];
+  CHECK(ism::certify_faces(map, {f}).valid);
+  flip_cell(map, c);
+  const ism::MapCertificate local = ism::certify_faces(map, {f});
+  CHECK(local.check == MapCheck::cell_orientation);
+  CHECK(local.cell == c);
+  // Faces of A far away do not see the flipped cell (its B face is not theirs either).
+  const std::uint32_t far = f < 10 ? std::uint32_t(map.mesh_a.triangles.size() - 1) : 0;
+  CHECK(ism::certify_faces(map, {far}).valid);
+}
+
+TEST_CASE("a stored partition is checked", "[map_certificate]") {
+  // Two patches of the 1 x 1 overlay (the two triangles of the square) split along
+  // the diagonal path from corner 0 to corner 3.
+  InterSurfaceMap map = identity_map({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 3}, {0, 3, 2}});
+  map.has_partition = true;
+  map.partition.feature_nodes = {0, 3};
+  map.partition.paths = {{0, 1, {0, 3}}};
+  map.partition.cell_patch = {0, 1};
+  map.partition.patches = 2;
+  ism::MapCertificate c = certify(map);
+  INFO(c.message);
+  CHECK(c.valid);
+  CHECK(c.paths == 1);
+  map.partition.cell_patch = {0, 0};
+  map.partition.patches = 1;
+  c = certify(map);  // one patch, and its boundary runs through the path's middle
+  CHECK(c.valid == false);
+  CHECK(c.check == MapCheck::partition);
+  map.partition.paths = {{0, 1, {0, 1, 3}}};
+  map.partition.cell_patch = {0, 1};
+  map.partition.patches = 2;
+  c = certify(map);  // the path runs along the boundary: cells across the diagonal differ
+  CHECK(c.check == MapCheck::partition);
+}

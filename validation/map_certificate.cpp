@@ -1,0 +1,776 @@
+#include "validation/map_certificate.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <thread>
+
+#include "kernel/mesh_hash.h"
+#include "kernel/predicates.h"
+
+namespace ism {
+
+const char* to_string(MapCheck check) {
+  switch (check) {
+#define ISM_MAP_CHECK_NAME(name, what) \
+  case MapCheck::name:                 \
+    return #name;
+    ISM_MAP_CHECKS(ISM_MAP_CHECK_NAME)
+#undef ISM_MAP_CHECK_NAME
+  }
+  return "?";
+}
+
+const char* describe(MapCheck check) {
+  switch (check) {
+#define ISM_MAP_CHECK_WHAT(name, what) \
+  case MapCheck::name:                 \
+    return what;
+    ISM_MAP_CHECKS(ISM_MAP_CHECK_WHAT)
+#undef ISM_MAP_CHECK_WHAT
+  }
+  return "?";
+}
+
+namespace {
+
+using Vec3 = std::array<double, 3>;
+constexpr std::uint32_t none = 0xffffffffu;
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
+}
+
+// The first failure seen, with its element. Each pass keeps one per thread and per
+// kind, so the reported witness does not depend on the thread count.
+struct Witness {
+  bool set = false;
+  MapCheck check = MapCheck::meshes;
+  long long cell = -1, node = -1, face = -1, v0 = -1, v1 = -1;
+  std::string message;
+};
+
+Witness fail(MapCheck check, std::string message) {
+  Witness w;
+  w.set = true;
+  w.check = check;
+  w.message = std::move(message);
+  return w;
+}
+
+// What one mesh needs for the checks: its edges (sorted keys, so that an edge place is
+// found by binary search and sides of faces have an id), boundary flags, and the cells
+// grouped by face with a counting sort.
+struct MeshTables {
+  char name = 'A';
+  const std::vector<Point_3>* points = nullptr;
+  const std::vector<Triangle>* tris = nullptr;
+  std::vector<std::uint64_t> edges;          // sorted keys
+  std::vector<std::uint8_t> edge_boundary;   // per edge: in one face only
+  std::vector<std::uint32_t> face_edge;      // 3 per face: the edge of side k (opposite corner k)
+  std::vector<std::uint8_t> vertex_boundary;
+  std::vector<std::uint32_t> vertex_node;    // per vertex: its node, `none` if unlocated
+  std::vector<std::uint32_t> edge_nodes;     // per edge: nodes placed inside it
+  std::vector<std::uint32_t> face_start, face_cells;
+  std::vector<std::uint32_t> side_segments;  // 3 per face: boundary segments found
+  std::vector<std::uint8_t> face_on;         // faces to tile (all unless local)
+
+  std::uint32_t edge_id(std::uint32_t a, std::uint32_t b) const {
+    const std::uint64_t key = edge_key(a, b);
+    const auto it = std::lower_bound(edges.begin(), edges.end(), key);
+    return it != edges.end() && *it == key ? std::uint32_t(it - edges.begin()) : none;
+  }
+  std::string face_text(std::size_t f) const { return "face " + std::to_string(f) + " of " + name; }
+};
+
+// Edge table and the oriented-manifold test: every edge in one or two faces, and in
+// two only when they traverse it in opposite directions.
+Witness build_edges(MeshTables& m) {
+  const std::vector<Triangle>& tris = *m.tris;
+  const std::size_t nv = m.points->size();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sides;  // key, 3 f + k
+  sides.reserve(3 * tris.size());
+  for (std::size_t f = 0; f < tris.size(); ++f) {
+    const Triangle& t = tris[f];
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] >= nv) return fail(MapCheck::meshes, m.face_text(f) + " names vertex " + std::to_string(t[k]) + ", out of range");
+      sides.emplace_back(edge_key(t[(k + 1) % 3], t[(k + 2) % 3]), std::uint32_t(3 * f + k));
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  m.face_edge.assign(3 * tris.size(), none);
+  m.vertex_boundary.assign(nv, 0);
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i + 1;
+    while (j < sides.size() && sides[j].first == sides[i].first) ++j;
+    const std::uint32_t a = std::uint32_t(sides[i].first >> 32), b = std::uint32_t(sides[i].first);
+    const auto from = [&](std::size_t s) { return tris[sides[s].second / 3][(sides[s].second % 3 + 1) % 3]; };
+    if (j - i > 2 || (j - i == 2 && from(i) == from(i + 1))) {
+      Witness w = fail(MapCheck::meshes, std::string("edge {") + std::to_string(a) + ", " + std::to_string(b) + "} of " +
+                                             m.name + (j - i > 2 ? " is in more than two faces" : " is traversed twice in one direction (not oriented)"));
+      w.v0 = a, w.v1 = b, w.face = sides[i].second / 3;
+      return w;
+    }
+    const std::uint32_t id = std::uint32_t(m.edges.size());
+    m.edges.push_back(sides[i].first);
+    m.edge_boundary.push_back(j - i == 1);
+    if (j - i == 1) m.vertex_boundary[a] = m.vertex_boundary[b] = 1;
+    for (std::size_t s = i; s < j; ++s) m.face_edge[sides[s].second] = id;
+    i = j;
+  }
+  return {};
+}
+
+bool weight_ok(double w) { return std::isfinite(w) && w > 0; }
+
+// The place is well formed on mesh m: ids in range, an edge place names a real edge,
+// the weights it uses are finite and positive.
+std::string place_problem(const MapPlace& p, const MeshTables& m) {
+  const std::size_t nv = m.points->size(), nf = m.tris->size();
+  switch (p.kind) {
+    case MapPlace::Kind::vertex:
+      if (p.ids[0] >= nv) return "vertex " + std::to_string(p.ids[0]) + " out of range";
+      return {};
+    case MapPlace::Kind::edge:
+      if (p.ids[0] >= nv || p.ids[1] >= nv) return "edge vertex out of range";
+      if (p.ids[0] == p.ids[1] || m.edge_id(p.ids[0], p.ids[1]) == none)
+        return "{" + std::to_string(p.ids[0]) + ", " + std::to_string(p.ids[1]) + "} is not an edge";
+      if (!weight_ok(p.weights[0]) || !weight_ok(p.weights[1])) return "edge weight not finite and positive";
+      return {};
+    case MapPlace::Kind::face:
+      if (p.ids[0] >= nf) return "face " + std::to_string(p.ids[0]) + " out of range";
+      if (!weight_ok(p.weights[0]) || !weight_ok(p.weights[1]) || !weight_ok(p.weights[2]))
+        return "face weight not finite and positive";
+      return {};
+  }
+  return "unknown kind";
+}
+
+// The homogeneous coordinates of a place in face `face` with corners t; false when the
+// place is not on the closed face.
+bool frame(const MapPlace& p, const Triangle& t, std::uint32_t face, Vec3& out) {
+  out = {0, 0, 0};
+  switch (p.kind) {
+    case MapPlace::Kind::vertex:
+      for (int k = 0; k < 3; ++k) {
+        if (t[k] == p.ids[0]) {
+          out[k] = 1;
+          return true;
+        }
+      }
+      return false;
+    case MapPlace::Kind::edge: {
+      int i = -1, j = -1;
+      for (int k = 0; k < 3; ++k) {
+        if (t[k] == p.ids[0]) i = k;
+        if (t[k] == p.ids[1]) j = k;
+      }
+      if (i < 0 || j < 0) return false;
+      out[i] = p.weights[0];
+      out[j] = p.weights[1];
+      return true;
+    }
+    case MapPlace::Kind::face:
+      if (p.ids[0] != face) return false;
+      out = p.weights;
+      return true;
+  }
+  return false;
+}
+
+Orientation det_sign(const Vec3& p, const Vec3& q, const Vec3& r) {
+  return orientation_3_origin(Point_3(p[0], p[1], p[2]), Point_3(q[0], q[1], q[2]), Point_3(r[0], r[1], r[2]));
+}
+
+// The side (slot k with both zero) a segment between two frame points lies on, or -1.
+// Two distinct points of a triangle share at most one zero slot.
+int shared_side(const Vec3& p, const Vec3& q) {
+  for (int k = 0; k < 3; ++k)
+    if (p[k] == 0 && q[k] == 0) return k;
+  return -1;
+}
+
+// det[p, q, e_k] > 0: the segment p -> q on side k runs from corner k+1 towards k+2.
+bool forward_on_side(const Vec3& p, const Vec3& q, int k) {
+  Vec3 e{0, 0, 0};
+  e[k] = 1;
+  return det_sign(p, q, e) == Orientation::positive;
+}
+
+// Runs body(begin, end, thread) over [0, n) in `threads` contiguous ranges.
+void parallel_ranges(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t, int)>& body) {
+  if (threads <= 1 || n < 8192) {
+    body(0, n, 0);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(body, n * t / threads, n * (t + 1) / threads, t);
+  body(0, n / threads, 0);
+  for (std::thread& th : pool) th.join();
+}
+
+// The first set witness in range order.
+Witness first_of(std::vector<Witness>& per_thread) {
+  for (Witness& w : per_thread)
+    if (w.set) return std::move(w);
+  return {};
+}
+
+struct Counts {
+  std::size_t fan = 0, paired = 0, segments = 0, tiled = 0;
+};
+
+class Certifier {
+ public:
+  Certifier(const InterSurfaceMap& map, MeshTables& a, MeshTables& b, const MapCertifyOptions& options)
+      : map_(map), a_(a), b_(b), threads_(std::max(1, options.threads)), faces_a_(options.faces_a) {}
+
+  Witness run(MapCertificate& out);
+
+ private:
+  Witness run_checks(MapCertificate& out);
+  Witness check_cell_structure();
+  Witness check_places();
+  Witness locate_vertices(MeshTables& m, bool on_a);
+  void select_work();
+  void group_cells(MeshTables& m, const std::vector<std::uint32_t>& cell_face);
+  Witness check_cells();
+  Witness tile_faces(MeshTables& m, bool on_a);
+  Witness check_edges(MeshTables& m);
+  Witness check_boundaries();
+  Witness check_partition(MapCertificate& out);
+
+  const MapPlace& place(std::uint32_t node, bool on_a) const { return on_a ? map_.nodes[node].on_a : map_.nodes[node].on_b; }
+
+  const InterSurfaceMap& map_;
+  MeshTables &a_, &b_;
+  int threads_;
+  const std::vector<std::uint32_t>& faces_a_;
+  std::vector<std::uint8_t> cell_on_;  // cells to check (all unless local)
+  std::vector<Counts> counts_;         // per thread
+};
+
+Witness Certifier::check_cell_structure() {
+  const std::size_t nc = map_.cell_face_a.size();
+  if (map_.cell_face_b.size() != nc || map_.cell_offsets.size() != nc + 1 || map_.cell_offsets[0] != 0 ||
+      map_.cell_offsets[nc] != map_.cell_nodes.size())
+    return fail(MapCheck::meshes, "the cell arrays have inconsistent sizes");
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (map_.cell_offsets[c + 1] < map_.cell_offsets[c]) return fail(MapCheck::meshes, "cell offsets decrease");
+    if (map_.cell_face_a[c] >= a_.tris->size() || map_.cell_face_b[c] >= b_.tris->size()) {
+      Witness w = fail(MapCheck::meshes, "cell " + std::to_string(c) + " names a face out of range");
+      w.cell = static_cast<long long>(c);
+      return w;
+    }
+  }
+  return {};
+}
+
+Witness Certifier::check_places() {
+  const std::size_t nn = map_.nodes.size();
+  for (std::size_t n = 0; n < nn; ++n) {
+    for (bool on_a : {true, false}) {
+      const std::string problem = place_problem(place(std::uint32_t(n), on_a), on_a ? a_ : b_);
+      if (!problem.empty()) {
+        Witness w = fail(MapCheck::places, "node " + std::to_string(n) + " on " + (on_a ? 'A' : 'B') + ": " + problem);
+        w.node = static_cast<long long>(n);
+        return w;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < map_.cell_nodes.size(); ++i) {
+    if (map_.cell_nodes[i] >= nn) {
+      const auto c = std::upper_bound(map_.cell_offsets.begin(), map_.cell_offsets.end(), std::uint32_t(i)) -
+                     map_.cell_offsets.begin() - 1;
+      Witness w = fail(MapCheck::places, "cell " + std::to_string(c) + " names node " + std::to_string(map_.cell_nodes[i]) + ", out of range");
+      w.cell = c;
+      return w;
+    }
+  }
+  return {};
+}
+
+// Every vertex is the place of exactly one node; counts the nodes inside each edge.
+Witness Certifier::locate_vertices(MeshTables& m, bool on_a) {
+  m.vertex_node.assign(m.points->size(), none);
+  m.edge_nodes.assign(m.edges.size(), 0);
+  for (std::size_t n = 0; n < map_.nodes.size(); ++n) {
+    const MapPlace& p = place(std::uint32_t(n), on_a);
+    if (p.kind == MapPlace::Kind::edge) ++m.edge_nodes[m.edge_id(p.ids[0], p.ids[1])];
+    if (p.kind != MapPlace::Kind::vertex) continue;
+    if (m.vertex_node[p.ids[0]] != none) {
+      Witness w = fail(MapCheck::vertex_location, std::string("vertex ") + std::to_string(p.ids[0]) + " of " + m.name +
+                                                      " is the place of nodes " + std::to_string(m.vertex_node[p.ids[0]]) +
+                                                      " and " + std::to_string(n));
+      w.node = static_cast<long long>(n);
+      return w;
+    }
+    m.vertex_node[p.ids[0]] = std::uint32_t(n);
+  }
+  for (std::size_t v = 0; v < m.vertex_node.size(); ++v) {
+    if (m.vertex_node[v] == none) {
+      Witness w = fail(MapCheck::vertex_location, std::string("vertex ") + std::to_string(v) + " of " + m.name + " is no node's place");
+      w.v0 = static_cast<long long>(v);
+      return w;
+    }
+  }
+  return {};
+}
+
+// Which cells and faces to check: everything, or (local) the cells of the given faces
+// of A, the faces of B they touch and all cells of those faces.
+void Certifier::select_work() {
+  const std::size_t nc = map_.cell_count();
+  a_.face_on.assign(a_.tris->size(), faces_a_.empty());
+  b_.face_on.assign(b_.tris->size(), faces_a_.empty());
+  cell_on_.assign(nc, faces_a_.empty());
+  if (faces_a_.empty()) return;
+  for (std::uint32_t f : faces_a_)
+    if (f < a_.face_on.size()) a_.face_on[f] = 1;
+  for (std::size_t c = 0; c < nc; ++c)
+    if (a_.face_on[map_.cell_face_a[c]]) b_.face_on[map_.cell_face_b[c]] = 1;
+  for (std::size_t c = 0; c < nc; ++c)
+    cell_on_[c] = a_.face_on[map_.cell_face_a[c]] || b_.face_on[map_.cell_face_b[c]];
+}
+
+void Certifier::group_cells(MeshTables& m, const std::vector<std::uint32_t>& cell_face) {
+  const std::size_t nf = m.tris->size();
+  m.face_start.assign(nf + 1, 0);
+  for (std::uint32_t f : cell_face) ++m.face_start[f + 1];
+  for (std::size_t f = 0; f < nf; ++f) m.face_start[f + 1] += m.face_start[f];
+  m.face_cells.resize(cell_face.size());
+  std::vector<std::uint32_t> next(m.face_start.begin(), m.face_start.end() - 1);
+  for (std::size_t c = 0; c < cell_face.size(); ++c) m.face_cells[next[cell_face[c]]++] = std::uint32_t(c);
+}
+
+// Per cell: every node expressible in the cell's faces (vertex_location), then every
+// fan triangle positive in both frames (cell_orientation, or edge_crossings when the
+// cell is positive in one frame and runs backwards along a mesh edge in the other).
+Witness Certifier::check_cells() {
+  const std::size_t nc = map_.cell_count();
+  std::vector<Witness> located(threads_), hard(threads_), backward(threads_), one_sided(threads_);
+  parallel_ranges(nc, threads_, [&](std::size_t begin, std::size_t end, int thread) {
+    std::vector<Vec3> pa, pb;
+    Counts& counts = counts_[thread];
+    for (std::size_t c = begin; c < end && !located[thread].set; ++c) {
+      if (!cell_on_[c]) continue;
+      const std::uint32_t *first = map_.cell_nodes.data() + map_.cell_offsets[c],
+                          *last = map_.cell_nodes.data() + map_.cell_offsets[c + 1];
+      const std::size_t k = std::size_t(last - first);
+      const std::uint32_t fa = map_.cell_face_a[c], fb = map_.cell_face_b[c];
+      pa.resize(k);
+      pb.resize(k);
+      for (std::size_t i = 0; i < k; ++i) {
+        const MapNode& node = map_.nodes[first[i]];
+        const bool in_a = frame(node.on_a, (*a_.tris)[fa], fa, pa[i]);
+        if (!in_a || !frame(node.on_b, (*b_.tris)[fb], fb, pb[i])) {
+          Witness& w = located[thread];
+          w = fail(MapCheck::vertex_location, "node " + std::to_string(first[i]) + " of cell " + std::to_string(c) +
+                                                  " is not placed on the cell's " + (in_a ? a_.face_text(fa) : b_.face_text(fb)));
+          w.cell = static_cast<long long>(c), w.node = first[i], w.face = in_a ? fb : fa;
+          break;
+        }
+      }
+      if (located[thread].set || hard[thread].set) continue;
+      if (k < 3) {
+        hard[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " has " + std::to_string(k) + " nodes");
+        hard[thread].cell = static_cast<long long>(c);
+        continue;
+      }
+      // Signs of the fan in each frame: zeros, negatives.
+      int zero[2] = {0, 0}, negative[2] = {0, 0};
+      for (std::size_t i = 1; i + 1 < k; ++i) {
+        for (int s = 0; s < 2; ++s) {
+          const std::vector<Vec3>& p = s == 0 ? pa : pb;
+          const Orientation o = det_sign(p[0], p[i], p[i + 1]);
+          zero[s] += o == Orientation::zero;
+          negative[s] += o == Orientation::negative;
+        }
+      }
+      counts.fan += k - 2;
+      const bool bad_a = zero[0] + negative[0] > 0, bad_b = zero[1] + negative[1] > 0;
+      if (!bad_a && !bad_b) continue;
+      const int s = bad_a ? 0 : 1;
+      const MeshTables& m = s == 0 ? a_ : b_;
+      const std::uint32_t f = s == 0 ? fa : fb;
+      if (zero[0] + zero[1] > 0 || (bad_a && bad_b)) {
+        const bool degenerate = zero[0] + zero[1] > 0;
+        const int in = zero[0] > 0 || (!degenerate && bad_a) ? 0 : 1;
+        const MeshTables& mi = in == 0 ? a_ : b_;
+        hard[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " is " +
+                                                            (degenerate ? "degenerate" : "clockwise") + " in " +
+                                                            mi.face_text(in == 0 ? fa : fb));
+        hard[thread].cell = static_cast<long long>(c), hard[thread].face = in == 0 ? fa : fb;
+        continue;
+      }
+      const std::vector<Vec3>& p = s == 0 ? pa : pb;
+      bool found = false;
+      for (std::size_t i = 0; i < k && !found && !backward[thread].set; ++i) {
+        const std::size_t j = (i + 1) % k;
+        const int side = shared_side(p[i], p[j]);
+        if (side < 0 || forward_on_side(p[i], p[j], side)) continue;
+        const Triangle& t = (*m.tris)[f];
+        Witness& w = backward[thread];
+        w = fail(MapCheck::edge_crossings, "cell " + std::to_string(c) + " runs backwards along edge {" +
+                                               std::to_string(t[(side + 1) % 3]) + ", " + std::to_string(t[(side + 2) % 3]) +
+                                               "} of " + m.name + ": the meshes disagree on the order of its crossings");
+        w.cell = static_cast<long long>(c), w.face = f, w.node = first[i];
+        w.v0 = t[(side + 1) % 3], w.v1 = t[(side + 2) % 3];
+        found = true;
+      }
+      if (!found && !one_sided[thread].set) {
+        one_sided[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " is not counterclockwise in " + m.face_text(f));
+        one_sided[thread].cell = static_cast<long long>(c), one_sided[thread].face = f;
+      }
+    }
+  });
+  for (std::vector<Witness>* kind : {&located, &hard, &backward, &one_sided}) {
+    Witness w = first_of(*kind);
+    if (w.set) return w;
+  }
+  return {};
+}
+
+// The cells of every face of m tile it: reversed pairs for edges off the sides, a
+// forward corner-to-corner chain on each side.
+Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
+  const std::size_t nf = m.tris->size();
+  m.side_segments.assign(3 * nf, 0);
+  std::vector<Witness> found(threads_);
+  parallel_ranges(nf, threads_, [&](std::size_t begin, std::size_t end, int thread) {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> inner;  // edge key, cell * 2 + (from > to)
+    std::vector<std::array<std::uint32_t, 4>> segments;           // side, from, to, cell
+    std::vector<Vec3> p;
+    Counts& counts = counts_[thread];
+    Witness& w = found[thread];
+    for (std::size_t f = begin; f < end && !w.set; ++f) {
+      if (!m.face_on[f]) continue;
+      const Triangle& t = (*m.tris)[f];
+      if (m.face_start[f] == m.face_start[f + 1]) {
+        w = fail(MapCheck::face_tiling, m.face_text(f) + " has no cell");
+        w.face = static_cast<long long>(f);
+        break;
+      }
+      inner.clear();
+      segments.clear();
+      for (std::uint32_t i = m.face_start[f]; i < m.face_start[f + 1]; ++i) {
+        const std::uint32_t c = m.face_cells[i];
+        const std::uint32_t *first = map_.cell_nodes.data() + map_.cell_offsets[c],
+                            *last = map_.cell_nodes.data() + map_.cell_offsets[c + 1];
+        const std::size_t k = std::size_t(last - first);
+        p.resize(k);
+        for (std::size_t j = 0; j < k; ++j) frame(place(first[j], on_a), t, std::uint32_t(f), p[j]);
+        for (std::size_t j = 0; j < k; ++j) {
+          const std::uint32_t u = first[j], v = first[(j + 1) % k];
+          const int side = shared_side(p[j], p[(j + 1) % k]);
+          if (side < 0) {
+            inner.emplace_back(edge_key(u, v), c * 2 + (u > v));
+            continue;
+          }
+          if (!forward_on_side(p[j], p[(j + 1) % k], side)) {
+            w = fail(MapCheck::face_tiling, "cell " + std::to_string(c) + " runs backwards along a side of " + m.face_text(f));
+            w.cell = c, w.face = static_cast<long long>(f), w.node = u;
+            break;
+          }
+          segments.push_back({std::uint32_t(side), u, v, c});
+        }
+        if (w.set) break;
+      }
+      if (w.set) break;
+      std::sort(inner.begin(), inner.end());
+      for (std::size_t i = 0; i < inner.size() && !w.set;) {
+        std::size_t j = i + 1;
+        while (j < inner.size() && inner[j].first == inner[i].first) ++j;
+        const bool paired = j - i == 2 && (inner[i].second & 1) != (inner[i + 1].second & 1) &&
+                            inner[i].second / 2 != inner[i + 1].second / 2;
+        if (!paired) {
+          const std::uint32_t u = std::uint32_t(inner[i].first >> 32), v = std::uint32_t(inner[i].first);
+          const bool twice = j - i >= 2 && (inner[i].second & 1) == (inner[i + 1].second & 1);
+          w = fail(MapCheck::face_tiling, "in " + m.face_text(f) + ", cell edge {" + std::to_string(u) + ", " + std::to_string(v) +
+                                              "} " + (j - i == 1 ? "has no neighbouring cell (a gap)" : twice ? "is used twice in one direction (overlapping cells)" : "is shared by more than two cells"));
+          w.cell = inner[i].second / 2, w.face = static_cast<long long>(f), w.node = u;
+          break;
+        }
+        ++counts.paired;
+        i = j;
+      }
+      if (w.set) break;
+      // Sides: sort by (side, from), unique starts, walk corner k+1 -> corner k+2.
+      std::sort(segments.begin(), segments.end());
+      for (std::size_t i = 1; i < segments.size() && !w.set; ++i) {
+        if (segments[i][0] == segments[i - 1][0] && segments[i][1] == segments[i - 1][1]) {
+          w = fail(MapCheck::face_tiling, "in " + m.face_text(f) + ", two cells leave node " + std::to_string(segments[i][1]) + " along one side (overlap)");
+          w.cell = segments[i][3], w.face = static_cast<long long>(f), w.node = segments[i][1];
+        }
+      }
+      for (std::uint32_t side = 0; side < 3 && !w.set; ++side) {
+        const std::uint32_t start = m.vertex_node[t[(side + 1) % 3]], stop = m.vertex_node[t[(side + 2) % 3]];
+        const auto lo = std::lower_bound(segments.begin(), segments.end(), std::array<std::uint32_t, 4>{side, 0, 0, 0});
+        const auto hi = std::lower_bound(segments.begin(), segments.end(), std::array<std::uint32_t, 4>{side + 1, 0, 0, 0});
+        std::uint32_t at = start, steps = 0;
+        while (at != stop && !w.set) {
+          const auto it = std::lower_bound(lo, hi, std::array<std::uint32_t, 4>{side, at, 0, 0});
+          if (it == hi || (*it)[1] != at) {
+            w = fail(MapCheck::face_tiling, "in " + m.face_text(f) + ", the side from vertex " + std::to_string(t[(side + 1) % 3]) +
+                                                " to " + std::to_string(t[(side + 2) % 3]) + " is not covered after node " + std::to_string(at) + " (a gap)");
+            w.face = static_cast<long long>(f), w.node = at, w.v0 = t[(side + 1) % 3], w.v1 = t[(side + 2) % 3];
+            break;
+          }
+          at = (*it)[2];
+          ++steps;
+        }
+        if (w.set) break;
+        if (steps != std::uint32_t(hi - lo)) {
+          w = fail(MapCheck::face_tiling, "in " + m.face_text(f) + ", the side from vertex " + std::to_string(t[(side + 1) % 3]) +
+                                              " to " + std::to_string(t[(side + 2) % 3]) + " is covered more than once");
+          w.face = static_cast<long long>(f), w.v0 = t[(side + 1) % 3], w.v1 = t[(side + 2) % 3];
+          break;
+        }
+        m.side_segments[3 * f + side] = steps;
+        counts.segments += steps;
+      }
+      if (!w.set) ++counts.tiled;
+    }
+  });
+  return first_of(found);
+}
+
+// Each side's chain holds every node placed inside its edge: both faces of an edge
+// list the same crossings, each sorted along the edge, so in reverse order.
+Witness Certifier::check_edges(MeshTables& m) {
+  for (std::size_t f = 0; f < m.tris->size(); ++f) {
+    if (!m.face_on[f]) continue;
+    const Triangle& t = (*m.tris)[f];
+    for (int side = 0; side < 3; ++side) {
+      const std::uint32_t e = m.face_edge[3 * f + side];
+      if (m.side_segments[3 * f + side] == m.edge_nodes[e] + 1) continue;
+      const std::uint32_t v0 = t[(side + 1) % 3], v1 = t[(side + 2) % 3];
+      Witness w = fail(MapCheck::edge_crossings, "edge {" + std::to_string(v0) + ", " + std::to_string(v1) + "} of " + m.name +
+                                                     " carries " + std::to_string(m.edge_nodes[e]) + " nodes but " + m.face_text(f) +
+                                                     "'s cells cross it at " + std::to_string(m.side_segments[3 * f + side] - 1));
+      w.face = static_cast<long long>(f), w.v0 = v0, w.v1 = v1;
+      return w;
+    }
+  }
+  return {};
+}
+
+bool on_boundary(const MapPlace& p, const MeshTables& m) {
+  if (p.kind == MapPlace::Kind::vertex) return m.vertex_boundary[p.ids[0]];
+  if (p.kind == MapPlace::Kind::edge) return m.edge_boundary[m.edge_id(p.ids[0], p.ids[1])];
+  return false;
+}
+
+// Nodes on the boundary of A are on the boundary of B and vice versa.
+Witness Certifier::check_boundaries() {
+  for (std::size_t n = 0; n < map_.nodes.size(); ++n) {
+    const bool ba = on_boundary(map_.nodes[n].on_a, a_), bb = on_boundary(map_.nodes[n].on_b, b_);
+    if (ba == bb) continue;
+    Witness w = fail(MapCheck::edge_crossings, "node " + std::to_string(n) + " is on the boundary of " + (ba ? "A" : "B") +
+                                                   " but not of " + (ba ? "B" : "A"));
+    w.node = static_cast<long long>(n);
+    return w;
+  }
+  return {};
+}
+
+Witness Certifier::run(MapCertificate& out) {
+  counts_.assign(threads_, Counts{});
+  Witness w = run_checks(out);
+  for (const Counts& c : counts_) {
+    out.fan_triangles += c.fan;
+    out.interior_edges_paired += c.paired;
+    out.boundary_segments += c.segments;
+    out.faces_tiled += c.tiled;
+  }
+  return w;
+}
+
+Witness Certifier::run_checks(MapCertificate& out) {
+  if (Witness w = check_cell_structure(); w.set) return w;
+  if (Witness w = check_places(); w.set) return w;
+  if (Witness w = locate_vertices(a_, true); w.set) return w;
+  if (Witness w = locate_vertices(b_, false); w.set) return w;
+  out.vertices_located = a_.points->size() + b_.points->size();
+  {
+    std::vector<std::uint8_t> used(map_.nodes.size(), 0);
+    for (std::uint32_t n : map_.cell_nodes) used[n] = 1;
+    for (std::size_t n = 0; n < used.size(); ++n) {
+      if (used[n]) continue;
+      Witness w = fail(MapCheck::vertex_location, "node " + std::to_string(n) + " is in no cell");
+      w.node = static_cast<long long>(n);
+      return w;
+    }
+  }
+  select_work();
+  if (Witness w = check_cells(); w.set) return w;
+  group_cells(a_, map_.cell_face_a);
+  group_cells(b_, map_.cell_face_b);
+  if (Witness w = tile_faces(a_, true); w.set) return w;
+  if (Witness w = tile_faces(b_, false); w.set) return w;
+  if (Witness w = check_edges(a_); w.set) return w;
+  if (Witness w = check_edges(b_); w.set) return w;
+  if (Witness w = check_boundaries(); w.set) return w;
+  if (map_.has_partition)
+    if (Witness w = check_partition(out); w.set) return w;
+  return {};
+}
+
+// The partition's legality: paths are simple chains of cell edges between their
+// features' nodes, meeting only at features; every patch is connected across
+// non-path cell edges, bounded only by paths and the mesh boundary, and has Euler
+// characteristic V - E + F = 1 (an oriented connected surface with boundary: a disk).
+Witness Certifier::check_partition(MapCertificate& out) {
+  const MapPartition& part = map_.partition;
+  const std::size_t nn = map_.nodes.size(), nc = map_.cell_count();
+  const auto bad = [](std::string message) { return fail(MapCheck::partition, std::move(message)); };
+  for (std::uint32_t n : part.feature_nodes)
+    if (n >= nn) return bad("a feature names node " + std::to_string(n) + ", out of range");
+  if (part.cell_patch.size() != nc) return bad("the patch list does not name every cell");
+  // Every cell edge once per cell: (key, cell), sorted.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
+  edges.reserve(map_.cell_nodes.size());
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t b = map_.cell_offsets[c], k = map_.cell_offsets[c + 1] - b;
+    for (std::uint32_t j = 0; j < k; ++j)
+      edges.emplace_back(edge_key(map_.cell_nodes[b + j], map_.cell_nodes[b + (j + 1) % k]), std::uint32_t(c));
+  }
+  std::sort(edges.begin(), edges.end());
+  const auto is_cell_edge = [&](std::uint32_t u, std::uint32_t v) {
+    const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(edge_key(u, v), std::uint32_t(0)));
+    return it != edges.end() && it->first == edge_key(u, v);
+  };
+  std::vector<std::uint8_t> feature(nn, 0);
+  for (std::uint32_t n : part.feature_nodes) feature[n] = 1;
+  std::vector<std::uint32_t> owner(nn, none);  // path through an inner node
+  std::vector<std::uint64_t> path_edges;
+  for (std::size_t p = 0; p < part.paths.size(); ++p) {
+    const MapPartition::Path& path = part.paths[p];
+    const std::string name = "path " + std::to_string(p);
+    if (path.from >= part.feature_nodes.size() || path.to >= part.feature_nodes.size() || path.nodes.size() < 2)
+      return bad(name + " names a feature out of range or has fewer than two nodes");
+    if (path.nodes.front() != part.feature_nodes[path.from] || path.nodes.back() != part.feature_nodes[path.to])
+      return bad(name + " does not run between its features' nodes");
+    for (std::size_t i = 0; i < path.nodes.size(); ++i) {
+      const std::uint32_t n = path.nodes[i];
+      if (n >= nn) return bad(name + " names node " + std::to_string(n) + ", out of range");
+      if (i + 1 < path.nodes.size()) {
+        if (!is_cell_edge(n, path.nodes[i + 1]))
+          return bad(name + ": nodes " + std::to_string(n) + " and " + std::to_string(path.nodes[i + 1]) + " are not joined by a cell edge");
+        path_edges.push_back(edge_key(n, path.nodes[i + 1]));
+      }
+      if (i == 0 || i + 1 == path.nodes.size()) continue;
+      if (feature[n] || owner[n] != none) {
+        Witness w = bad(name + " passes node " + std::to_string(n) + ", which is a feature or on " +
+                        (owner[n] == p ? "this path already (not simple)" : "another path"));
+        w.node = n;
+        return w;
+      }
+      owner[n] = std::uint32_t(p);
+    }
+  }
+  std::sort(path_edges.begin(), path_edges.end());
+  for (std::size_t i = 1; i < path_edges.size(); ++i)
+    if (path_edges[i] == path_edges[i - 1]) return bad("two paths share a cell edge");
+  // Patches: union cells across non-path edges; those must not change patch.
+  std::vector<std::uint32_t> root(nc);
+  for (std::size_t c = 0; c < nc; ++c) root[c] = std::uint32_t(c);
+  const std::function<std::uint32_t(std::uint32_t)> find = [&](std::uint32_t c) {
+    while (root[c] != c) c = root[c] = root[root[c]];
+    return c;
+  };
+  for (std::uint32_t q : part.cell_patch)
+    if (q >= part.patches) return bad("a cell names patch " + std::to_string(q) + ", out of range");
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (edges[i].first != edges[i + 1].first) continue;
+    if (std::binary_search(path_edges.begin(), path_edges.end(), edges[i].first)) continue;
+    const std::uint32_t c0 = edges[i].second, c1 = edges[i + 1].second;
+    if (part.cell_patch[c0] != part.cell_patch[c1]) {
+      Witness w = bad("cells " + std::to_string(c0) + " and " + std::to_string(c1) + " are in different patches across an edge on no path");
+      w.cell = c0;
+      return w;
+    }
+    root[find(c0)] = find(c1);
+  }
+  std::vector<std::uint32_t> patch_root(part.patches, none);
+  std::vector<long long> euler(part.patches, 0);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::uint32_t q = part.cell_patch[c], r = find(std::uint32_t(c));
+    if (patch_root[q] == none) patch_root[q] = r;
+    if (patch_root[q] != r) return bad("patch " + std::to_string(q) + " is not connected");
+    ++euler[q];
+  }
+  std::vector<std::pair<std::uint32_t, std::uint64_t>> items;  // (patch, node) and (patch, edge)
+  for (int pass = 0; pass < 2; ++pass) {
+    items.clear();
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::uint32_t b = map_.cell_offsets[c], k = map_.cell_offsets[c + 1] - b;
+      for (std::uint32_t j = 0; j < k; ++j) {
+        const std::uint32_t u = map_.cell_nodes[b + j], v = map_.cell_nodes[b + (j + 1) % k];
+        items.emplace_back(part.cell_patch[c], pass == 0 ? std::uint64_t(u) : edge_key(u, v));
+      }
+    }
+    std::sort(items.begin(), items.end());
+    items.erase(std::unique(items.begin(), items.end()), items.end());
+    for (const auto& item : items) euler[item.first] += pass == 0 ? 1 : -1;
+  }
+  for (std::size_t q = 0; q < part.patches; ++q) {
+    if (patch_root[q] == none) return bad("patch " + std::to_string(q) + " has no cell");
+    if (euler[q] != 1) return bad("patch " + std::to_string(q) + " has Euler characteristic " + std::to_string(euler[q]) + ", a disk has 1");
+  }
+  out.paths = part.paths.size();
+  out.patches = part.patches;
+  return {};
+}
+
+}  // namespace
+
+MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3>& points_a,
+                           const std::vector<Triangle>& tris_a, const std::vector<Point_3>& points_b,
+                           const std::vector<Triangle>& tris_b, const MapCertifyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  MapCertificate out;
+  out.nodes = map.nodes.size();
+  out.cells = map.cell_count();
+  out.hash_a = mesh_hash(points_a, tris_a);
+  out.hash_b = mesh_hash(points_b, tris_b);
+  MeshTables a, b;
+  a.name = 'A', a.points = &points_a, a.tris = &tris_a;
+  b.name = 'B', b.points = &points_b, b.tris = &tris_b;
+  Witness w;
+  if (out.hash_a != map.mesh_a.hash || out.hash_b != map.mesh_b.hash) {
+    w = fail(MapCheck::meshes, std::string("mesh ") + (out.hash_a != map.mesh_a.hash ? "A" : "B") + " has hash " +
+                                   hash_hex(out.hash_a != map.mesh_a.hash ? out.hash_a : out.hash_b) + ", the map was made for " +
+                                   hash_hex(out.hash_a != map.mesh_a.hash ? map.mesh_a.hash : map.mesh_b.hash));
+  }
+  if (!w.set) w = build_edges(a);
+  if (!w.set) w = build_edges(b);
+  Certifier certifier(map, a, b, options);
+  if (!w.set) w = certifier.run(out);
+  out.valid = !w.set;
+  if (w.set) {
+    out.check = w.check;
+    out.cell = w.cell, out.node = w.node, out.face = w.face, out.edge_v0 = w.v0, out.edge_v1 = w.v1;
+    out.message = std::string(to_string(w.check)) + ": " + w.message;
+  }
+  for (const MapNode& n : map.nodes)
+    out.crossings += n.on_a.kind == MapPlace::Kind::edge && n.on_b.kind == MapPlace::Kind::edge;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+MapCertificate certify_map(const InterSurfaceMap& map, const MapCertifyOptions& options) {
+  MapCertificate out = certify_map(map, map.mesh_a.points, map.mesh_a.triangles, map.mesh_b.points, map.mesh_b.triangles, options);
+  return out;
+}
+
+MapCertificate certify_faces(const InterSurfaceMap& map, const std::vector<std::uint32_t>& faces_a) {
+  MapCertifyOptions options;
+  options.faces_a = faces_a;
+  options.threads = 1;
+  return certify_map(map, options);
+}
+
+}  // namespace ism
