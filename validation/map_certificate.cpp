@@ -60,14 +60,15 @@ Witness fail(MapCheck check, std::string message) {
   return w;
 }
 
-// What one mesh needs for the checks: its edges (sorted keys, so that an edge place is
-// found by binary search and sides of faces have an id), boundary flags, and the cells
+// What one mesh needs for the checks: its edges (by lower vertex, so that an edge place
+// is found in its vertex's short list and sides of faces have an id), boundary flags, and the cells
 // grouped by face with a counting sort.
 struct MeshTables {
   char name = 'A';
   const std::vector<Point_3>* points = nullptr;
   const std::vector<Triangle>* tris = nullptr;
-  std::vector<std::uint64_t> edges;          // sorted keys
+  std::vector<std::uint32_t> vertex_edges;   // CSR by lower vertex into edge_upper
+  std::vector<std::uint32_t> edge_upper;     // per edge: its upper vertex
   std::vector<std::uint8_t> edge_boundary;   // per edge: in one face only
   std::vector<std::uint32_t> face_edge;      // 3 per face: the edge of side k (opposite corner k)
   std::vector<std::uint8_t> vertex_boundary;
@@ -78,48 +79,68 @@ struct MeshTables {
   std::vector<std::uint8_t> face_on;         // faces to tile (all unless local)
 
   std::uint32_t edge_id(std::uint32_t a, std::uint32_t b) const {
-    const std::uint64_t key = edge_key(a, b);
-    const auto it = std::lower_bound(edges.begin(), edges.end(), key);
-    return it != edges.end() && *it == key ? std::uint32_t(it - edges.begin()) : none;
+    const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+    for (std::uint32_t e = vertex_edges[lo]; e < vertex_edges[lo + 1]; ++e)
+      if (edge_upper[e] == hi) return e;
+    return none;
   }
   std::string face_text(std::size_t f) const { return "face " + std::to_string(f) + " of " + name; }
 };
 
 // Edge table and the oriented-manifold test: every edge in one or two faces, and in
-// two only when they traverse it in opposite directions.
+// two only when they traverse it in opposite directions. Sides are bucketed by their
+// lower vertex (a counting sort: no global sort), then ordered within each bucket.
 Witness build_edges(MeshTables& m) {
   const std::vector<Triangle>& tris = *m.tris;
   const std::size_t nv = m.points->size();
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> sides;  // key, 3 f + k
-  sides.reserve(3 * tris.size());
+  std::vector<std::uint32_t> start(nv + 1, 0);
   for (std::size_t f = 0; f < tris.size(); ++f) {
     const Triangle& t = tris[f];
     for (int k = 0; k < 3; ++k) {
       if (t[k] >= nv) return fail(MapCheck::meshes, m.face_text(f) + " names vertex " + std::to_string(t[k]) + ", out of range");
-      sides.emplace_back(edge_key(t[(k + 1) % 3], t[(k + 2) % 3]), std::uint32_t(3 * f + k));
+    }
+    for (int k = 0; k < 3; ++k) ++start[std::min(t[(k + 1) % 3], t[(k + 2) % 3]) + 1];
+  }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> sides(3 * tris.size());  // (upper vertex, 3 f + k)
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::uint32_t f = 0; f < tris.size(); ++f) {
+      const Triangle& t = tris[f];
+      for (std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t a = t[(k + 1) % 3], b = t[(k + 2) % 3];
+        sides[next[std::min(a, b)]++] = {std::max(a, b), 3 * f + k};
+      }
     }
   }
-  std::sort(sides.begin(), sides.end());
   m.face_edge.assign(3 * tris.size(), none);
   m.vertex_boundary.assign(nv, 0);
-  for (std::size_t i = 0; i < sides.size();) {
-    std::size_t j = i + 1;
-    while (j < sides.size() && sides[j].first == sides[i].first) ++j;
-    const std::uint32_t a = std::uint32_t(sides[i].first >> 32), b = std::uint32_t(sides[i].first);
-    const auto from = [&](std::size_t s) { return tris[sides[s].second / 3][(sides[s].second % 3 + 1) % 3]; };
-    if (j - i > 2 || (j - i == 2 && from(i) == from(i + 1))) {
-      Witness w = fail(MapCheck::meshes, std::string("edge {") + std::to_string(a) + ", " + std::to_string(b) + "} of " +
-                                             m.name + (j - i > 2 ? " is in more than two faces" : " is traversed twice in one direction (not oriented)"));
-      w.v0 = a, w.v1 = b, w.face = sides[i].second / 3;
-      return w;
+  m.vertex_edges.assign(nv + 1, 0);
+  m.edge_upper.clear();
+  m.edge_boundary.clear();
+  for (std::uint32_t lo = 0; lo < nv; ++lo) {
+    m.vertex_edges[lo] = std::uint32_t(m.edge_upper.size());
+    std::sort(sides.begin() + start[lo], sides.begin() + start[lo + 1]);
+    for (std::size_t i = start[lo]; i < start[lo + 1];) {
+      std::size_t j = i + 1;
+      while (j < start[lo + 1] && sides[j].first == sides[i].first) ++j;
+      const std::uint32_t hi = sides[i].first;
+      const auto from = [&](std::size_t s) { return tris[sides[s].second / 3][(sides[s].second % 3 + 1) % 3]; };
+      if (j - i > 2 || (j - i == 2 && from(i) == from(i + 1))) {
+        Witness w = fail(MapCheck::meshes, std::string("edge {") + std::to_string(lo) + ", " + std::to_string(hi) + "} of " +
+                                               m.name + (j - i > 2 ? " is in more than two faces" : " is traversed twice in one direction (not oriented)"));
+        w.v0 = lo, w.v1 = hi, w.face = sides[i].second / 3;
+        return w;
+      }
+      const std::uint32_t id = std::uint32_t(m.edge_upper.size());
+      m.edge_upper.push_back(hi);
+      m.edge_boundary.push_back(j - i == 1);
+      if (j - i == 1) m.vertex_boundary[lo] = m.vertex_boundary[hi] = 1;
+      for (std::size_t s = i; s < j; ++s) m.face_edge[sides[s].second] = id;
+      i = j;
     }
-    const std::uint32_t id = std::uint32_t(m.edges.size());
-    m.edges.push_back(sides[i].first);
-    m.edge_boundary.push_back(j - i == 1);
-    if (j - i == 1) m.vertex_boundary[a] = m.vertex_boundary[b] = 1;
-    for (std::size_t s = i; s < j; ++s) m.face_edge[sides[s].second] = id;
-    i = j;
   }
+  m.vertex_edges[nv] = std::uint32_t(m.edge_upper.size());
   return {};
 }
 
@@ -295,7 +316,7 @@ Witness Certifier::check_places() {
 // Every vertex is the place of exactly one node; counts the nodes inside each edge.
 Witness Certifier::locate_vertices(MeshTables& m, bool on_a) {
   m.vertex_node.assign(m.points->size(), none);
-  m.edge_nodes.assign(m.edges.size(), 0);
+  m.edge_nodes.assign(m.edge_upper.size(), 0);
   for (std::size_t n = 0; n < map_.nodes.size(); ++n) {
     const MapPlace& p = place(std::uint32_t(n), on_a);
     if (p.kind == MapPlace::Kind::edge) ++m.edge_nodes[m.edge_id(p.ids[0], p.ids[1])];

@@ -88,7 +88,8 @@ struct MapCertificate {
   std::string kernel = "CGAL Epick: filtered exact predicates on the stored doubles";
   std::uint64_t hash_a = 0, hash_b = 0;  // of the given meshes
   // What was checked.
-  std::size_t nodes = 0, cells = 0, fan_triangles = 0;
+  std::size_t nodes = 0, cells = 0;
+  std::size_t fan_triangles = 0;          // each tested in the face of A and of B
   std::size_t vertices_located = 0;       // vertices of A and B found as exactly one node
   std::size_t interior_edges_paired = 0;  // reversed pairs inside faces, A and B
   std::size_t boundary_segments = 0;      // cell edges along face sides, A and B

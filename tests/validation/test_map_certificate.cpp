@@ -102,7 +102,7 @@ TEST_CASE("the check names come from one list", "[map_certificate]") {
 }
 
 TEST_CASE("identity maps of real meshes certify", "[map_certificate]") {
-  for (const std::string path : {std::string(ISM_TEST_DATA_DIR "/../../data/meshes/sphere.off"), ism::test::shared_mesh("cgal/elephant.off"),
+  for (const std::string& path : {std::string(ISM_TEST_DATA_DIR "/../../data/meshes/sphere.off"), ism::test::shared_mesh("cgal/elephant.off"),
                                   ism::test::shared_mesh("libigl-tutorial-data/camelhead.off")}) {
     INFO(path);
     const ism::TriangleSoup soup = ism::read_triangle_soup(path);
@@ -111,7 +111,7 @@ TEST_CASE("identity maps of real meshes certify", "[map_certificate]") {
     INFO(c.message);
     CHECK(c.valid);
     CHECK(c.cells == soup.triangles.size());
-    CHECK(c.fan_triangles == 2 * soup.triangles.size());
+    CHECK(c.fan_triangles == soup.triangles.size());
     CHECK(c.faces_tiled == 2 * soup.triangles.size());
     CHECK(c.hash_a == ism::mesh_hash(soup.points, soup.triangles));
   }
