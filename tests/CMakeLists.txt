@@ -35,5 +35,9 @@ if(TARGET ism_bench_param)
   add_test(NAME bench.param_smoke
     COMMAND ism_bench_param --benchmark_filter=alligator --benchmark_min_time=0.01)
 endif()
+if(TARGET ism_bench_certify)
+  add_test(NAME bench.certify_smoke
+    COMMAND ism_bench_certify --benchmark_filter=elephant --benchmark_min_time=0.01)
+endif()
 add_test(NAME cli.overlay
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overlay.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})

@@ -2,7 +2,9 @@
 // items_per_second; issue 7 asks for >= 1 million on this 2-core machine). Maps: the
 // identity maps of the largest shared meshes, and the exact brute-force overlay of two
 // dense triangulations of the square (tests/brute_force_overlay.h), built outside the
-// timed loop. Each run also requires the map to certify.
+// timed loop. Each run also requires the map to certify. Rates are per wall-clock
+// second (UseRealTime), so the two-thread runs are not flattered by per-thread CPU time
+// and a loaded machine shows as slower.
 //
 // Usage: ism_bench_certify [--shared DIR] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
@@ -65,9 +67,11 @@ int main(int argc, char** argv) {
     const std::string suffix = "/threads:" + std::to_string(threads);
     for (const std::string& file : meshes)
       benchmark::RegisterBenchmark(("certify_identity/" + file + suffix).c_str(), certify_identity, file, threads)
-          ->Unit(benchmark::kMillisecond);
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     benchmark::RegisterBenchmark(("certify_overlay/grid60_x_grid83" + suffix).c_str(), certify_overlay, 60, 83, threads)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   ism::bench::TimeKeepingReporter reporter;

@@ -274,3 +274,24 @@ TEST_CASE("a stored partition is checked", "[map_certificate]") {
   c = certify(map);  // the path runs along the boundary: cells across the diagonal differ
   CHECK(c.check == MapCheck::partition);
 }
+
+TEST_CASE("two threads report the same first witness as one", "[map_certificate]") {
+  const ism::TriangleSoup soup = ism::read_triangle_soup(ism::test::shared_mesh("libigl-tutorial-data/camelhead.off"));
+  InterSurfaceMap map = identity_map(soup.points, soup.triangles);
+  REQUIRE(map.cell_count() > 16384);  // large enough to be split between threads
+  const std::size_t late = map.cell_count() - 5, early = 7;
+  flip_cell(map, late);
+  for (int threads : {1, 2}) {
+    ism::MapCertifyOptions options;
+    options.threads = threads;
+    ism::MapCertificate c = ism::certify_map(map, options);
+    CHECK(c.check == MapCheck::cell_orientation);
+    CHECK(c.cell == static_cast<long long>(late));
+  }
+  flip_cell(map, early);
+  for (int threads : {1, 2}) {
+    ism::MapCertifyOptions options;
+    options.threads = threads;
+    CHECK(ism::certify_map(map, options).cell == static_cast<long long>(early));
+  }
+}
