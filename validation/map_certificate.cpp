@@ -214,7 +214,11 @@ int shared_side(const Vec3& p, const Vec3& q) {
 }
 
 // det[p, q, e_k] > 0: the segment p -> q on side k runs from corner k+1 towards k+2.
+// Entries are zero or positive weights, so when one product of the 2x2 minor
+// p_{k+1} q_{k+2} - p_{k+2} q_{k+1} has a zero factor the sign is read off exactly.
 bool forward_on_side(const Vec3& p, const Vec3& q, int k) {
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  if (p[j] == 0 || q[i] == 0) return p[i] > 0 && q[j] > 0;
   Vec3 e{0, 0, 0};
   e[k] = 1;
   return det_sign(p, q, e) == Orientation::positive;
