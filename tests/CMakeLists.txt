@@ -13,6 +13,7 @@ add_executable(ism_tests
   algorithms/test_map_from_overlay.cpp
   validation/test_embedding_certificate.cpp
   algorithms/test_partition.cpp
+  validation/test_map_certificate.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
@@ -35,6 +36,10 @@ if(TARGET ism_bench_param)
   # Keeps the benchmark building and running; it asserts nothing about speed.
   add_test(NAME bench.param_smoke
     COMMAND ism_bench_param --benchmark_filter=alligator --benchmark_min_time=0.01)
+endif()
+if(TARGET ism_bench_certify)
+  add_test(NAME bench.certify_smoke
+    COMMAND ism_bench_certify --benchmark_filter=elephant --benchmark_min_time=0.01)
 endif()
 add_test(NAME cli.overlay
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overlay.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})

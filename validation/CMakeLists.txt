@@ -3,5 +3,6 @@
 add_library(ism_validation STATIC
   embedding_certificate.cpp
   partition_certificate.cpp
+  map_certificate.cpp
 )
 target_link_libraries(ism_validation PUBLIC ism_algorithms PRIVATE ism_warnings)
