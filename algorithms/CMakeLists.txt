@@ -1,16 +1,13 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
 add_library(ism_algorithms STATIC
-<<<<<<< HEAD
+  geodesic/shortest_path.cpp
+  geodesic/steiner_graph.cpp
   map/map_builder.cpp
   map/map_from_overlay.cpp
   map/stretch.cpp
   map/tile_map.cpp
   morph/morph.cpp
-=======
-  geodesic/shortest_path.cpp
-  geodesic/steiner_graph.cpp
->>>>>>> partition
   overlay/boundary_merge.cpp
   overlay/interpolation_mesh.cpp
   overlay/overlay.cpp

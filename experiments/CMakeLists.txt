@@ -6,6 +6,11 @@ add_executable(ism
   cli/command_overlay.cpp
   cli/command_param.cpp
   cli/command_partition.cpp
+  cli/command_map.cpp
+  cli/command_morph.cpp
+  cli/command_certify.cpp
+  cli/certificate_json.cpp
+  cli/map_pipeline.cpp
 )
 target_link_libraries(ism PRIVATE ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.

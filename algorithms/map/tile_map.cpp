@@ -339,8 +339,8 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
     for (const std::vector<std::uint32_t>& chain : part.path_vertices) {
       for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
         const auto h = part.refined.halfedge(Vertex_index(chain[k]), Vertex_index(chain[k + 1]));
-        if (!h.second) throw PreconditionError("map_tiles: a path step is not a refined edge");
-        is_network_edge[side][part.refined.edge(h.first).idx()] = 1;
+        if (h == Mesh::null_halfedge()) throw PreconditionError("map_tiles: a path step is not a refined edge");
+        is_network_edge[side][part.refined.edge(h).idx()] = 1;
       }
     }
   }

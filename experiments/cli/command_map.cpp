@@ -20,6 +20,7 @@
 #include "kernel/io/map_file.h"
 #include "kernel/mesh_hash.h"
 #include "validation/embedding_certificate.h"
+#include "experiments/cli/certificate_json.h"
 #include "validation/map_certificate.h"
 
 namespace ism::cli {

@@ -15,5 +15,8 @@ void add_info_command(CLI::App& app, Action& run);
 void add_param_command(CLI::App& app, Action& run);
 void add_overlay_command(CLI::App& app, Action& run);
 void add_partition_command(CLI::App& app, Action& run);
+void add_map_command(CLI::App& app, Action& run);
+void add_certify_command(CLI::App& app, Action& run);
+void add_morph_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   ism::cli::add_param_command(app, run);
   ism::cli::add_overlay_command(app, run);
   ism::cli::add_partition_command(app, run);
+  ism::cli::add_map_command(app, run);
+  ism::cli::add_certify_command(app, run);
+  ism::cli::add_morph_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
