@@ -295,3 +295,24 @@ TEST_CASE("two threads report the same first witness as one", "[map_certificate]
     CHECK(ism::certify_map(map, options).cell == static_cast<long long>(early));
   }
 }
+
+TEST_CASE("a crossing seen from one face of its edge only is named", "[map_certificate]") {
+  // The square's two triangles share the diagonal {0, 2}; node 4 sits on it and splits
+  // triangle 0 into two cells, but triangle 1 stays one cell: a T-junction. Each face
+  // is tiled on its own; the faces disagree on the crossings along the diagonal.
+  const std::vector<Point_3> points{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const std::vector<Triangle> tris{{0, 1, 2}, {0, 2, 3}};
+  InterSurfaceMap map;
+  embed(map.mesh_a, points, tris);
+  embed(map.mesh_b, points, tris);
+  for (std::uint32_t v = 0; v < 4; ++v) map.nodes.push_back({MapPlace::vertex(v), MapPlace::vertex(v)});
+  map.nodes.push_back({MapPlace::edge(0, 2, 1, 1), MapPlace::edge(0, 2, 1, 1)});
+  map.add_cell(0, 0, {0, 1, 4});
+  map.add_cell(0, 0, {1, 2, 4});
+  map.add_cell(1, 1, {0, 2, 3});
+  const ism::MapCertificate c = certify(map);
+  INFO(c.message);
+  CHECK(c.check == MapCheck::edge_crossings);
+  CHECK(c.face == 1);
+  CHECK(c.edge_v0 + c.edge_v1 == 2);
+}
