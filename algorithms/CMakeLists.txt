@@ -13,6 +13,7 @@ add_library(ism_algorithms STATIC
   overlay/overlay.cpp
   overlay/segment_trace.cpp
   partition/consistent_partition.cpp
+  transfer/transfer.cpp
   partition/feature_input.cpp
   partition/path_network.cpp
   partition/refined_mesh.cpp

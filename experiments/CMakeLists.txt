@@ -9,6 +9,7 @@ add_executable(ism
   cli/command_map.cpp
   cli/command_morph.cpp
   cli/command_certify.cpp
+  cli/command_transfer.cpp
   cli/certificate_json.cpp
   cli/map_pipeline.cpp
 )

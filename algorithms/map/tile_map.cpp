@@ -41,26 +41,41 @@ std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint3
   return s;
 }
 
-// The exact place of the point at exact parameter t of the refined segment u -> v.
-ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t, const std::vector<Triangle>& triangles) {
-  // Both ends lie on the closure of one original face: take u's face if it holds v's
-  // support, else v's.
-  const auto support_in = [&](const ExactPlace& p, const Triangle& frame) {
-    const Triangle& from = triangles.at(p.face);
-    for (int j = 0; j < 3; ++j)
-      if (CGAL::sign(p.weights[j]) != 0 && std::find(frame.begin(), frame.end(), from[j]) == frame.end()) return false;
-    return true;
-  };
-  const std::uint32_t face = support_in(v, triangles.at(u.face)) ? u.face : v.face;
-  const Triangle& frame = triangles.at(face);
-  if (!support_in(u, frame) || !support_in(v, frame))
+// Whether the nonzero weights of p sit on corners of `frame`.
+bool support_in(const ExactPlace& p, const Triangle& frame, const std::vector<Triangle>& triangles) {
+  const Triangle& from = triangles.at(p.face);
+  for (int j = 0; j < 3; ++j)
+    if (CGAL::sign(p.weights[j]) != 0 && std::find(frame.begin(), frame.end(), from[j]) == frame.end()) return false;
+  return true;
+}
+
+// The exact place of the point at exact parameter t of the refined segment u -> v,
+// expressed in an original face holding both ends (one exists: a refined edge lies in
+// an original face).
+ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t, const Mesh& original,
+                            const std::vector<Triangle>& triangles) {
+  std::vector<std::uint32_t> candidates{u.face, v.face};
+  const Triangle& from = triangles.at(u.face);
+  for (int j = 0; j < 3; ++j) {
+    if (CGAL::sign(u.weights[j]) == 0) continue;
+    for (Face_index f : CGAL::faces_around_target(original.halfedge(Vertex_index(from[j])), original))
+      if (f != Mesh::null_face()) candidates.push_back(static_cast<std::uint32_t>(f.idx()));
+  }
+  std::uint32_t face = static_cast<std::uint32_t>(-1);
+  for (std::uint32_t f : candidates)
+    if (support_in(u, triangles.at(f), triangles) && support_in(v, triangles.at(f), triangles)) {
+      face = f;
+      break;
+    }
+  if (face == static_cast<std::uint32_t>(-1))
     throw PreconditionError("map_tiles: a refined path edge leaves every original face");
+  const Triangle& frame = triangles.at(face);
   ExactPlace out{face, {0, 0, 0}};
   for (const auto& [p, w] : {std::pair<const ExactPlace&, Q>{u, Q(1) - t}, {v, t}}) {
-    const Triangle& from = triangles.at(p.face);
+    const Triangle& corners = triangles.at(p.face);
     for (int j = 0; j < 3; ++j) {
       if (CGAL::sign(p.weights[j]) == 0) continue;
-      const int slot = static_cast<int>(std::find(frame.begin(), frame.end(), from[j]) - frame.begin());
+      const int slot = static_cast<int>(std::find(frame.begin(), frame.end(), corners[j]) - frame.begin());
       out.weights[slot] += w * p.weights[j];
     }
   }
@@ -70,7 +85,8 @@ ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t
 // Merges the vertex chains of one path on A and on B by arc-length fraction.
 std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t path,
                                    const std::array<std::vector<ExactPlace>, 2>& refined_place,
-                                   const std::array<const std::vector<Triangle>*, 2>& triangles) {
+                                   const std::array<const std::vector<Triangle>*, 2>& triangles,
+                                   const std::array<const Mesh*, 2>& original) {
   std::array<std::vector<double>, 2> s;
   std::array<const std::vector<std::uint32_t>*, 2> chain{};
   for (int side = 0; side < 2; ++side) {
@@ -96,7 +112,8 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
         const Q t = (Q(sample.s) - Q(s[side][j])) / (Q(s[side][j + 1]) - Q(s[side][j]));
         sample.segment[side] = j;
         sample.place[side] = place_on_segment(refined_place[side].at((*chain[side])[j]),
-                                              refined_place[side].at((*chain[side])[j + 1]), t, *triangles[side]);
+                                              refined_place[side].at((*chain[side])[j + 1]), t, *original[side],
+                                              *triangles[side]);
       }
     }
     if (take_a) ++next[0];
@@ -346,7 +363,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   }
   std::vector<std::vector<PathSample>> samples;
   for (std::size_t p = 0; p < partition.paths.size(); ++p)
-    samples.push_back(match_path(partition, p, refined_place, triangles));
+    samples.push_back(match_path(partition, p, refined_place, triangles, original));
 
   TileMapResult result;
   for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
@@ -384,6 +401,10 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
     }
     const MutualTessellation m = overlay_planar({tile[0].mesh, uv[0]}, {tile[1].mesh, uv[1]});
     result.crossings += m.crossings;
+    if (options.progress)
+      options.progress("tile " + std::to_string(patch) + ": " + std::to_string(tile[0].mesh.number_of_faces()) + " + " +
+                       std::to_string(tile[1].mesh.number_of_faces()) + " faces, " + std::to_string(m.cells.size()) +
+                       " cells, " + std::to_string(m.crossings) + " crossings");
     add_overlay(builder, m, OverlayDomain::planar, tile[0].mesh, tile[0].refine, tile[1].mesh, tile[1].refine,
                 static_cast<std::uint32_t>(patch));
     ++result.tiles;

@@ -18,5 +18,6 @@ void add_partition_command(CLI::App& app, Action& run);
 void add_map_command(CLI::App& app, Action& run);
 void add_certify_command(CLI::App& app, Action& run);
 void add_morph_command(CLI::App& app, Action& run);
+void add_transfer_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

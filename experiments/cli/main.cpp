@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   ism::cli::add_map_command(app, run);
   ism::cli::add_certify_command(app, run);
   ism::cli::add_morph_command(app, run);
+  ism::cli::add_transfer_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -16,13 +16,37 @@ std::string exact_decimal(double x) {
 
 void write_obj(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
                const std::vector<std::string>& header) {
+  write_obj(path, points, triangles, ObjAttributes{}, header);
+}
+
+void write_obj(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
+               const ObjAttributes& attributes, const std::vector<std::string>& header) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path, "cannot be opened for writing");
   for (const std::string& line : header) out << "# " << line << "\n";
-  for (const Point_3& p : points) {
-    out << "v " << exact_decimal(p.x()) << " " << exact_decimal(p.y()) << " " << exact_decimal(p.z()) << "\n";
+  const bool colors = !attributes.colors.empty();
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const Point_3& p = points[v];
+    out << "v " << exact_decimal(p.x()) << " " << exact_decimal(p.y()) << " " << exact_decimal(p.z());
+    if (colors)
+      for (double c : attributes.colors.at(v)) out << " " << exact_decimal(c);
+    out << "\n";
   }
-  for (const Triangle& t : triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  for (const auto& t : attributes.uvs) out << "vt " << exact_decimal(t[0]) << " " << exact_decimal(t[1]) << "\n";
+  for (const auto& n : attributes.normals)
+    out << "vn " << exact_decimal(n[0]) << " " << exact_decimal(n[1]) << " " << exact_decimal(n[2]) << "\n";
+  const bool uvs = !attributes.uvs.empty(), normals = !attributes.normals.empty();
+  for (const Triangle& t : triangles) {
+    out << "f";
+    for (Index corner : t) {
+      const Index i = corner + 1;
+      out << " " << i;
+      if (uvs && normals) out << "/" << i << "/" << i;
+      else if (uvs) out << "/" << i;
+      else if (normals) out << "//" << i;
+    }
+    out << "\n";
+  }
   out.flush();
   if (!out) throw InputError(path, "write error");
 }

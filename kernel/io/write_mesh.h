@@ -3,6 +3,7 @@
 // gives bit-identical points, and the same mesh always gives the same bytes.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,19 @@ std::string exact_decimal(double x);
 // cannot be written.
 void write_obj(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
                const std::vector<std::string>& header = {});
+
+// Optional per-vertex attributes of an OBJ file, each empty or one entry per vertex:
+// normals as `vn`, texture coordinates as `vt` (faces then read `f v/vt/vn`), colours
+// as the common `v x y z r g b` extension (values in [0, 1]).
+struct ObjAttributes {
+  std::vector<std::array<double, 3>> normals;
+  std::vector<std::array<double, 2>> uvs;
+  std::vector<std::array<double, 3>> colors;
+};
+
+// write_obj with attributes. \pre every non-empty attribute has one entry per point.
+void write_obj(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
+               const ObjAttributes& attributes, const std::vector<std::string>& header = {});
 
 // Writes an ascii PLY with `points` (doubles as exact_decimal) and 0-based `triangles`,
 // plus one integer face property per entry of `face_ints` (name, one value per

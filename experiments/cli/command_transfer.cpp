@@ -1,0 +1,136 @@
+// `ism transfer M.ismap --from a|b --attribute normals|colors|uv|values [--values F]
+// --out OUT`: per-vertex attributes of one mesh carried to the other through the map
+// (algorithms/transfer/transfer.h), written with the target mesh as OBJ (normals as
+// vn, uv as vt, colours as `v x y z r g b`), or as text rows for `values`.
+//
+// Sources: normals are the source's area-weighted vertex normals (renormalized after
+// blending); colors default to the source's positions scaled to its bounding box (the
+// usual way to see a correspondence); uv, and colors when given, come from --values: a
+// text file with one row per source vertex (2 numbers for uv, 3 for colors, any fixed
+// count for values).
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "algorithms/transfer/transfer.h"
+#include "experiments/cli/commands.h"
+#include "kernel/error.h"
+#include "kernel/io/map_file.h"
+#include "kernel/io/text_scanner.h"
+#include "kernel/io/write_mesh.h"
+
+namespace ism::cli {
+namespace {
+
+struct TransferArgs {
+  std::string map, from = "a", attribute = "normals", values, out;
+  bool json = false;
+};
+
+// Rows of numbers, one per vertex, all of one length (or `stride` when non-zero).
+std::vector<double> read_values(const std::string& path, std::size_t rows, std::size_t& stride) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string content = text.str();
+  io::reject_binary_bytes(content, path);
+  io::LineScanner lines(content, '#');
+  std::vector<double> values;
+  std::string_view line;
+  std::size_t count = 0;
+  while (lines.next_nonblank(line)) {
+    std::size_t here = 0;
+    for (std::string_view token = io::next_token(line); !token.empty(); token = io::next_token(line), ++here)
+      values.push_back(io::parse_finite_double(token, path, lines.where()));
+    if (stride == 0) stride = here;
+    if (here != stride)
+      throw InputError(path, "row has " + std::to_string(here) + " numbers, expected " + std::to_string(stride),
+                       lines.where());
+    ++count;
+  }
+  if (count != rows)
+    throw InputError(path, "has " + std::to_string(count) + " rows, the source mesh " + std::to_string(rows) + " vertices");
+  return values;
+}
+
+int run_transfer(const TransferArgs& args) {
+  const InterSurfaceMap map = read_map(args.map);
+  const MapSide from = args.from == "a" ? MapSide::a : MapSide::b;
+  const MapMesh& source = from == MapSide::a ? map.mesh_a : map.mesh_b;
+  const MapMesh& target = from == MapSide::a ? map.mesh_b : map.mesh_a;
+  std::size_t stride = 0;
+  std::vector<double> values;
+  if (args.attribute == "normals") {
+    if (!args.values.empty()) throw InputError(args.values, "--values is not used with --attribute normals");
+    values = vertex_normals(source);
+    stride = 3;
+  } else if (args.attribute == "colors" && args.values.empty()) {
+    values = position_colors(source);
+    stride = 3;
+  } else {
+    if (args.values.empty()) throw InputError(args.map, "--attribute " + args.attribute + " needs --values FILE");
+    stride = args.attribute == "uv" ? 2 : args.attribute == "colors" ? 3 : 0;
+    values = read_values(args.values, source.points.size(), stride);
+  }
+  std::cerr << "transfer: " << args.attribute << " from mesh " << args.from << " (" << source.points.size()
+            << " vertices) to " << target.points.size() << " vertices\n";
+  std::vector<double> moved = transfer_vertex_values(map, from, values, stride);
+  if (args.out == args.map) throw InputError(args.out, "the output would overwrite the map");
+  if (args.attribute == "values") {
+    std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(args.out, "cannot be opened for writing");
+    for (std::size_t v = 0; v < target.points.size(); ++v) {
+      for (std::size_t c = 0; c < stride; ++c) out << (c ? " " : "") << exact_decimal(moved[stride * v + c]);
+      out << "\n";
+    }
+    if (!out) throw InputError(args.out, "write error");
+  } else {
+    ObjAttributes attributes;
+    for (std::size_t v = 0; v < target.points.size(); ++v) {
+      const double* row = &moved[stride * v];
+      if (args.attribute == "normals") {
+        const double length = std::sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
+        attributes.normals.push_back(length > 0 ? std::array<double, 3>{row[0] / length, row[1] / length, row[2] / length}
+                                                : std::array<double, 3>{0, 0, 0});
+      } else if (args.attribute == "uv") {
+        attributes.uvs.push_back({row[0], row[1]});
+      } else {
+        attributes.colors.push_back({row[0], row[1], row[2]});
+      }
+    }
+    write_obj(args.out, target.points, target.triangles, attributes,
+              {"ism transfer: " + args.attribute + " of mesh " + args.from + " through " + args.map});
+  }
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["attribute"] = args.attribute;
+    j["from"] = args.from;
+    j["source_vertices"] = source.points.size();
+    j["target_vertices"] = target.points.size();
+    j["stride"] = stride;
+    j["output"] = args.out;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "wrote " << args.out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_transfer_command(CLI::App& app, Action& run) {
+  auto args = std::make_shared<TransferArgs>();
+  CLI::App* cmd = app.add_subcommand("transfer", "carry per-vertex attributes from one mesh of a map to the other");
+  cmd->add_option("MAP", args->map, "map file (.ismap)")->required();
+  cmd->add_option("--from", args->from, "source mesh: a or b")->capture_default_str()->check(CLI::IsMember({"a", "b"}));
+  cmd->add_option("--attribute", args->attribute, "normals, colors, uv or values")
+      ->capture_default_str()->check(CLI::IsMember({"normals", "colors", "uv", "values"}));
+  cmd->add_option("--values", args->values, "per-source-vertex rows (uv: 2 numbers, colors: 3, values: any)");
+  cmd->add_option("--out", args->out, "output: the target mesh as OBJ with the attribute, or rows for values")->required();
+  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->callback([&run, args] { run = [args] { return run_transfer(*args); }; });
+}
+
+}  // namespace ism::cli
