@@ -12,6 +12,7 @@ add_executable(ism_tests
   algorithms/test_sphere_overlay.cpp
   validation/test_embedding_certificate.cpp
   algorithms/test_partition.cpp
+  validation/test_partition_certificate.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

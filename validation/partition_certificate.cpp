@@ -234,9 +234,11 @@ struct Checker {
 
 }  // namespace
 
-PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b) {
+PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
+                                       bool check_patches) {
   Checker k{partition, {&original_a, &original_b}, {}, {}};
-  bool ok = k.refinement(0) && k.refinement(1) && k.paths(0) && k.paths(1) && k.cyclic_order() && k.patches(0) && k.patches(1);
+  bool ok = k.refinement(0) && k.refinement(1) && k.paths(0) && k.paths(1) && k.cyclic_order() &&
+            (!check_patches || (k.patches(0) && k.patches(1)));
   k.c.legal = ok;
   return k.c;
 }

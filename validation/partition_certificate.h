@@ -36,6 +36,9 @@ struct PartitionCertificate {
 };
 
 // \pre original_a / original_b are the meshes the partition was computed from.
-PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b);
+// With check_patches = false only the refinement, the paths and the cyclic orders are
+// checked (a network under construction, whose faces are not disks yet).
+PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
+                                       bool check_patches = true);
 
 }  // namespace ism

@@ -437,11 +437,11 @@ struct Tracer {
     return out;
   }
 
-  bool validate_now(MeshPartition& out) {
+  bool validate_now(MeshPartition& out, bool complete) {
     if (!options.validate) return true;
     ++counters.validations;
     out.counters.validations = counters.validations;
-    out.failure = options.validate(out);
+    out.failure = options.validate(out, complete);
     out.legal = out.failure.empty();
     return out.legal;
   }
@@ -499,7 +499,7 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
       fresh_since_accept = false;
       if (options.validate_every_step) {
         MeshPartition now = t.result();
-        if (!t.validate_now(now)) {
+        if (!t.validate_now(now, false)) {
           failure = "after path " + std::to_string(t.paths.size() - 1) + ": " + now.failure;
           break;
         }
@@ -515,7 +515,7 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
     return out;
   }
   if (options.validate) {
-    t.validate_now(out);
+    t.validate_now(out, true);
   } else {
     out.legal = true;
   }

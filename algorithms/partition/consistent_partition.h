@@ -38,8 +38,10 @@ struct PartitionOptions {
   bool validate_every_step = false;
   // The certificate (validation/partition_certificate.h cannot be linked here): returns
   // an empty string when the partition is legal, the failure otherwise. Called at the
-  // end always (when set) and after every accepted path with validate_every_step.
-  std::function<std::string(const MeshPartition&)> validate;
+  // end always (when set; complete = true) and after every accepted path with
+  // validate_every_step (complete = false: the patches are not disks yet, only the
+  // refinement, the paths and the cyclic orders can be checked).
+  std::function<std::string(const MeshPartition&, bool complete)> validate;
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
   std::size_t max_inserted_features = 64;
 };

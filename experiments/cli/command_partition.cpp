@@ -72,7 +72,7 @@ int run_partition(const PartitionArgs& args) {
             << b.number_of_vertices() << " vertices), " << pairs.size() << " features\n";
   PartitionOptions options;
   options.validate_every_step = args.validate == "every-step";
-  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   MeshPartition result;
   try {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <random>
 
 #include "algorithms/partition/consistent_partition.h"
@@ -17,7 +18,7 @@ namespace {
 MeshPartition run(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, bool every_step = false) {
   PartitionOptions options;
   options.validate_every_step = every_step;
-  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
   MeshPartition p = partition_consistently(a, b, pairs, options);
   const PartitionCertificate c = certify_partition(p, a, b);
   INFO(p.failure << " / " << c.failure);
@@ -47,3 +48,109 @@ TEST_CASE("sphere and ellipsoid, identical features, all patches triangles", "[p
     for (const PartitionPatch& patch : p.patches) CHECK(patch.sides.size() == 3);
   }
 }
+
+TEST_CASE("shared landmark pairs of genus 0, 1, 3 and 4 are partitioned and certified", "[partition]") {
+  struct Pair {
+    std::string a, b, la, lb;
+    int genus;
+  };
+  const std::string s = "surface-maps-via-adaptive-triangulations/", h = "HomologyInference/";
+  const std::vector<Pair> pairs{
+      {s + "hand/hand_plain.obj", s + "hand/hand_vulcan.obj", s + "hand/hand_plain.pinned", s + "hand/hand_vulcan_0.pinned", 0},
+      {s + "shrec/384.off", s + "shrec/398.off", s + "shrec/384.vts", s + "shrec/398.vts", 0},
+      {h + "bob_tri.obj", h + "donut.obj", h + "bob_tri_donut.pinned", h + "donut_bob.pinned", 1},
+      {h + "shrec07_105.off", h + "shrec07_108.off", h + "shrec07_105.vts", h + "shrec07_108.vts", 3},
+      {h + "pyramid_frame_tri.obj", h + "eiffel_tower.obj", h + "pyramid_frame.pinned", h + "eiffel_tower.pinned", 4},
+  };
+  std::size_t sector_mismatches = 0;
+  for (const Pair& pair : pairs) {
+    INFO(pair.a << " / " << pair.b);
+    const Mesh a = read_mesh(test::shared_mesh(pair.a)), b = read_mesh(test::shared_mesh(pair.b));
+    const FeaturePairs features = landmark_pairs(pair.la, pair.lb);
+    const auto start = std::chrono::steady_clock::now();
+    const MeshPartition p = run(a, b, features);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    CHECK(p.features == features.size() + p.inserted_features);
+    CHECK(p.patches.size() == triangle_patches(p.features, pair.genus));
+    if (pair.genus == 4) CHECK(seconds < 60.0);
+    sector_mismatches += p.counters.sector_mismatch;
+  }
+  // B's free shortest path left or entered another sector than A's; it was re-traced inside.
+  CHECK(sector_mismatches > 0);
+}
+
+TEST_CASE("genus 2: double torus pair with recorded features; the legality conditions reject and re-trace", "[partition]") {
+  const Mesh a = read_mesh(test::shared_mesh("HomologyInference/double_torus_round_iso.obj"));
+  const Mesh b = read_mesh(test::shared_mesh("HomologyInference/double_torus_blocky.obj"));
+  const FeaturePairs features = read_feature_pairs(test::fixture("partition/double_torus_round_blocky.pairs"));
+  const MeshPartition p = run(a, b, features);
+  CHECK(p.patches.size() == triangle_patches(p.features, 2));
+  // A candidate crossing a newer path is re-traced, a cycle before the tree and a
+  // separating cycle before the genus is cut are rejected.
+  CHECK(p.counters.retraced_crossing > 0);
+  CHECK(p.counters.rejected_cycle_before_tree > 0);
+  CHECK(p.counters.rejected_separating > 0);
+}
+
+TEST_CASE("boundary pair: features on the boundary loop and inside", "[partition]") {
+  const Mesh a = read_mesh(test::shared_mesh("cgal/nefertiti.off"));
+  const Mesh b = read_mesh(test::shared_mesh("cgal/blob.off"));
+  const MeshPartition p = run(a, b, read_feature_pairs(test::fixture("partition/nefertiti_blob.pairs")), true);
+  // A disk cut into triangles with b boundary paths: F = 2V - 2 - b.
+  std::size_t boundary = 0;
+  for (const PartitionPath& path : p.paths) boundary += path.on_boundary;
+  CHECK(boundary == 3);
+  CHECK(p.patches.size() == 2 * p.features - 2 - boundary);
+  CHECK(p.counters.validations > 1);
+}
+
+TEST_CASE("random consistent pairings, adjacent features, features on a boundary, too few features", "[partition]") {
+  std::mt19937 random(20261214);
+  const auto pick = [&random](std::size_t n, std::size_t k) {
+    std::vector<std::uint32_t> ids(n);
+    std::iota(ids.begin(), ids.end(), 0u);
+    std::shuffle(ids.begin(), ids.end(), random);
+    ids.resize(k);
+    return ids;
+  };
+  SECTION("sphere / ellipsoid, shuffled pairing of 4 to 12 vertices") {
+    const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off")), b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
+    for (std::size_t k : {4, 7, 12}) {
+      const auto ia = pick(162, k), ib = pick(162, k);
+      FeaturePairs pairs;
+      for (std::size_t i = 0; i < k; ++i) pairs.push_back({ia[i], ib[i]});
+      const MeshPartition p = run(a, b, pairs);
+      CHECK(p.patches.size() == triangle_patches(p.features, 0));
+    }
+  }
+  SECTION("pipe / rotor (genus 1): random pairings and too few features") {
+    const Mesh a = read_mesh(test::shared_mesh("cgal/pipe.off")), b = read_mesh(test::shared_mesh("cgal/rotor.off"));
+    for (std::size_t k : {1, 4, 8}) {
+      const auto ia = pick(160, k), ib = pick(600, k);
+      FeaturePairs pairs;
+      for (std::size_t i = 0; i < k; ++i) pairs.push_back({ia[i], ib[i]});
+      const MeshPartition p = run(a, b, pairs);
+      CHECK(p.patches.size() == triangle_patches(p.features, 1));
+      if (k == 1) CHECK(p.inserted_features > 0);
+    }
+  }
+  SECTION("adjacent features: the two ends of one edge and a triangle's corners") {
+    const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off")), b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
+    const auto c = face_corners(Face_index(0), a);
+    FeaturePairs pairs{{c[0].idx(), c[0].idx()}, {c[1].idx(), c[1].idx()}, {c[2].idx(), c[2].idx()}, {100, 100}};
+    const MeshPartition p = run(a, b, pairs);
+    CHECK(p.patches.size() == triangle_patches(p.features, 0));
+  }
+  SECTION("nefertiti with itself: random boundary and interior features") {
+    const Mesh a = read_mesh(test::shared_mesh("cgal/nefertiti.off"));
+    // Boundary vertices 0, 293, 167 lie on the loop in this order (see nefertiti_blob.pairs).
+    FeaturePairs pairs{{0, 0}, {293, 293}, {167, 167}};
+    for (std::uint32_t v : pick(299, 40)) {
+      if (pairs.size() < 7 && v != 0 && v != 293 && v != 167 && !a.is_border(Vertex_index(v))) pairs.push_back({v, v});
+    }
+    const MeshPartition p = run(a, a, pairs);
+    CHECK(p.legal);
+  }
+}
+
+}  // namespace ism
