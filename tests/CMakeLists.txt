@@ -38,3 +38,6 @@ if(TARGET ism_bench_param)
 endif()
 add_test(NAME cli.overlay
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overlay.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})
+add_test(NAME cli.partition
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partition.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data)
