@@ -10,6 +10,7 @@
 #include <numeric>
 #include <optional>
 #include <queue>
+#include <set>
 #include <stdexcept>
 
 #include "algorithms/geodesic/shortest_path.h"
@@ -83,12 +84,17 @@ struct Tracer {
     return trace_shortest_paths(graph_of(s), q);
   }
 
+  // Kanai mode: the control mesh's edges (smaller id first) and those traced so far.
+  std::set<std::pair<int, int>> control_edges, traced_edges;
+
   void regenerate() {
     queue = {};
     const int n = static_cast<int>(parent.size());
     for (int i = 0; i < n; ++i) {
       std::vector<int> targets;
-      for (int j = i + 1; j < n; ++j) targets.push_back(j);
+      for (int j = i + 1; j < n; ++j) {
+        if (control_edges.empty() || (control_edges.count({i, j}) && !traced_edges.count({i, j}))) targets.push_back(j);
+      }
       if (targets.empty()) continue;
       const auto found = trace(0, i, targets, nullptr, nullptr, false);
       for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -139,12 +145,31 @@ struct Tracer {
   }
   bool finished() {
     if (components() != 1) return false;
+    for (const auto& e : control_edges) {
+      if (!traced_edges.count(e)) return false;
+    }
     for (int s = 0; s < 2; ++s) {
       for (const NetworkFace& f : faces[s].faces) {
-        if (!f.is_disk() || f.sides() != 3) return false;
+        if (!f.is_disk() || (control_edges.empty() && f.sides() != 3)) return false;
       }
     }
     return true;
+  }
+
+  // Kanai mode: every tile's corner cycle is one control face's, up to rotation.
+  std::string compare_with_control(const MeshPartition& p, const std::vector<std::vector<std::uint32_t>>& control) const {
+    std::multiset<std::vector<std::uint32_t>> want, got;
+    const auto canonical = [](std::vector<std::uint32_t> c) {
+      std::vector<std::uint32_t> best = c;
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        std::rotate(c.begin(), c.begin() + 1, c.end());
+        best = std::min(best, c);
+      }
+      return best;
+    };
+    for (const auto& f : control) want.insert(canonical(f));
+    for (const PartitionPatch& patch : p.patches) got.insert(canonical(patch.corners));
+    return want == got ? std::string() : "the tiles are not the partition control mesh's faces";
   }
 
   void commit_path(int i, int j, NetworkSide&& a, NetworkSide&& b, bool boundary) {
@@ -163,6 +188,7 @@ struct Tracer {
     }
     paths.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), boundary});
     parent[find(i)] = find(j);
+    traced_edges.insert({std::min(i, j), std::max(i, j)});
   }
 
   // Tries candidate c (fresh on A). Returns true when accepted.
@@ -359,7 +385,7 @@ struct Tracer {
   }
 
   bool insert_feature() {
-    if (inserted >= options.max_inserted_features) return false;
+    if (inserted >= options.max_inserted_features || !control_edges.empty()) return false;
     int label = -1;
     for (int pass = 0; pass < 2 && label < 0; ++pass) {
       for (std::size_t l = 0; l < faces[0].faces.size(); ++l) {
@@ -467,6 +493,13 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
     add_feature(t.side[1], Vertex_index(fb));
     t.parent.push_back(static_cast<int>(t.parent.size()));
   }
+  for (const auto& face : options.control_faces) {
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const std::uint32_t x = face[k], y = face[(k + 1) % face.size()];
+      if (x >= features.size() || y >= features.size() || x == y) throw PreconditionError("the control mesh names a missing feature");
+      t.control_edges.insert({static_cast<int>(std::min(x, y)), static_cast<int>(std::max(x, y))});
+    }
+  }
   for (int s = 0; s < 2; ++s) t.faces[s] = network_faces(t.side[s]);
   t.add_boundary_paths();
   while (t.parent.size() < 1) t.insert_feature();
@@ -518,6 +551,10 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
     t.validate_now(out, true);
   } else {
     out.legal = true;
+  }
+  if (out.legal && !options.control_faces.empty()) {
+    out.failure = t.compare_with_control(out, options.control_faces);
+    out.legal = out.failure.empty();
   }
   return out;
 }

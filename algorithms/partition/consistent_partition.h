@@ -44,6 +44,13 @@ struct PartitionOptions {
   std::function<std::string(const MeshPartition&, bool complete)> validate;
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
   std::size_t max_inserted_features = 64;
+  // Kanai mode (Kanai et al. 2000, "Partition control mesh"): when not empty, the faces
+  // of the control mesh over feature ids (counterclockwise, polygons allowed). Only its
+  // edges are traced (shortest first, same legality machinery, B follows A's sectors),
+  // no feature is inserted, and the tiles found by mesh grouping (network faces) must
+  // be the control mesh's faces with the same corner cycles, else the result is not
+  // legal. The control mesh's rotation is checked after tracing, not imposed on A.
+  std::vector<std::vector<std::uint32_t>> control_faces;
 };
 
 // Feature pairs (vertex of A, vertex of B); feature id = position in the list.

@@ -77,6 +77,29 @@ FeaturePairs read_feature_pairs(const std::string& path) {
   return pairs;
 }
 
+std::vector<std::vector<std::uint32_t>> read_control_mesh(const std::string& path, std::size_t features) {
+  std::ifstream in = open(path);
+  std::vector<std::vector<std::uint32_t>> faces;
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::vector<std::uint32_t> face;
+    std::string token;
+    while (words >> token) face.push_back(parse_id(token, path, n));
+    if (face.empty()) continue;
+    const std::string where = "line " + std::to_string(n);
+    if (face.size() < 3) throw InputError(path, "a face needs at least 3 corners", where);
+    for (std::uint32_t f : face) {
+      if (f >= features) throw InputError(path, "feature " + std::to_string(f) + " does not exist (" + std::to_string(features) + " features)", where);
+    }
+    if (std::set<std::uint32_t>(face.begin(), face.end()).size() != face.size()) throw InputError(path, "a face repeats a corner", where);
+    faces.push_back(face);
+  }
+  if (faces.empty()) throw InputError(path, "lists no face");
+  return faces;
+}
+
 FeaturePairs pair_landmarks(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, const std::string& file_b) {
   if (a.size() != b.size()) {
     throw InputError(file_b, "lists " + std::to_string(b.size()) + " landmarks, the other list " + std::to_string(a.size()));

@@ -25,6 +25,11 @@ FeaturePairs read_feature_pairs(const std::string& path);
 FeaturePairs pair_landmarks(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
                             const std::string& file_b);
 
+// Kanai's partition control mesh: one face per line, its corners as feature ids
+// (counterclockwise seen from outside, at least 3, no repeated corner), `#` comments.
+// InputError when a face is too short, repeats a corner or names an id >= features.
+std::vector<std::vector<std::uint32_t>> read_control_mesh(const std::string& path, std::size_t features);
+
 // Out-of-range or repeated ids (InputError naming `file`).
 void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file);
 

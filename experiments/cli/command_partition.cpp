@@ -43,7 +43,6 @@ void write_paths(const std::string& path, const MeshPartition& p) {
 
 int run_partition(const PartitionArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  if (!args.pcm.empty()) throw InputError(args.pcm, "--pcm (Kanai's partition control mesh) is not implemented yet");
   if (args.features.empty() == (args.landmarks_a.empty() || args.landmarks_b.empty())) {
     throw InputError(args.a, "give either --features or both --landmarks-a and --landmarks-b");
   }
@@ -71,6 +70,7 @@ int run_partition(const PartitionArgs& args) {
   std::cerr << "partition: " << args.a << " (" << a.number_of_vertices() << " vertices) and " << args.b << " ("
             << b.number_of_vertices() << " vertices), " << pairs.size() << " features\n";
   PartitionOptions options;
+  if (!args.pcm.empty()) options.control_faces = read_control_mesh(args.pcm, pairs.size());
   options.validate_every_step = args.validate == "every-step";
   options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
@@ -132,7 +132,7 @@ void add_partition_command(CLI::App& app, Action& run) {
   cmd->add_option("--features", args->features, "pair file: 'iA iB' per line, 0-based vertex ids");
   cmd->add_option("--landmarks-a", args->landmarks_a, "landmarks of A (.vts, .pinned or one id per line)");
   cmd->add_option("--landmarks-b", args->landmarks_b, "landmarks of B, row by row with those of A");
-  cmd->add_option("--pcm", args->pcm, "Kanai's partition control mesh (not implemented yet)");
+  cmd->add_option("--pcm", args->pcm, "Kanai's partition control mesh: one face per line, feature ids counterclockwise");
   cmd->add_option("--validate", args->validate, "run the certificate at the end or after every accepted path")
       ->capture_default_str()->check(CLI::IsMember({"end", "every-step"}));
   cmd->add_option("--out", args->out, "folder for a.ply, b.ply (face property 'patch') and paths.txt");

@@ -154,3 +154,25 @@ TEST_CASE("random consistent pairings, adjacent features, features on a boundary
 }
 
 }  // namespace ism
+
+namespace ism {
+
+TEST_CASE("Kanai mode: a cube control mesh on sphere / ellipsoid gives its six quads", "[partition]") {
+  const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off")), b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
+  const FeaturePairs pairs = read_feature_pairs(test::fixture("partition/sphere_cube.pairs"));
+  PartitionOptions options;
+  options.control_faces = read_control_mesh(test::fixture("partition/sphere_cube.pcm"), pairs.size());
+  options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
+  const MeshPartition p = partition_consistently(a, b, pairs, options);
+  INFO(p.failure);
+  CHECK(p.legal);
+  CHECK(p.patches.size() == 6);
+  CHECK(p.paths.size() == 12);
+  CHECK(p.inserted_features == 0);
+  for (const PartitionPatch& patch : p.patches) CHECK(patch.sides.size() == 4);
+  // The same quads listed clockwise are not the tiles found on the meshes.
+  for (auto& face : options.control_faces) std::reverse(face.begin(), face.end());
+  CHECK_FALSE(partition_consistently(a, b, pairs, options).legal);
+}
+
+}  // namespace ism

@@ -27,6 +27,9 @@ check; "$ism" partition "$s" "$e" --features "$tmp/five.txt" --out "$tmp/again" 
 printf '0\n19\n38\n57\n' >"$tmp/la.txt"; printf '0\n19\n38\n57\n' >"$tmp/lb.txt"
 check; "$ism" partition "$s" "$e" --landmarks-a "$tmp/la.txt" --landmarks-b "$tmp/lb.txt" >/dev/null 2>&1 || fail "landmark lists"
 
+check; "$ism" partition "$s" "$e" --features "$data/partition/sphere_cube.pairs" --pcm "$data/partition/sphere_cube.pcm" --json 2>/dev/null | grep -q '"patches": 6,' || fail "--pcm cube: 6 tiles"
+printf '0 1\n' >"$tmp/short.pcm"
+
 expect_error() {  # expect_error FILE-IN-MESSAGE ARGS...: exit 2 and one line 'error: FILE: ...'
   local file=$1
   shift
@@ -49,4 +52,5 @@ expect_error "$tmp/missing.off" "$tmp/missing.off" "$e" --features "$tmp/five.tx
 printf '0 zero\n' >"$tmp/bad.txt"
 expect_error "$tmp/bad.txt" "$s" "$e" --features "$tmp/bad.txt"
 expect_error "$data/partition/nefertiti_blob_mismatch.pairs" "$m/cgal/nefertiti.off" "$m/cgal/blob.off" --features "$data/partition/nefertiti_blob_mismatch.pairs"
+expect_error "$tmp/short.pcm" "$s" "$e" --features "$data/partition/sphere_cube.pairs" --pcm "$tmp/short.pcm"
 finish
