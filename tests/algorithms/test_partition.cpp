@@ -44,6 +44,8 @@ TEST_CASE("sphere and ellipsoid, identical features, all patches triangles", "[p
     for (std::size_t i = 0; i < k; ++i) pairs.push_back({static_cast<std::uint32_t>(i * 19 % 162), static_cast<std::uint32_t>(i * 19 % 162)});
     const MeshPartition p = run(a, b, pairs, k == 4);
     CHECK(p.patches.size() == triangle_patches(p.features, 0));
+    // Diagonals of the first quadrilateral cross: the later one is re-traced around.
+    if (k == 4) CHECK(p.counters.retraced_crossing > 0);
     CHECK(p.features == k + p.inserted_features);
     for (const PartitionPatch& patch : p.patches) CHECK(patch.sides.size() == 3);
   }
