@@ -81,7 +81,7 @@ TEST_CASE("shared landmark pairs of genus 0, 1, 3 and 4 are partitioned and cert
   CHECK(sector_mismatches > 0);
 }
 
-TEST_CASE("genus 2: double torus pair with recorded features; the legality conditions reject and re-trace", "[partition]") {
+TEST_CASE("genus 2: double torus pair with recorded features, the legality conditions reject and re-trace", "[partition]") {
   const Mesh a = read_mesh(test::shared_mesh("HomologyInference/double_torus_round_iso.obj"));
   const Mesh b = read_mesh(test::shared_mesh("HomologyInference/double_torus_blocky.obj"));
   const FeaturePairs features = read_feature_pairs(test::fixture("partition/double_torus_round_blocky.pairs"));
@@ -115,23 +115,24 @@ TEST_CASE("random consistent pairings, adjacent features, features on a boundary
     ids.resize(k);
     return ids;
   };
+  // k distinct vertices of A paired with k distinct vertices of B in random order.
+  const auto random_pairs = [&pick](std::size_t na, std::size_t nb, std::size_t k) {
+    const auto ia = pick(na, k), ib = pick(nb, k);
+    FeaturePairs pairs;
+    for (std::size_t i = 0; i < k; ++i) pairs.push_back({ia[i], ib[i]});
+    return pairs;
+  };
   SECTION("sphere / ellipsoid, shuffled pairing of 4 to 12 vertices") {
     const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off")), b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
     for (std::size_t k : {4, 7, 12}) {
-      const auto ia = pick(162, k), ib = pick(162, k);
-      FeaturePairs pairs;
-      for (std::size_t i = 0; i < k; ++i) pairs.push_back({ia[i], ib[i]});
-      const MeshPartition p = run(a, b, pairs);
+      const MeshPartition p = run(a, b, random_pairs(162, 162, k));
       CHECK(p.patches.size() == triangle_patches(p.features, 0));
     }
   }
   SECTION("pipe / rotor (genus 1): random pairings and too few features") {
     const Mesh a = read_mesh(test::shared_mesh("cgal/pipe.off")), b = read_mesh(test::shared_mesh("cgal/rotor.off"));
-    for (std::size_t k : {1, 4, 8}) {
-      const auto ia = pick(160, k), ib = pick(600, k);
-      FeaturePairs pairs;
-      for (std::size_t i = 0; i < k; ++i) pairs.push_back({ia[i], ib[i]});
-      const MeshPartition p = run(a, b, pairs);
+    for (std::size_t k : {1, 4, 8, 12}) {
+      const MeshPartition p = run(a, b, random_pairs(160, 600, k));
       CHECK(p.patches.size() == triangle_patches(p.features, 1));
       if (k == 1) CHECK(p.inserted_features > 0);
     }

@@ -28,6 +28,9 @@ printf '0\n19\n38\n57\n' >"$tmp/la.txt"; printf '0\n19\n38\n57\n' >"$tmp/lb.txt"
 check; "$ism" partition "$s" "$e" --landmarks-a "$tmp/la.txt" --landmarks-b "$tmp/lb.txt" >/dev/null 2>&1 || fail "landmark lists"
 
 check; "$ism" partition "$s" "$e" --features "$data/partition/sphere_cube.pairs" --pcm "$data/partition/sphere_cube.pcm" --json 2>/dev/null | grep -q '"patches": 6,' || fail "--pcm cube: 6 tiles"
+# The cube's faces listed clockwise are not the tiles found: exit 1, files still written.
+sed '/^#/!s/^\([0-9]*\) \([0-9]*\) \([0-9]*\) \([0-9]*\)$/\4 \3 \2 \1/' "$data/partition/sphere_cube.pcm" >"$tmp/clockwise.pcm"
+check; "$ism" partition "$s" "$e" --features "$data/partition/sphere_cube.pairs" --pcm "$tmp/clockwise.pcm" --out "$tmp/cw" >/dev/null 2>&1; [ $? -eq 1 ] || fail "a clockwise control mesh should exit 1"
 printf '0 1\n' >"$tmp/short.pcm"
 
 expect_error() {  # expect_error FILE-IN-MESSAGE ARGS...: exit 2 and one line 'error: FILE: ...'
