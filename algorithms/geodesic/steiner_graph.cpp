@@ -1,5 +1,6 @@
-// Arcs are generated from the halfedge structure when Dijkstra asks for them: storing
-// them would cost ~100 arcs per face on meshes that are refined after every path.
+// Arcs are generated from the halfedge structure when Dijkstra asks for them (the
+// template in the header): storing them would cost ~100 arcs per face on meshes that
+// are refined after every path.
 #include "algorithms/geodesic/steiner_graph.h"
 
 #include <algorithm>
@@ -47,51 +48,6 @@ SteinerGraph build_steiner_graph(const Mesh& mesh, const std::vector<char>& bloc
     }
   }
   return g;
-}
-
-namespace {
-
-// Steiner nodes of an edge, in order along halfedge(edge).
-void visit_edge_nodes(const SteinerGraph& g, Edge_index e, Face_index f,
-                      const std::function<void(const SteinerArc&)>& visit) {
-  const std::uint32_t first = g.first_node[e.idx()];
-  for (std::uint32_t i = 0; i < g.points[e.idx()]; ++i) visit({first + i, f, Halfedge_index()});
-}
-
-}  // namespace
-
-void for_each_arc(const SteinerGraph& g, std::uint32_t node, const std::function<void(const SteinerArc&)>& visit) {
-  const Mesh& m = *g.mesh;
-  if (g.is_vertex(node)) {
-    const Vertex_index v(node);
-    for (Halfedge_index h : CGAL::halfedges_around_source(v, m)) {
-      const Edge_index e = m.edge(h);
-      if (!g.blocked_edge[e.idx()]) {
-        // Along the edge to the nearest node from v.
-        const std::uint32_t k = g.points[e.idx()];
-        std::uint32_t to = m.target(h).idx();
-        if (k > 0) to = m.halfedge(e) == h ? g.first_node[e.idx()] : g.first_node[e.idx()] + k - 1;
-        visit({to, Face_index(), h});
-      }
-      const Face_index f = m.face(h);
-      if (f != Face_index()) visit_edge_nodes(g, m.edge(m.next(h)), f, visit);
-    }
-    return;
-  }
-  const std::uint32_t local = node - g.first_node[g.node_edge[node - m.number_of_vertices()]];
-  const Edge_index e(g.node_edge[node - m.number_of_vertices()]);
-  const Halfedge_index h = m.halfedge(e);
-  const std::uint32_t k = g.points[e.idx()];
-  // Neighbours along the edge (the edge is never blocked: blocked edges have no nodes).
-  visit({local == 0 ? m.source(h).idx() : node - 1, Face_index(), m.opposite(h)});
-  visit({local + 1 == k ? m.target(h).idx() : node + 1, Face_index(), h});
-  for (Halfedge_index side : {h, m.opposite(h)}) {
-    const Face_index f = m.face(side);
-    if (f == Face_index()) continue;
-    visit_edge_nodes(g, m.edge(m.next(side)), f, visit);
-    visit({m.target(m.next(side)).idx(), f, Halfedge_index()});
-    visit_edge_nodes(g, m.edge(m.prev(side)), f, visit);
-  }
 }
 
 }  // namespace ism

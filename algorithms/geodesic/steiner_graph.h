@@ -14,7 +14,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "kernel/mesh.h"
@@ -51,9 +50,54 @@ struct SteinerArc {
 SteinerGraph build_steiner_graph(const Mesh& mesh, const std::vector<char>& blocked_edge,
                                  const SteinerGraphOptions& options = {});
 
-// Calls visit(arc) for every arc leaving `node`, in a deterministic order.
-void for_each_arc(const SteinerGraph& graph, std::uint32_t node, const std::function<void(const SteinerArc&)>& visit);
+// Calls visit(arc) for every arc leaving `node`, in a deterministic order. A template
+// so that Dijkstra's inner loop inlines the visitor.
+template <class Visit>
+void for_each_arc(const SteinerGraph& graph, std::uint32_t node, Visit&& visit);
 
 double mean_edge_length(const Mesh& mesh);
+
+// ---- implementation ----
+
+template <class Visit>
+void for_each_arc(const SteinerGraph& g, std::uint32_t node, Visit&& visit) {
+  const Mesh& m = *g.mesh;
+  // Steiner nodes of an edge, in order along halfedge(edge), reached through face f.
+  const auto edge_nodes = [&g, &visit](Edge_index e, Face_index f) {
+    const std::uint32_t first = g.first_node[e.idx()];
+    for (std::uint32_t i = 0; i < g.points[e.idx()]; ++i) visit(SteinerArc{first + i, f, Halfedge_index()});
+  };
+  if (g.is_vertex(node)) {
+    const Vertex_index v(node);
+    for (Halfedge_index h : CGAL::halfedges_around_source(v, m)) {
+      const Edge_index e = m.edge(h);
+      if (!g.blocked_edge[e.idx()]) {
+        // Along the edge to the nearest node from v.
+        const std::uint32_t k = g.points[e.idx()];
+        std::uint32_t to = m.target(h).idx();
+        if (k > 0) to = m.halfedge(e) == h ? g.first_node[e.idx()] : g.first_node[e.idx()] + k - 1;
+        visit(SteinerArc{to, Face_index(), h});
+      }
+      const Face_index f = m.face(h);
+      if (f != Face_index()) edge_nodes(m.edge(m.next(h)), f);
+    }
+    return;
+  }
+  const std::uint32_t index = node - static_cast<std::uint32_t>(m.number_of_vertices());
+  const Edge_index e(g.node_edge[index]);
+  const std::uint32_t local = node - g.first_node[e.idx()];
+  const Halfedge_index h = m.halfedge(e);
+  const std::uint32_t k = g.points[e.idx()];
+  // Neighbours along the edge (never blocked: blocked edges have no Steiner nodes).
+  visit(SteinerArc{local == 0 ? m.source(h).idx() : node - 1, Face_index(), m.opposite(h)});
+  visit(SteinerArc{local + 1 == k ? m.target(h).idx() : node + 1, Face_index(), h});
+  for (Halfedge_index side : {h, m.opposite(h)}) {
+    const Face_index f = m.face(side);
+    if (f == Face_index()) continue;
+    edge_nodes(m.edge(m.next(side)), f);
+    visit(SteinerArc{m.target(m.next(side)).idx(), f, Halfedge_index()});
+    edge_nodes(m.edge(m.prev(side)), f);
+  }
+}
 
 }  // namespace ism
