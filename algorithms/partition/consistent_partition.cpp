@@ -502,7 +502,7 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
   }
   for (int s = 0; s < 2; ++s) t.faces[s] = network_faces(t.side[s]);
   t.add_boundary_paths();
-  while (t.parent.size() < 1) t.insert_feature();
+  if (t.parent.empty()) t.insert_feature();  // no feature at all: one in the middle of the mesh
   t.say("partition: " + std::to_string(t.parent.size()) + " features, " + std::to_string(t.paths.size()) + " boundary paths");
   bool fresh_since_accept = false;
   std::string failure;

@@ -179,3 +179,15 @@ TEST_CASE("Kanai mode: a cube control mesh on sphere / ellipsoid gives its six q
 }
 
 }  // namespace ism
+
+namespace ism {
+
+// ~20 s: the genus-2 femur with 6 features needs ~21 inserted features (no tree-cotree
+// fallback for the non-separating paths yet).
+TEST_CASE("genus 2: femur with itself and 6 chosen features", "[partition][.slow]") {
+  const Mesh a = read_mesh(test::shared_mesh("cgal/femur.off"));
+  const MeshPartition p = run(a, a, read_feature_pairs(test::fixture("partition/femur_self.pairs")));
+  CHECK(p.patches.size() == triangle_patches(p.features, 2));
+}
+
+}  // namespace ism
