@@ -464,10 +464,11 @@ struct Tracer {
   }
 
   bool validate_now(MeshPartition& out, bool complete) {
-    if (!options.validate) return true;
+    const auto& check = complete ? options.validate : options.validate_step;
+    if (!check) return true;
     ++counters.validations;
     out.counters.validations = counters.validations;
-    out.failure = options.validate(out, complete);
+    out.failure = check(out);
     out.legal = out.failure.empty();
     return out.legal;
   }

@@ -37,11 +37,13 @@ struct PartitionOptions {
   SteinerGraphOptions steiner;  // mean_edge_length is taken per original mesh
   bool validate_every_step = false;
   // The certificate (validation/partition_certificate.h cannot be linked here): returns
-  // an empty string when the partition is legal, the failure otherwise. Called at the
-  // end always (when set; complete = true) and after every accepted path with
-  // validate_every_step (complete = false: the patches are not disks yet, only the
-  // refinement, the paths and the cyclic orders can be checked).
-  std::function<std::string(const MeshPartition&, bool complete)> validate;
+  // an empty string when the partition is legal, the failure otherwise. `validate` is
+  // the full certificate, called at the end (when set); `validate_step` is called after
+  // every accepted path when validate_every_step is set, on a network under
+  // construction whose faces are not disks yet (so it should check only the
+  // refinement, the paths and the cyclic orders: certify_partition(p, a, b, false)).
+  std::function<std::string(const MeshPartition&)> validate;
+  std::function<std::string(const MeshPartition&)> validate_step;
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
   std::size_t max_inserted_features = 64;
   // Kanai mode (Kanai et al. 2000, "Partition control mesh"): when not empty, the faces

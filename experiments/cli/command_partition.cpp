@@ -72,7 +72,8 @@ int run_partition(const PartitionArgs& args) {
   PartitionOptions options;
   if (!args.pcm.empty()) options.control_faces = read_control_mesh(args.pcm, pairs.size());
   options.validate_every_step = args.validate == "every-step";
-  options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
+  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  options.validate_step = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b, false).failure; };
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   MeshPartition result;
   try {

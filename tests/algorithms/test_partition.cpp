@@ -18,7 +18,8 @@ namespace {
 MeshPartition run(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, bool every_step = false) {
   PartitionOptions options;
   options.validate_every_step = every_step;
-  options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
+  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  options.validate_step = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b, false).failure; };
   MeshPartition p = partition_consistently(a, b, pairs, options);
   const PartitionCertificate c = certify_partition(p, a, b);
   INFO(p.failure << " / " << c.failure);
@@ -165,7 +166,8 @@ TEST_CASE("Kanai mode: a cube control mesh on sphere / ellipsoid gives its six q
   const FeaturePairs pairs = read_feature_pairs(test::fixture("partition/sphere_cube.pairs"));
   PartitionOptions options;
   options.control_faces = read_control_mesh(test::fixture("partition/sphere_cube.pcm"), pairs.size());
-  options.validate = [&a, &b](const MeshPartition& p, bool complete) { return certify_partition(p, a, b, complete).failure; };
+  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  options.validate_step = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b, false).failure; };
   const MeshPartition p = partition_consistently(a, b, pairs, options);
   INFO(p.failure);
   CHECK(p.legal);
