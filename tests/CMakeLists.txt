@@ -14,6 +14,7 @@ add_executable(ism_tests
   validation/test_embedding_certificate.cpp
   algorithms/test_partition.cpp
   validation/test_map_certificate.cpp
+  validation/test_partition_certificate.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
@@ -43,3 +44,6 @@ if(TARGET ism_bench_certify)
 endif()
 add_test(NAME cli.overlay
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/overlay.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})
+add_test(NAME cli.partition
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partition.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/data)
