@@ -11,6 +11,7 @@ add_executable(ism_tests
   algorithms/test_planar_overlay.cpp
   algorithms/test_sphere_overlay.cpp
   algorithms/test_map_from_overlay.cpp
+  algorithms/test_tile_map.cpp
   validation/test_embedding_certificate.cpp
   algorithms/test_partition.cpp
   validation/test_map_certificate.cpp

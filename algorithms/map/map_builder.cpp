@@ -88,7 +88,6 @@ std::uint32_t MapBuilder::add_node(const ExactPlace& on_a, const ExactPlace& on_
   const auto [found, is_new] = node_index_.emplace(std::move(key), static_cast<std::uint32_t>(map_.nodes.size()));
   if (!is_new) return found->second;
   map_.nodes.push_back(node);
-  exact_.push_back({on_a, on_b});
   return static_cast<std::uint32_t>(map_.nodes.size() - 1);
 }
 
@@ -126,20 +125,16 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
       cell_tags_.push_back(cell.tag);
       continue;
     }
-    // Split around the exact centroid, which lies strictly inside both faces' parts
-    // of the (convex) cell; its places are face places of the cell's two faces.
+    // Split around the centroid of the rounded nodes, taken exactly: it lies strictly
+    // inside the (convex) cell, so inside both of its faces. Any inner point would do;
+    // the map is whatever the rounded doubles say, and the certificate checks it.
     std::array<ExactPlace, 2> centre{ExactPlace{cell.face_a, {0, 0, 0}}, ExactPlace{cell.face_b, {0, 0, 0}}};
     for (int side = 0; side < 2; ++side) {
-      const std::vector<Triangle>& triangles = side == 0 ? map_.mesh_a.triangles : map_.mesh_b.triangles;
-      const Triangle& face = triangles[centre[side].face];
+      const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
       for (std::uint32_t node : cell.nodes) {
-        const ExactPlace& place = exact_[node][side];
-        const Triangle& from = triangles[place.face];
-        for (int i = 0; i < 3; ++i) {
-          if (CGAL::sign(place.weights[i]) == 0) continue;
-          for (int k = 0; k < 3; ++k)
-            if (face[k] == from[i]) centre[side].weights[k] += place.weights[i];
-        }
+        const Point_3 w = frame_coordinates(side == 0 ? map_.nodes[node].on_a : map_.nodes[node].on_b, face);
+        const Q sum = Q(w.x()) + Q(w.y()) + Q(w.z());
+        for (int k = 0; k < 3; ++k) centre[side].weights[k] += Q(w[k]) / sum;
       }
       for (Q& w : centre[side].weights) w /= Q(static_cast<int>(n));
     }

@@ -69,7 +69,6 @@ class MapBuilder {
   bool fan_is_positive(const PendingCell& cell, std::size_t first) const;
 
   InterSurfaceMap map_;
-  std::vector<std::array<ExactPlace, 2>> exact_;  // per node: exact places on A and B
   std::vector<PendingCell> cells_;
   std::unordered_map<std::string, std::uint32_t> node_index_;
   std::vector<std::uint32_t> cell_tags_;
