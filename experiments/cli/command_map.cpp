@@ -11,66 +11,23 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "algorithms/map/map_from_overlay.h"
-#include "algorithms/overlay/overlay.h"
-#include "algorithms/parameterization/sphere_map.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/map_pipeline.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/mesh_hash.h"
-#include "validation/embedding_certificate.h"
 #include "experiments/cli/certificate_json.h"
 #include "validation/map_certificate.h"
 
 namespace ism::cli {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 struct MapArgs {
   std::string a, b, out, method = "kanai", sphere_method = "auto", disk_method = "eck";
   FeatureArgs features;
   bool json = false, write_uncertified = false;
 };
-
-std::vector<Point_3> certified_sphere_map(const Mesh& mesh, const std::string& file, const std::string& method) {
-  SphereMapOptions options;
-  options.method = sphere_method_from_string(method);
-  const SphereMap map = map_to_sphere(mesh, options);
-  const EmbeddingCertificate certificate = certify_sphere_embedding(mesh, map.xyz);
-  if (!certificate.valid) throw InputError(file, "no certified sphere map: " + certificate.failure);
-  return map.xyz;
-}
-
-MapBuild build_sphere_map(const MapArgs& args, const Mesh& mesh_a, const Mesh& mesh_b) {
-  MapBuild build;
-  for (const auto& [mesh, file] : {std::pair<const Mesh&, const std::string&>{mesh_a, args.a}, {mesh_b, args.b}}) {
-    if (!CGAL::is_closed(mesh) ||
-        static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
-                static_cast<long>(mesh.number_of_faces()) != 2)
-      throw InputError(file, "--method sphere needs a closed genus-0 mesh (use --method kanai)");
-  }
-  auto start = Clock::now();
-  std::cerr << "map: sphere maps of " << args.a << " and " << args.b << "\n";
-  const std::vector<Point_3> xyz_a = certified_sphere_map(mesh_a, args.a, args.sphere_method);
-  const std::vector<Point_3> xyz_b = certified_sphere_map(mesh_b, args.b, args.sphere_method);
-  build.seconds.emplace_back("parameterize", seconds_since(start));
-  start = Clock::now();
-  std::cerr << "map: exact overlay on the sphere\n";
-  const MutualTessellation m = overlay_sphere({mesh_a, xyz_a}, {mesh_b, xyz_b});
-  build.crossings = m.crossings;
-  build.seconds.emplace_back("overlay", seconds_since(start));
-  start = Clock::now();
-  nlohmann::ordered_json options;
-  options["method"] = "sphere";
-  options["sphere_method"] = args.sphere_method;
-  build.map = map_from_sphere_overlay(m, mesh_a, mesh_b, options.dump(), &build.centroid_splits);
-  build.seconds.emplace_back("build_map", seconds_since(start));
-  return build;
-}
 
 int run_map(const MapArgs& args) {
   const auto start = Clock::now();
@@ -83,7 +40,7 @@ int run_map(const MapArgs& args) {
   const Mesh mesh_a = read_mesh(args.a);
   const Mesh mesh_b = read_mesh(args.b);
   const double read_seconds = seconds_since(stage);
-  MapBuild build = args.method == "sphere" ? build_sphere_map(args, mesh_a, mesh_b)
+  MapBuild build = args.method == "sphere" ? build_sphere_map(args.a, args.b, mesh_a, mesh_b, args.sphere_method)
                                            : build_kanai_map(args.a, args.b, mesh_a, mesh_b, args.features, args.disk_method);
   stage = Clock::now();
   std::cerr << "map: certifying " << build.map.cell_count() << " cells\n";

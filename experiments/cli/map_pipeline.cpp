@@ -4,7 +4,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "algorithms/map/map_from_overlay.h"
 #include "algorithms/map/tile_map.h"
+#include "algorithms/overlay/overlay.h"
+#include "algorithms/parameterization/sphere_map.h"
+#include "validation/embedding_certificate.h"
 #include "algorithms/partition/consistent_partition.h"
 #include "kernel/error.h"
 #include "validation/partition_certificate.h"
@@ -12,11 +16,19 @@
 namespace ism::cli {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+std::vector<Point_3> certified_sphere_map(const Mesh& mesh, const std::string& file, const std::string& method) {
+  SphereMapOptions options;
+  options.method = sphere_method_from_string(method);
+  const SphereMap map = map_to_sphere(mesh, options);
+  const EmbeddingCertificate certificate = certify_sphere_embedding(mesh, map.xyz);
+  if (!certificate.valid) throw InputError(file, "no certified sphere map: " + certificate.failure);
+  return map.xyz;
+}
 
 }  // namespace
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 void add_feature_options(CLI::App& cmd, FeatureArgs& args) {
   cmd.add_option("--features", args.features, "feature pairs: one 'iA iB' per line (0-based vertex ids)");
@@ -79,6 +91,34 @@ MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, c
     throw InputError(file_b, std::string("the tile maps with ") + file_a + " failed: " + e.what());
   }
   build.seconds.emplace_back("tiles", seconds_since(stage));
+  return build;
+}
+
+MapBuild build_sphere_map(const std::string& file_a, const std::string& file_b, const Mesh& mesh_a, const Mesh& mesh_b,
+                          const std::string& sphere_method) {
+  MapBuild build;
+  for (const auto& [mesh, file] : {std::pair<const Mesh&, const std::string&>{mesh_a, file_a}, {mesh_b, file_b}}) {
+    if (!CGAL::is_closed(mesh) ||
+        static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                static_cast<long>(mesh.number_of_faces()) != 2)
+      throw InputError(file, "--method sphere needs a closed genus-0 mesh (use --method kanai)");
+  }
+  auto start = Clock::now();
+  std::cerr << "map: sphere maps of " << file_a << " and " << file_b << "\n";
+  const std::vector<Point_3> xyz_a = certified_sphere_map(mesh_a, file_a, sphere_method);
+  const std::vector<Point_3> xyz_b = certified_sphere_map(mesh_b, file_b, sphere_method);
+  build.seconds.emplace_back("parameterize", seconds_since(start));
+  start = Clock::now();
+  std::cerr << "map: exact overlay on the sphere\n";
+  const MutualTessellation m = overlay_sphere({mesh_a, xyz_a}, {mesh_b, xyz_b});
+  build.crossings = m.crossings;
+  build.seconds.emplace_back("overlay", seconds_since(start));
+  start = Clock::now();
+  nlohmann::ordered_json options;
+  options["method"] = "sphere";
+  options["sphere_method"] = sphere_method;
+  build.map = map_from_sphere_overlay(m, mesh_a, mesh_b, options.dump(), &build.centroid_splits);
+  build.seconds.emplace_back("build_map", seconds_since(start));
   return build;
 }
 

@@ -2,6 +2,7 @@
 // and the tile-based (Kanai) pipeline from two meshes and features to a map.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,11 @@
 #include "kernel/mesh.h"
 
 namespace ism::cli {
+
+using Clock = std::chrono::steady_clock;
+
+// Wall-clock seconds since `start`, for per-stage timings.
+double seconds_since(Clock::time_point start);
 
 struct FeatureArgs {
   std::string features, landmarks_a, landmarks_b;
@@ -36,5 +42,10 @@ struct MapBuild {
 // the inputs cannot be partitioned or a tile cannot be embedded.
 MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
                          const FeatureArgs& features, const std::string& disk_method);
+
+// Both meshes mapped to the sphere (certified) and overlaid exactly. InputError when a
+// mesh is not closed genus 0 or has no certified sphere map.
+MapBuild build_sphere_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
+                          const std::string& sphere_method);
 
 }  // namespace ism::cli
