@@ -48,3 +48,5 @@ add_test(NAME cli.overlay
 add_test(NAME cli.partition
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partition.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.map
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)

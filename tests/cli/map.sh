@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# `ism map`, `ism certify`, `ism morph`, `ism transfer` end to end on small shared
+# pairs: certified maps, byte-identical files for the same command, exact end frames,
+# a corrupted map refused with its witness (exit 1), files that do not belong together
+# refused (exit 2), and one-line errors for bad input.
+set -u
+ism=$1
+shared=$2
+data=$3
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+m=$shared/data/meshes
+s=$m/cgal/sphere.off
+e=$m/cgal/ellipsoid.off
+n=$m/cgal/nefertiti.off
+b=$m/cgal/blob.off
+
+for sub in map certify morph transfer; do
+  check; "$ism" $sub --help >/dev/null || fail "$sub --help"
+done
+
+# Tile-based (Kanai) map with boundary features, then the same command again.
+check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/nb.ismap" --json >"$tmp/nb.json" 2>"$tmp/err" || fail "kanai map exit $?: $(tail -1 "$tmp/err")"
+for key in cells crossings patches certified seconds; do
+  check; grep -q "\"$key\":" "$tmp/nb.json" || fail "map --json lacks $key"
+done
+check; grep -q '"certified": true' "$tmp/nb.json" || fail "nefertiti/blob map not certified"
+check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/nb2.ismap" >/dev/null 2>&1 && cmp -s "$tmp/nb.ismap" "$tmp/nb2.ismap" || fail "the same command gave different map files"
+check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" >"$tmp/out" 2>/dev/null && grep -q "^certified" "$tmp/out" || fail "certify of a fresh map"
+check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" --json >"$tmp/c.json" 2>/dev/null && grep -q '"certified": true' "$tmp/c.json" && grep -q '"patches": 5' "$tmp/c.json" || fail "certify --json"
+
+# Sphere map of two closed genus-0 meshes.
+check; "$ism" map "$s" "$e" --method sphere --out "$tmp/se.ismap" >/dev/null 2>&1 || fail "sphere map exit $?"
+check; "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "certify of the sphere map"
+
+# Wrong meshes: exit 2 naming the file.
+check; "$ism" certify "$tmp/se.ismap" "$e" "$s" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $e: is not the map's mesh A" "$tmp/err" || fail "swapped meshes should exit 2 naming the mesh"
+check; "$ism" map "$n" "$b" --method sphere --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*closed genus-0" "$tmp/err" || fail "sphere method on disks should exit 2"
+
+# A corrupted map: flip one cell (reverse its node list) -> not bijective, exit 1, witness.
+awk 'BEGIN{c=-1} /^cells /{c=0; print; next} c==0 && NF>3 {printf "%s %s %s", $1, $2, $3; for(i=NF;i>=4;i--) printf " %s", $i; print ""; c=1; next} {print}' "$tmp/se.ismap" >"$tmp/flipped.ismap"
+check; "$ism" certify "$tmp/flipped.ismap" "$s" "$e" >"$tmp/out" 2>/dev/null; [ $? -eq 1 ] && grep -q "check cell_orientation failed" "$tmp/out" || fail "a flipped cell should exit 1 naming cell_orientation"
+check; "$ism" certify "$tmp/flipped.ismap" "$s" "$e" --json 2>/dev/null | grep -q '"check": "cell_orientation"' || fail "certify --json witness"
+# Malformed map files: exit 2, one line.
+head -c 3000 "$tmp/se.ismap" >"$tmp/truncated.ismap"
+check; "$ism" certify "$tmp/truncated.ismap" "$s" "$e" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^error: $tmp/truncated.ismap: " "$tmp/err" || fail "a truncated map should exit 2 with one line"
+check; "$ism" certify "$tmp/missing.ismap" "$s" "$e" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*missing.ismap" "$tmp/err" || fail "a missing map should exit 2"
+check; "$ism" map "$n" "$b" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*--features" "$tmp/err" || fail "kanai without features should exit 2"
+check; "$ism" map "$n" "$b" --features "$tmp/missing.pairs" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/missing.pairs" "$tmp/err" || fail "a missing feature file should exit 2 naming it"
+check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$n" >/dev/null 2>&1; [ $? -eq 2 ] || fail "--out onto an input should exit 2"
+
+# Morph: t = 0 is A exactly (every vertex line of A appears), t = 1 is B.
+check; "$ism" morph "$tmp/nb.ismap" --frames 3 --out-dir "$tmp/frames" >/dev/null 2>&1 && [ -s "$tmp/frames/frame_0.obj" ] && [ -s "$tmp/frames/frame_2.obj" ] || fail "morph --frames"
+check; "$ism" morph "$tmp/se.ismap" --t 0 --out "$tmp/t0.obj" >/dev/null 2>&1 && "$ism" morph "$tmp/se.ismap" --t 1 --out "$tmp/t1.obj" >/dev/null 2>&1 || fail "morph --t 0 and --t 1"
+# Every vertex of A (B) is a vertex of the t = 0 (t = 1) frame, bit for bit.
+contains_vertices() {
+  python3 - "$1" "$2" <<'PY'
+import sys
+def off_points(path):
+    tokens = [t for line in open(path) for t in line.split('#')[0].split()]
+    n = int(tokens[1])
+    return {tuple(float(x) for x in tokens[4 + 3 * i: 7 + 3 * i]) for i in range(n)}
+frame = {tuple(float(x) for x in line.split()[1:4]) for line in open(sys.argv[2]) if line.startswith('v ')}
+sys.exit(0 if off_points(sys.argv[1]) <= frame else 1)
+PY
+}
+check; contains_vertices "$s" "$tmp/t0.obj" || fail "the t = 0 frame lacks a vertex of A"
+check; contains_vertices "$e" "$tmp/t1.obj" || fail "the t = 1 frame lacks a vertex of B"
+check; ! contains_vertices "$e" "$tmp/t0.obj" || fail "the t = 0 frame should not hold B's vertices"
+"$ism" info --json "$tmp/frames/frame_1.obj" >"$tmp/info.json" 2>/dev/null
+check; grep -q '"manifold": true' "$tmp/info.json" && grep -q '"boundary_loops": 1,' "$tmp/info.json" || fail "the morph frame is not a manifold disk"
+check; "$ism" morph "$tmp/nb.ismap" --t 1.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--t outside [0, 1] should exit 2"
+
+# Transfer: every vertex of B gets a unit normal; colours from positions.
+check; "$ism" transfer "$tmp/se.ismap" --from a --attribute normals --out "$tmp/normals.obj" >/dev/null 2>&1 && [ "$(grep -c '^vn ' "$tmp/normals.obj")" -eq 162 ] || fail "transfer normals"
+check; awk '/^vn /{l=sqrt($2*$2+$3*$3+$4*$4); if (l<0.999999 || l>1.000001) bad=1} END{exit bad}' "$tmp/normals.obj" || fail "transferred normals are not unit"
+check; "$ism" transfer "$tmp/se.ismap" --from b --attribute colors --out "$tmp/colors.obj" >/dev/null 2>&1 && [ "$(awk '/^v /&&NF==7' "$tmp/colors.obj" | wc -l)" -eq 162 ] || fail "transfer colors"
+check; "$ism" transfer "$tmp/se.ismap" --attribute uv --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "needs --values" "$tmp/err" || fail "uv without --values should exit 2"
+finish
