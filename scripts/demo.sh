@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
-# The main job on the bundled default: describe the two bundled meshes (same
-# topology), give each a certified sphere map, and overlay the two maps exactly into
-# Kanai's interpolation mesh (one connectivity, a geometry on each mesh), all
-# written to demo-output/.
+# The main job on the bundled default: map the two bundled meshes (same topology)
+# onto each other from 8 corresponding feature points (consistent partition, Kanai's
+# tile maps, exact overlay), certify the saved map from the file alone, morph one
+# into the other and transfer B's normals to A. Everything is written to demo-output/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${ISM_BUILD_DIR:-$root/build}
 bash "$root/scripts/build.sh" >&2
 out=$root/demo-output
 mkdir -p "$out"
-for name in sphere ellipsoid; do
-  "$build/ism" info "$root/data/meshes/$name.off"
-  "$build/ism" param "$root/data/meshes/$name.off" --sphere --out "$out/$name-on-sphere.obj"
-done
-"$build/ism" overlay --sphere "$out/sphere-on-sphere.obj" "$out/ellipsoid-on-sphere.obj" \
-  --meshes "$root/data/meshes/sphere.off" "$root/data/meshes/ellipsoid.off" --out "$out/interpolation.obj"
-echo "demo: sphere maps and the interpolation mesh (interpolation.obj on the sphere, interpolation.b.obj on the ellipsoid) are in $out" >&2
+a=$root/data/meshes/sphere.off
+b=$root/data/meshes/ellipsoid.off
+"$build/ism" map "$a" "$b" --method kanai --features "$root/data/meshes/sphere_ellipsoid.pairs" \
+  --out "$out/sphere_ellipsoid.ismap"
+"$build/ism" certify "$out/sphere_ellipsoid.ismap" "$a" "$b"
+"$build/ism" morph "$out/sphere_ellipsoid.ismap" --frames 11 --out-dir "$out/frames"
+"$build/ism" transfer "$out/sphere_ellipsoid.ismap" --from b --attribute normals --out "$out/sphere_with_ellipsoid_normals.obj"
+echo "demo: the certified map is $out/sphere_ellipsoid.ismap; morph frames t = 0, 0.1, ..., 1 are in $out/frames/ (frame_00.obj is the sphere, frame_10.obj the ellipsoid)" >&2

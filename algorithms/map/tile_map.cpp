@@ -366,6 +366,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
     samples.push_back(match_path(partition, p, refined_place, triangles, original));
 
   TileMapResult result;
+  std::size_t cells = 0;
   for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
     if (options.progress && (patch % 16 == 0 || patch + 1 == partition.patches.size()))
       options.progress("tile " + std::to_string(patch + 1) + "/" + std::to_string(partition.patches.size()));
@@ -401,6 +402,14 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
     }
     const MutualTessellation m = overlay_planar({tile[0].mesh, uv[0]}, {tile[1].mesh, uv[1]});
     result.crossings += m.crossings;
+    cells += m.cells.size();
+    if (cells > options.max_cells)
+      throw PreconditionError("map_tiles: the tile overlays exceed " + std::to_string(options.max_cells) +
+                              " cells at patch " + std::to_string(patch) + " of " +
+                              std::to_string(partition.patches.size()) + " (" + std::to_string(m.cells.size()) +
+                              " cells from " + std::to_string(tile[0].mesh.number_of_faces()) + " + " +
+                              std::to_string(tile[1].mesh.number_of_faces()) +
+                              " faces: the tiles are shaped very differently; give more features)");
     if (options.progress)
       options.progress("tile " + std::to_string(patch) + ": " + std::to_string(tile[0].mesh.number_of_faces()) + " + " +
                        std::to_string(tile[1].mesh.number_of_faces()) + " faces, " + std::to_string(m.cells.size()) +

@@ -35,6 +35,10 @@ namespace ism {
 struct TileMapOptions {
   DiskMethod method = DiskMethod::eck;  // Kanai's harmonic map
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
+  // Give up (PreconditionError) once the tiles' overlays hold more cells than this:
+  // tiles shaped differently on A and B overlay into up to n * m cells, and a map of
+  // tens of millions of cells is better refused than written.
+  std::size_t max_cells = 10'000'000;
 };
 
 struct TileMapResult {

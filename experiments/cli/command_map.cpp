@@ -27,6 +27,7 @@ struct MapArgs {
   std::string a, b, out, method = "kanai", sphere_method = "auto", disk_method = "eck";
   FeatureArgs features;
   bool json = false, write_uncertified = false;
+  std::size_t max_cells = 10'000'000;
 };
 
 int run_map(const MapArgs& args) {
@@ -41,7 +42,8 @@ int run_map(const MapArgs& args) {
   const Mesh mesh_b = read_mesh(args.b);
   const double read_seconds = seconds_since(stage);
   MapBuild build = args.method == "sphere" ? build_sphere_map(args.a, args.b, mesh_a, mesh_b, args.sphere_method)
-                                           : build_kanai_map(args.a, args.b, mesh_a, mesh_b, args.features, args.disk_method);
+                                           : build_kanai_map(args.a, args.b, mesh_a, mesh_b, args.features, args.disk_method,
+                                                             args.max_cells);
   stage = Clock::now();
   std::cerr << "map: certifying " << build.map.cell_count() << " cells\n";
   const MapCertificate certificate = certify_map(build.map);
@@ -99,6 +101,8 @@ void add_map_command(CLI::App& app, Action& run) {
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));
   cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, simplify, tutte-lift")
       ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "simplify", "tutte-lift"}));
+  cmd->add_option("--max-cells", args->max_cells, "kanai: refuse a map with more cells than this")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "the map file to write (.ismap, docs/map-format.md)")->required();
   cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");
   cmd->add_flag("--json", args->json, "print one JSON object");

@@ -54,7 +54,7 @@ FeaturePairs read_features(const FeatureArgs& args, const Mesh& a, const std::st
 }
 
 MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
-                         const FeatureArgs& features, const std::string& disk_method) {
+                         const FeatureArgs& features, const std::string& disk_method, std::size_t max_cells) {
   MapBuild build;
   const FeaturePairs pairs = read_features(features, a, file_a, b, file_b);
   auto stage = Clock::now();
@@ -80,6 +80,7 @@ MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, c
   recorded["inserted_features"] = partition.inserted_features;
   TileMapOptions tile_options;
   tile_options.method = disk_method_from_string(disk_method);
+  tile_options.max_cells = max_cells;
   tile_options.progress = [](const std::string& line) { std::cerr << "map: " << line << "\n"; };
   std::cerr << "map: " << partition.patches.size() << " patches; embedding and overlaying the tiles\n";
   try {

@@ -41,7 +41,8 @@ struct MapBuild {
 // Partition (certified legal) -> tiles -> exact overlays -> one map. InputError when
 // the inputs cannot be partitioned or a tile cannot be embedded.
 MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
-                         const FeatureArgs& features, const std::string& disk_method);
+                         const FeatureArgs& features, const std::string& disk_method,
+                         std::size_t max_cells = 10'000'000);
 
 // Both meshes mapped to the sphere (certified) and overlaid exactly. InputError when a
 // mesh is not closed genus 0 or has no certified sphere map.
