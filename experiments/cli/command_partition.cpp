@@ -10,6 +10,7 @@
 #include "algorithms/partition/consistent_partition.h"
 #include "algorithms/partition/feature_input.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/map_pipeline.h"
 #include "kernel/error.h"
 #include "kernel/io/write_mesh.h"
 #include "kernel/mesh.h"
@@ -19,7 +20,8 @@ namespace ism::cli {
 namespace {
 
 struct PartitionArgs {
-  std::string a, b, features, landmarks_a, landmarks_b, pcm, validate = "end", out;
+  std::string a, b, pcm, validate = "end", out;
+  FeatureArgs features;
   bool json = false;
 };
 
@@ -43,9 +45,6 @@ void write_paths(const std::string& path, const MeshPartition& p) {
 
 int run_partition(const PartitionArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  if (args.features.empty() == (args.landmarks_a.empty() || args.landmarks_b.empty())) {
-    throw InputError(args.a, "give either --features or both --landmarks-a and --landmarks-b");
-  }
   Mesh a, b;
   try {
     a = read_mesh(args.a);
@@ -57,16 +56,7 @@ int run_partition(const PartitionArgs& args) {
   } catch (const PreconditionError& e) {
     throw InputError(args.b, e.what());
   }
-  check_partitionable(a, args.a, b, args.b);
-  FeaturePairs pairs;
-  std::string feature_file = args.features;
-  if (!args.features.empty()) {
-    pairs = read_feature_pairs(args.features);
-  } else {
-    pairs = pair_landmarks(read_landmarks(args.landmarks_a), read_landmarks(args.landmarks_b), args.landmarks_b);
-    feature_file = args.landmarks_b;
-  }
-  check_features(pairs, a, b, feature_file);
+  const FeaturePairs pairs = read_features(args.features, a, args.a, b, args.b);
   std::cerr << "partition: " << args.a << " (" << a.number_of_vertices() << " vertices) and " << args.b << " ("
             << b.number_of_vertices() << " vertices), " << pairs.size() << " features\n";
   PartitionOptions options;
@@ -79,7 +69,7 @@ int run_partition(const PartitionArgs& args) {
   try {
     result = partition_consistently(a, b, pairs, options);
   } catch (const PreconditionError& e) {
-    throw InputError(feature_file, e.what());
+    throw InputError(args.features.features.empty() ? args.features.landmarks_b : args.features.features, e.what());
   }
   const PartitionCertificate certificate = certify_partition(result, a, b);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -130,9 +120,7 @@ void add_partition_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<PartitionArgs>();
   cmd->add_option("A", args->a, "first mesh")->required();
   cmd->add_option("B", args->b, "second mesh")->required();
-  cmd->add_option("--features", args->features, "pair file: 'iA iB' per line, 0-based vertex ids");
-  cmd->add_option("--landmarks-a", args->landmarks_a, "landmarks of A (.vts, .pinned or one id per line)");
-  cmd->add_option("--landmarks-b", args->landmarks_b, "landmarks of B, row by row with those of A");
+  add_feature_options(*cmd, args->features);
   cmd->add_option("--pcm", args->pcm, "Kanai's partition control mesh: one face per line, feature ids counterclockwise");
   cmd->add_option("--validate", args->validate, "run the certificate at the end or after every accepted path")
       ->capture_default_str()->check(CLI::IsMember({"end", "every-step"}));
