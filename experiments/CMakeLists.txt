@@ -1,5 +1,13 @@
 # experiments: the `ism` command-line driver, benchmarks and experiment runners.
 # Nothing here feeds back into the libraries.
+
+# The map pipeline and certificate reports shared by `ism` and `ism_experiments`.
+add_library(ism_pipeline STATIC
+  cli/certificate_json.cpp
+  cli/map_pipeline.cpp
+)
+target_link_libraries(ism_pipeline PUBLIC ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE ism_warnings)
+
 add_executable(ism
   cli/main.cpp
   cli/command_info.cpp
@@ -10,12 +18,20 @@ add_executable(ism
   cli/command_morph.cpp
   cli/command_certify.cpp
   cli/command_transfer.cpp
-  cli/certificate_json.cpp
-  cli/map_pipeline.cpp
 )
-target_link_libraries(ism PRIVATE ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
+target_link_libraries(ism PRIVATE ism_pipeline ism_warnings)
 # `B/ism` for any build folder B.
 set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# `ism_experiments MANIFEST --out DIR`: one results table over many pairs (docs/experiments.md).
+add_executable(ism_experiments
+  runner/main.cpp
+  runner/manifest.cpp
+  runner/results.cpp
+)
+target_link_libraries(ism_experiments PRIVATE ism_pipeline ism_warnings)
+target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
+set_target_properties(ism_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Benchmarks (Google Benchmark): ratios against CGAL measured in one run.
 option(ISM_BUILD_BENCHMARKS "Build the benchmarks in experiments/bench" ON)

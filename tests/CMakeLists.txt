@@ -50,3 +50,8 @@ add_test(NAME cli.partition
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.map
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+if(TARGET ism_experiments)
+  add_test(NAME cli.experiments
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiments.sh $<TARGET_FILE:ism_experiments> ${ISM_SHARED_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/data/meshes)
+endif()

@@ -1,0 +1,186 @@
+// ism_experiments MANIFEST --out DIR [--json] [--shared DIR]: for every mesh pair of the
+// manifest, build a map (experiments/cli/map_pipeline.h), certify it exactly, measure
+// its symmetric L2 stretch, and write DIR/results.csv, DIR/results.md (deterministic)
+// and DIR/timings.csv (per-stage seconds). See docs/experiments.md.
+//
+// Exit status: 0 when every pair is certified, 1 when a pair failed or was not
+// certified (the run goes on and records it), 2 for an unusable manifest or --out.
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/map/stretch.h"
+#include "algorithms/morph/morph.h"
+#include "experiments/cli/map_pipeline.h"
+#include "experiments/runner/manifest.h"
+#include "experiments/runner/results.h"
+#include "kernel/error.h"
+#include "kernel/io/write_mesh.h"
+#include "kernel/mesh_hash.h"
+#include "validation/map_certificate.h"
+
+namespace ism::experiments {
+namespace {
+
+using cli::Clock;
+using cli::seconds_since;
+using Json = nlohmann::ordered_json;
+
+const std::vector<std::string> columns = {
+    "name",      "method",        "genus",     "faces_a",           "faces_b",        "features",
+    "inserted_features", "patches", "nodes",   "cells",             "crossings",      "certified",
+    "failed_check", "stretch_symmetric", "stretch_a_to_b", "stretch_b_to_a", "hash_a",  "hash_b",
+    "status"};
+
+// (2 - chi - boundary loops) / 2 of a connected mesh.
+long long genus(const Mesh& mesh) {
+  std::size_t loops = 0;
+  std::vector<bool> seen(mesh.number_of_halfedges(), false);
+  for (const auto h : mesh.halfedges()) {
+    if (!mesh.is_border(h) || seen[h.idx()]) continue;
+    ++loops;
+    for (auto g = h; !seen[g.idx()]; g = mesh.next(g)) seen[g.idx()] = true;
+  }
+  const long long chi = static_cast<long long>(mesh.number_of_vertices()) -
+                        static_cast<long long>(mesh.number_of_edges()) +
+                        static_cast<long long>(mesh.number_of_faces());
+  return (2 - chi - static_cast<long long>(loops)) / 2;
+}
+
+struct PairResult {
+  Json row;
+  std::vector<std::pair<std::string, double>> seconds;
+  bool certified = false;
+};
+
+PairResult run_pair(const PairSpec& pair) {
+  PairResult result;
+  Json& row = result.row;
+  for (const std::string& column : columns) row[column] = nullptr;
+  row["name"] = pair.name;
+  row["method"] = pair.method;
+  const auto start = Clock::now();
+  try {
+    auto stage = Clock::now();
+    const Mesh mesh_a = read_mesh(pair.mesh_a);
+    const Mesh mesh_b = read_mesh(pair.mesh_b);
+    result.seconds.emplace_back("read", seconds_since(stage));
+    row["genus"] = genus(mesh_a);
+    row["faces_a"] = mesh_a.number_of_faces();
+    row["faces_b"] = mesh_b.number_of_faces();
+    const cli::FeatureArgs features{pair.features, pair.landmarks_a, pair.landmarks_b};
+    cli::MapBuild build = pair.method == "sphere"
+                              ? cli::build_sphere_map(pair.mesh_a, pair.mesh_b, mesh_a, mesh_b, "auto")
+                              : cli::build_kanai_map(pair.mesh_a, pair.mesh_b, mesh_a, mesh_b, features, "eck");
+    result.seconds.insert(result.seconds.end(), build.seconds.begin(), build.seconds.end());
+    const InterSurfaceMap& map = build.map;
+    const Json recorded = Json::parse(map.options_json, nullptr, false);
+    row["features"] = recorded.is_object() && recorded.contains("features") ? recorded["features"] : Json(0);
+    row["inserted_features"] = build.inserted_features;
+    row["patches"] = map.has_partition ? map.partition.patches : 0;
+    row["nodes"] = map.nodes.size();
+    row["cells"] = map.cell_count();
+    row["crossings"] = build.crossings;
+    row["hash_a"] = hash_hex(map.mesh_a.hash);
+    row["hash_b"] = hash_hex(map.mesh_b.hash);
+    stage = Clock::now();
+    std::cerr << "experiments: " << pair.name << ": certifying " << map.cell_count() << " cells\n";
+    const MapCertificate certificate = certify_map(map);
+    result.seconds.emplace_back("certify", seconds_since(stage));
+    result.certified = certificate.valid;
+    row["certified"] = certificate.valid;
+    if (certificate.valid) {
+      stage = Clock::now();
+      const MapStretch stretch = map_stretch(morph_mesh(map));
+      result.seconds.emplace_back("stretch", seconds_since(stage));
+      row["failed_check"] = "";
+      row["stretch_symmetric"] = stretch.symmetric;
+      row["stretch_a_to_b"] = stretch.a_to_b;
+      row["stretch_b_to_a"] = stretch.b_to_a;
+      row["status"] = "ok";
+    } else {
+      row["failed_check"] = to_string(certificate.check);
+      row["status"] = "not certified: " + certificate.message;
+    }
+  } catch (const std::exception& e) {  // InputError, PreconditionError, bad_alloc: this pair only
+    row["status"] = std::string("failed: ") + e.what();
+  }
+  result.seconds.emplace_back("total", seconds_since(start));
+  return result;
+}
+
+// The table's text of a value: exact_decimal for doubles, empty for null.
+std::string cell(const Json& value) {
+  if (value.is_null()) return "";
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number_float()) return exact_decimal(value.get<double>());
+  return value.dump();  // integers and booleans
+}
+
+int run(const std::string& manifest, const std::string& out, const std::string& shared, bool json) {
+  const std::vector<PairSpec> pairs = read_manifest(manifest, shared);
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (!std::filesystem::is_directory(out)) throw InputError(out, "cannot create the output folder");
+  Table table{columns, {}};
+  Table timings{{"name", "stage", "seconds"}, {}};
+  Json rows = Json::array();
+  std::size_t certified = 0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const PairSpec& pair = pairs[i];
+    std::cerr << "experiments: [" << i + 1 << "/" << pairs.size() << "] " << pair.name << " (" << pair.method
+              << ", line " << pair.line << ")\n";
+    const PairResult result = run_pair(pair);
+    std::vector<std::string> cells;
+    for (const std::string& column : columns) cells.push_back(cell(result.row[column]));
+    table.rows.push_back(std::move(cells));
+    for (const auto& [stage, seconds] : result.seconds) timings.rows.push_back({pair.name, stage, exact_decimal(seconds)});
+    certified += result.certified;
+    std::cerr << "experiments: " << pair.name << ": " << result.row["status"].get<std::string>() << "\n";
+    rows.push_back(result.row);
+  }
+  const std::filesystem::path dir(out);
+  write_text((dir / "results.csv").string(), to_csv(table));
+  write_text((dir / "results.md").string(), to_markdown(table));
+  write_text((dir / "timings.csv").string(), to_csv(timings));
+  if (json) {
+    Json j;
+    j["manifest"] = manifest;
+    j["pairs"] = pairs.size();
+    j["certified"] = certified;
+    j["results"] = {(dir / "results.csv").string(), (dir / "results.md").string()};
+    j["timings"] = (dir / "timings.csv").string();
+    j["rows"] = rows;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << certified << " of " << pairs.size() << " pairs certified; wrote " << (dir / "results.csv").string()
+              << ", results.md and timings.csv\n";
+  }
+  return certified == pairs.size() ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace ism::experiments
+
+int main(int argc, char** argv) {
+  CLI::App app{"ism_experiments: build, certify and measure maps for every pair of a manifest"};
+  std::string manifest, out, shared = ISM_SHARED_DIR;
+  bool json = false;
+  app.add_option("MANIFEST", manifest, "pairs, one per line (docs/experiments.md)")->required();
+  app.add_option("--out", out, "folder for results.csv, results.md and timings.csv")->required();
+  app.add_option("--shared", shared, "the shared data folder that 'shared:' paths name")->capture_default_str();
+  app.add_flag("--json", json, "print the rows as one JSON object");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "error: " << e.what() << " (see ism_experiments --help)\n";
+    return 2;
+  }
+  try {
+    return ism::experiments::run(manifest, out, shared, json);
+  } catch (const ism::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,64 @@
+#include "experiments/runner/manifest.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "kernel/error.h"
+
+namespace ism::experiments {
+namespace fs = std::filesystem;
+
+std::vector<PairSpec> read_manifest(const std::string& path, const std::string& shared_dir) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the manifest");
+  const fs::path folder = fs::path(path).parent_path();
+  std::vector<PairSpec> pairs;
+  std::set<std::string> names;
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    const std::string where = "line " + std::to_string(line);
+    if (const auto hash = text.find('#'); hash != std::string::npos) text.erase(hash);
+    std::istringstream fields(text);
+    std::vector<std::string> f;
+    for (std::string word; fields >> word;) f.push_back(word);
+    if (f.empty()) continue;
+    auto bad = [&](const std::string& problem) { return InputError(path, problem, where); };
+    auto resolve = [&](const std::string& file) {
+      const std::string prefix = "shared:";
+      const fs::path p = file.rfind(prefix, 0) == 0 ? fs::path(shared_dir) / file.substr(prefix.size())
+                                                    : folder / file;
+      if (!fs::is_regular_file(p)) throw bad("no such file: " + p.string());
+      return p.lexically_normal().string();
+    };
+    if (f.size() < 4) throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB]'");
+    PairSpec pair;
+    pair.name = f[0];
+    pair.method = f[1];
+    pair.line = line;
+    if (pair.method != "kanai" && pair.method != "sphere")
+      throw bad("method '" + pair.method + "' is neither kanai nor sphere");
+    if (!names.insert(pair.name).second) throw bad("the name '" + pair.name + "' is used twice");
+    pair.mesh_a = resolve(f[2]);
+    pair.mesh_b = resolve(f[3]);
+    if (f.size() == 6 && f[4] == "features") {
+      pair.features = resolve(f[5]);
+    } else if (f.size() == 7 && f[4] == "landmarks") {
+      pair.landmarks_a = resolve(f[5]);
+      pair.landmarks_b = resolve(f[6]);
+    } else if (f.size() != 4) {
+      throw bad("after the meshes want 'features FILE' or 'landmarks LA LB'");
+    }
+    const bool has_features = f.size() > 4;
+    if (pair.method == "kanai" && !has_features) throw bad("kanai needs 'features FILE' or 'landmarks LA LB'");
+    if (pair.method == "sphere" && has_features) throw bad("sphere takes no features");
+    pairs.push_back(std::move(pair));
+  }
+  if (pairs.empty()) throw InputError(path, "no pairs");
+  return pairs;
+}
+
+}  // namespace ism::experiments

@@ -1,0 +1,29 @@
+// The experiments manifest: one mesh pair per line (docs/experiments.md).
+//
+//   # comment
+//   name method mesh_a mesh_b [features FILE | landmarks LA LB]
+//
+// method is `kanai` (needs features or landmarks) or `sphere` (takes neither). Paths
+// are relative to the manifest's folder; `shared:REST` is REST inside the shared data
+// folder.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ism::experiments {
+
+struct PairSpec {
+  std::string name, method;
+  std::string mesh_a, mesh_b;                 // resolved paths
+  std::string features;                       // kanai: a pairs file, or
+  std::string landmarks_a, landmarks_b;       // kanai: two landmark lists
+  int line = 0;                               // in the manifest, 1-based
+};
+
+// Every pair of the manifest at `path`, with resolved paths that exist. \throw
+// InputError naming the manifest and the line (e.g. "line 7") when a line is malformed,
+// a name repeats, a file is missing, or there are no pairs.
+std::vector<PairSpec> read_manifest(const std::string& path, const std::string& shared_dir);
+
+}  // namespace ism::experiments

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# ism_experiments: a tiny manifest run twice gives byte-identical results.csv and
+# results.md, every pair certified, the identity map has symmetric stretch 1, timings
+# live in timings.csv only, and a bad manifest line is one `error:` line with exit 2.
+set -u
+experiments=$1
+shared=$2
+data=$3    # tests/data
+meshes=$4  # the repository's data/meshes
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+printf '# sphere.off with itself\n0 0\n40 40\n80 80\n120 120\n' >"$tmp/self.pairs"
+cat >"$tmp/tiny.manifest" <<END
+# name method mesh_a mesh_b [features FILE | landmarks LA LB]
+sphere_ellipsoid sphere shared:data/meshes/cgal/sphere.off shared:data/meshes/cgal/ellipsoid.off
+nefertiti_blob   kanai  shared:data/meshes/cgal/nefertiti.off shared:data/meshes/cgal/blob.off features $data/partition/nefertiti_blob.pairs
+sphere_self      kanai  $meshes/sphere.off $meshes/sphere.off features self.pairs  # relative to the manifest
+END
+
+check; "$experiments" --help >/dev/null || fail "--help"
+check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/one" --shared "$shared" >/dev/null 2>"$tmp/err" || fail "run 1 exit $?: $(tail -3 "$tmp/err")"
+check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/two" --shared "$shared" --json >"$tmp/two.json" 2>/dev/null || fail "run 2 exit $?"
+for file in results.csv results.md timings.csv; do
+  check; [ -s "$tmp/one/$file" ] || fail "no $file"
+done
+for file in results.csv results.md; do
+  check; cmp -s "$tmp/one/$file" "$tmp/two/$file" || fail "$file differs between two runs"
+done
+check; grep -q '"rows": \[' "$tmp/two.json" || fail "--json lacks rows"
+header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,hash_a,hash_b,status
+check; [ "$(head -1 "$tmp/one/results.csv")" = "$header" ] || fail "header: $(head -1 "$tmp/one/results.csv")"
+check; [ "$(wc -l <"$tmp/one/results.csv")" -eq 4 ] || fail "want 3 rows"
+# By column name: certified true and status ok on every row.
+column() { awk -F, -v want="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == want) c = i; next } { print $1, $c }' "$tmp/one/results.csv"; }
+check; [ "$(column certified | grep -vc ' true$')" -eq 0 ] || fail "not all certified: $(column status)"
+check; [ "$(column status | grep -vc ' ok$')" -eq 0 ] || fail "status: $(column status)"
+check; column stretch_symmetric | awk '$1 == "sphere_self" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) exit 1 } END { exit !found }' ||
+  fail "identity map stretch $(column stretch_symmetric | grep sphere_self) is not 1 within 1e-9"
+check; column stretch_symmetric | awk '$1 == "sphere_ellipsoid" { exit !($2 > 1) }' || fail "sphere -> ellipsoid stretch should exceed 1"
+check; grep -q '^sphere_self,certify,' "$tmp/one/timings.csv" || fail "timings.csv lacks sphere_self,certify"
+check; ! grep -qi seconds "$tmp/one/results.csv" || fail "results.csv holds timings"
+
+expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exit 2
+  check
+  "$experiments" "$tmp/bad.manifest" --out "$tmp/bad" --shared "$shared" >/dev/null 2>"$tmp/err"
+  local status=$?
+  [ $status -eq 2 ] || fail "exit $status (want 2) for line $1: $(sed -n "$1p" "$tmp/bad.manifest")"
+  [ "$(grep -c '^error:' "$tmp/err")" -eq 1 ] && grep -q "^error: $tmp/bad.manifest: .*(line $1)$" "$tmp/err" ||
+    fail "message for line $1: $(cat "$tmp/err")"
+}
+{ head -2 "$tmp/tiny.manifest"; echo "oops morph a.off b.off"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; echo "x kanai shared:no/such.off shared:no/such.off features self.pairs"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; head -2 "$tmp/tiny.manifest" | tail -1; } >"$tmp/bad.manifest"; expect_error 3
+check; "$experiments" "$tmp/none.manifest" --out "$tmp/bad" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/none.manifest: " "$tmp/err" || fail "missing manifest"
+# A pair whose map fails is a row, the run goes on and exits 1.
+printf '0 0\n0 40\n' >"$tmp/repeat.pairs"
+{ echo "broken kanai $meshes/sphere.off $meshes/sphere.off features repeat.pairs"; sed -n 2p "$tmp/tiny.manifest"; } >"$tmp/partly.manifest"
+check; "$experiments" "$tmp/partly.manifest" --out "$tmp/partly" --shared "$shared" >/dev/null 2>&1; [ $? -eq 1 ] || fail "a failed pair should exit 1"
+check; grep -q '^broken,kanai,.*,"\?failed: ' "$tmp/partly/results.csv" && grep -q '^sphere_ellipsoid,sphere,.*,ok$' "$tmp/partly/results.csv" ||
+  fail "failed row: $(cat "$tmp/partly/results.csv")"
+finish
