@@ -3,11 +3,11 @@
 // connectivity: geometry 0 on A's surface, geometry 1 on B's. Linear interpolation
 // between them is the morph.
 //
-// Cells are convex. A cell whose corners are strictly convex is split by a fan from
-// its first corner; a cell with a corner on a straight side (a node in the middle of
-// an edge) would give a flat fan triangle, so it is split by a fan from its centroid
-// instead, which lies strictly inside both of its faces. Positions are evaluated
-// exactly and rounded once, to doubles, for output.
+// Built as the map of the overlay (algorithms/map/map_from_overlay.h) and its morph
+// mesh (algorithms/morph/morph.h): node i of the tessellation is vertex i; cells are
+// fanned from a corner whose fan is strictly positive after rounding, or split around
+// an added centroid vertex when none is (counted in `centroids`). Positions are the
+// exact surface points rounded once, to doubles, for output.
 #pragma once
 
 #include <vector>
