@@ -702,7 +702,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
   // Patches: union cells across non-path edges; those must not change patch.
   std::vector<std::uint32_t> root(nc);
   for (std::size_t c = 0; c < nc; ++c) root[c] = std::uint32_t(c);
-  const std::function<std::uint32_t(std::uint32_t)> find = [&](std::uint32_t c) {
+  const auto find = [&root](std::uint32_t c) {
     while (root[c] != c) c = root[c] = root[root[c]];
     return c;
   };
@@ -727,20 +727,33 @@ Witness Certifier::check_partition(MapCertificate& out) {
     if (patch_root[q] != r) return bad("patch " + std::to_string(q) + " is not connected");
     ++euler[q];
   }
-  std::vector<std::pair<std::uint32_t, std::uint64_t>> items;  // (patch, node) and (patch, edge)
-  for (int pass = 0; pass < 2; ++pass) {
-    items.clear();
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::uint32_t b = map_.cell_offsets[c], k = map_.cell_offsets[c + 1] - b;
-      for (std::uint32_t j = 0; j < k; ++j) {
-        const std::uint32_t u = map_.cell_nodes[b + j], v = map_.cell_nodes[b + (j + 1) % k];
-        items.emplace_back(part.cell_patch[c], pass == 0 ? std::uint64_t(u) : edge_key(u, v));
-      }
-    }
-    std::sort(items.begin(), items.end());
-    items.erase(std::unique(items.begin(), items.end()), items.end());
-    for (const auto& item : items) euler[item.first] += pass == 0 ? 1 : -1;
+  // Edges: from the sorted cell-edge list, an edge shared by two cells of one patch
+  // counts once for it, an edge between two patches (or on the mesh boundary) once for
+  // each side's patch.
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+    const std::uint32_t q0 = part.cell_patch[edges[i].second];
+    euler[q0] -= 1;
+    for (std::size_t k = i + 1; k < j; ++k)
+      if (part.cell_patch[edges[k].second] != q0) euler[part.cell_patch[edges[k].second]] -= 1;
+    i = j;
   }
+  // Nodes: once for every distinct patch among the cells at the node (node -> cells in
+  // compressed rows; a node touches few patches, so a short scan dedupes them).
+  std::vector<std::uint32_t> start(nn + 1, 0), at_node(map_.cell_nodes.size());
+  for (std::uint32_t n : map_.cell_nodes) ++start[n + 1];
+  for (std::size_t n = 0; n < nn; ++n) start[n + 1] += start[n];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::uint32_t k = map_.cell_offsets[c]; k < map_.cell_offsets[c + 1]; ++k)
+        at_node[fill[map_.cell_nodes[k]]++] = part.cell_patch[c];
+  }
+  for (std::size_t n = 0; n < nn; ++n)
+    for (std::uint32_t k = start[n]; k < start[n + 1]; ++k)
+      if (std::find(at_node.begin() + start[n], at_node.begin() + k, at_node[k]) == at_node.begin() + k)
+        euler[at_node[k]] += 1;
   for (std::size_t q = 0; q < part.patches; ++q) {
     if (patch_root[q] == none) return bad("patch " + std::to_string(q) + " has no cell");
     if (euler[q] != 1) return bad("patch " + std::to_string(q) + " has Euler characteristic " + std::to_string(euler[q]) + ", a disk has 1");
