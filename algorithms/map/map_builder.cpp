@@ -82,8 +82,10 @@ std::uint32_t MapBuilder::add_node(const ExactPlace& on_a, const ExactPlace& on_
   for (const MapPlace* place : {&node.on_a, &node.on_b})
     for (int k = 0; k < (place->kind == MapPlace::Kind::face ? 3 : place->kind == MapPlace::Kind::edge ? 2 : 0); ++k)
       if (!(place->weights[k] > 0.0)) throw PreconditionError("MapBuilder: a place weight rounds to zero");
-  // Nodes on tile or cell boundaries are reached from several sides; equal places are
-  // one node (the places are canonical, so equal points give equal keys).
+  // Nodes on tile or cell boundaries are reached from several sides; equal rounded
+  // places are one node (places are canonical, so equal points give equal keys).
+  // WARNING: two exact points that round to the same doubles on both meshes merge
+  // too; the cells using both then degenerate and the certificate rejects the map.
   std::string key = node_key(node);
   const auto [found, is_new] = node_index_.emplace(std::move(key), static_cast<std::uint32_t>(map_.nodes.size()));
   if (!is_new) return found->second;
@@ -134,6 +136,7 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
       for (std::uint32_t node : cell.nodes) {
         const Point_3 w = frame_coordinates(side == 0 ? map_.nodes[node].on_a : map_.nodes[node].on_b, face);
         const Q sum = Q(w.x()) + Q(w.y()) + Q(w.z());
+        if (CGAL::sign(sum) == 0) throw PreconditionError("MapBuilder: a cell's node is not on its face");
         for (int k = 0; k < 3; ++k) centre[side].weights[k] += Q(w[k]) / sum;
       }
       for (Q& w : centre[side].weights) w /= Q(static_cast<int>(n));

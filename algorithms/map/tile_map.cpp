@@ -38,6 +38,9 @@ std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint3
   if (!(total > 0)) throw PreconditionError("map_tiles: a path has zero length");
   for (double& x : s) x /= total;
   s.back() = 1.0;
+  // Matching the two meshes' samples needs distinct fractions along each path.
+  for (std::size_t k = 1; k < s.size(); ++k)
+    if (!(s[k] > s[k - 1])) throw PreconditionError("map_tiles: a path has a step too short for its arc-length fractions");
   return s;
 }
 

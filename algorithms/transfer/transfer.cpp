@@ -26,11 +26,16 @@ std::vector<double> transfer_vertex_values(const InterSurfaceMap& map, MapSide f
       const Triangle& t = source.triangles.at(here.ids[0]);
       corners = {t[0], t[1], t[2]};
     }
+    if (done[there.ids[0]]) throw PreconditionError("transfer_vertex_values: a target vertex is two nodes of the map");
+    // Scaled by the largest weight first, so that huge or tiny homogeneous weights
+    // neither overflow nor vanish.
+    double largest = 0;
+    for (int k = 0; k < count; ++k) largest = std::max(largest, here.weights[k]);
     double sum = 0;
-    for (int k = 0; k < count; ++k) sum += here.weights[k];
+    for (int k = 0; k < count; ++k) sum += here.weights[k] / largest;
     double* row = &out[stride * there.ids[0]];
     for (int k = 0; k < count; ++k) {
-      const double w = here.weights[k] / sum;
+      const double w = here.weights[k] / largest / sum;
       for (std::size_t c = 0; c < stride; ++c) row[c] += w * values[stride * corners[k] + c];
     }
     done[there.ids[0]] = 1;

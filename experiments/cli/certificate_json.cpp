@@ -1,8 +1,18 @@
 #include "experiments/cli/certificate_json.h"
 
+#include <iostream>
+
 #include "kernel/mesh_hash.h"
 
 namespace ism::cli {
+
+bool certified_for_use(const InterSurfaceMap& map, const std::string& file) {
+  const MapCertificate certificate = certify_map(map);
+  if (!certificate.valid)
+    std::cerr << "error: " << file << ": the map does not certify (check " << to_string(certificate.check)
+              << "): " << certificate.message << "\n";
+  return certificate.valid;
+}
 
 nlohmann::ordered_json certificate_summary(const MapCertificate& c) {
   nlohmann::ordered_json j;

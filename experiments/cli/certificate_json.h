@@ -10,4 +10,9 @@ namespace ism::cli {
 
 nlohmann::ordered_json certificate_summary(const MapCertificate& certificate);
 
+// Morph and transfer use only certified maps: false (after one line on stderr naming
+// the failed check) when `map`, read from `file`, does not certify against its own
+// embedded meshes.
+bool certified_for_use(const InterSurfaceMap& map, const std::string& file);
+
 }  // namespace ism::cli

@@ -32,8 +32,10 @@ struct MapArgs {
 
 int run_map(const MapArgs& args) {
   const auto start = Clock::now();
-  for (const std::string& input : {args.a, args.b}) {
+  for (const std::string& input :
+       {args.a, args.b, args.features.features, args.features.landmarks_a, args.features.landmarks_b}) {
     std::error_code error;
+    if (input.empty()) continue;
     if (args.out == input || std::filesystem::equivalent(args.out, input, error))
       throw InputError(args.out, "--out would overwrite an input");
   }

@@ -2,6 +2,7 @@
 // vertex paths over Kanai's interpolation mesh (algorithms/morph/morph.h). t = 0 is A's
 // shape (every vertex of A present with its own coordinates, every other vertex the
 // exact point of A's surface rounded once), t = 1 is B's.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "algorithms/morph/morph.h"
+#include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
@@ -38,7 +40,10 @@ int run_morph(const MorphArgs& args, bool t_given) {
   if (args.frames == 0 && args.out.empty()) throw InputError(args.map, "--out is required with --t");
   if (args.frames > 0 && args.out_dir.empty()) throw InputError(args.map, "--out-dir is required with --frames");
   if (!(args.t >= 0.0 && args.t <= 1.0)) throw InputError(args.map, "--t must lie in [0, 1]");
+  if (args.frames > 0 && !args.out.empty()) throw InputError(args.out, "--out is for --t; --frames writes into --out-dir");
+  if (args.frames == 0 && !args.out_dir.empty()) throw InputError(args.out_dir, "--out-dir is for --frames");
   const InterSurfaceMap map = read_map(args.map);
+  if (!certified_for_use(map, args.map)) return 1;
   std::cerr << "morph: " << map.nodes.size() << " vertices, " << map.cell_count() << " cells\n";
   const MorphMesh morph = morph_mesh(map);
   nlohmann::ordered_json outputs = nlohmann::ordered_json::array();
@@ -50,8 +55,12 @@ int run_morph(const MorphArgs& args, bool t_given) {
     outputs.push_back(path);
   };
   if (args.frames > 0) {
-    std::filesystem::create_directories(args.out_dir);
-    const int digits = static_cast<int>(std::to_string(args.frames - 1).size());
+    std::error_code error;
+    std::filesystem::create_directories(args.out_dir, error);
+    if (error || !std::filesystem::is_directory(args.out_dir))
+      throw InputError(args.out_dir, "cannot be created as a folder" + (error ? ": " + error.message() : std::string()));
+    // At least two digits, so frame_00 ... sort and the docs' names hold for any N.
+    const int digits = std::max<int>(2, static_cast<int>(std::to_string(args.frames - 1).size()));
     for (int k = 0; k < args.frames; ++k) {
       // k / (N - 1), so the first and last frames are exactly t = 0 and t = 1.
       const double t = args.frames == 1 ? 0.0 : static_cast<double>(k) / (args.frames - 1);

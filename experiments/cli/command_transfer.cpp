@@ -8,12 +8,14 @@
 // usual way to see a correspondence); uv, and colors when given, come from --values: a
 // text file with one row per source vertex (2 numbers for uv, 3 for colors, any fixed
 // count for values).
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "algorithms/transfer/transfer.h"
+#include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
@@ -51,12 +53,18 @@ std::vector<double> read_values(const std::string& path, std::size_t rows, std::
     ++count;
   }
   if (count != rows)
-    throw InputError(path, "has " + std::to_string(count) + " rows, the source mesh " + std::to_string(rows) + " vertices");
+    throw InputError(path, "has " + std::to_string(count) + " rows, the source mesh has " + std::to_string(rows) + " vertices");
   return values;
 }
 
 int run_transfer(const TransferArgs& args) {
+  for (const std::string& input : {args.map, args.values}) {
+    std::error_code error;
+    if (!input.empty() && (args.out == input || std::filesystem::equivalent(args.out, input, error)))
+      throw InputError(args.out, "--out would overwrite an input");
+  }
   const InterSurfaceMap map = read_map(args.map);
+  if (!certified_for_use(map, args.map)) return 1;
   const MapSide from = args.from == "a" ? MapSide::a : MapSide::b;
   const MapMesh& source = from == MapSide::a ? map.mesh_a : map.mesh_b;
   const MapMesh& target = from == MapSide::a ? map.mesh_b : map.mesh_a;
@@ -76,8 +84,12 @@ int run_transfer(const TransferArgs& args) {
   }
   std::cerr << "transfer: " << args.attribute << " from mesh " << args.from << " (" << source.points.size()
             << " vertices) to " << target.points.size() << " vertices\n";
-  std::vector<double> moved = transfer_vertex_values(map, from, values, stride);
-  if (args.out == args.map) throw InputError(args.out, "the output would overwrite the map");
+  std::vector<double> moved;
+  try {
+    moved = transfer_vertex_values(map, from, values, stride);
+  } catch (const PreconditionError& e) {
+    throw InputError(args.map, e.what());
+  }
   if (args.attribute == "values") {
     std::ofstream out(args.out, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(args.out, "cannot be opened for writing");

@@ -1,6 +1,8 @@
 // ism: certified inter-surface maps. The entry point only dispatches subcommands and
 // turns the library's typed errors into one-line messages and exit statuses.
+#include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "experiments/cli/commands.h"
 #include "kernel/error.h"
@@ -37,6 +39,12 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const ism::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "error: " << e.path1().string() << ": " << e.code().message() << "\n";
+    return 2;
+  } catch (const nlohmann::json::exception& e) {
+    std::cerr << "error: cannot write the JSON report: " << e.what() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";

@@ -118,7 +118,11 @@ MapBuild build_sphere_map(const std::string& file_a, const std::string& file_b, 
   nlohmann::ordered_json options;
   options["method"] = "sphere";
   options["sphere_method"] = sphere_method;
-  build.map = map_from_sphere_overlay(m, mesh_a, mesh_b, options.dump(), &build.centroid_splits);
+  try {
+    build.map = map_from_sphere_overlay(m, mesh_a, mesh_b, options.dump(), &build.centroid_splits);
+  } catch (const PreconditionError& e) {
+    throw InputError(file_b, std::string("the sphere overlay with ") + file_a + " gives no map: " + e.what());
+  }
   build.seconds.emplace_back("build_map", seconds_since(start));
   return build;
 }

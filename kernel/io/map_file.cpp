@@ -12,6 +12,10 @@
 namespace ism {
 namespace {
 
+// Reservations from header counts stop here; beyond, vectors grow as lines are read,
+// so a header that lies about its counts cannot make the reader allocate much.
+constexpr std::uint64_t reserve_cap = 1 << 20;
+
 void append_place(std::string& out, const MapPlace& place) {
   switch (place.kind) {
     case MapPlace::Kind::vertex:
@@ -109,8 +113,8 @@ MapMesh read_mesh_section(MapReader& in, const char* name) {
   const std::uint64_t faces = in.count("face count", in.byte_bound());
   in.end_of_line();
   MapMesh mesh;
-  mesh.points.reserve(vertices);
-  mesh.triangles.reserve(faces);
+  mesh.points.reserve(std::min<std::uint64_t>(vertices, reserve_cap));
+  mesh.triangles.reserve(std::min<std::uint64_t>(faces, reserve_cap));
   for (std::uint64_t i = 0; i < vertices; ++i) {
     in.require_line("a vertex");
     const double x = in.number("x"), y = in.number("y"), z = in.number("z");
@@ -191,7 +195,12 @@ std::string format_map(const InterSurfaceMap& map) {
   std::string out;
   out.reserve(64 * (map.nodes.size() + map.cell_count() + map.mesh_a.points.size() + map.mesh_b.points.size()));
   out += "ismap 1\n";
-  out += "options " + (map.options_json.empty() ? std::string("{}") : map.options_json) + "\n";
+  // '#' starts a comment in this format; inside JSON it can only be in a string, where
+  // the escape \u0023 means the same character.
+  std::string options = map.options_json.empty() ? std::string("{}") : map.options_json;
+  for (std::size_t at = options.find('#'); at != std::string::npos; at = options.find('#', at))
+    options.replace(at, 1, "\\u0023");
+  out += "options " + options + "\n";
   append_mesh(out, 'a', map.mesh_a);
   append_mesh(out, 'b', map.mesh_b);
   out += "nodes " + std::to_string(map.nodes.size()) + "\n";
@@ -255,7 +264,7 @@ InterSurfaceMap parse_map(const std::string& text, const std::string& name) {
   in.keyword("nodes");
   const std::uint64_t nodes = in.count("node count", in.byte_bound());
   in.end_of_line();
-  map.nodes.reserve(nodes);
+  map.nodes.reserve(std::min<std::uint64_t>(nodes, reserve_cap));
   for (std::uint64_t i = 0; i < nodes; ++i) {
     in.require_line("a node");
     MapNode node;
@@ -269,9 +278,9 @@ InterSurfaceMap parse_map(const std::string& text, const std::string& name) {
   in.keyword("cells");
   const std::uint64_t cells = in.count("cell count", in.byte_bound());
   in.end_of_line();
-  map.cell_face_a.reserve(cells);
-  map.cell_face_b.reserve(cells);
-  map.cell_offsets.reserve(cells + 1);
+  map.cell_face_a.reserve(std::min<std::uint64_t>(cells, reserve_cap));
+  map.cell_face_b.reserve(std::min<std::uint64_t>(cells, reserve_cap));
+  map.cell_offsets.reserve(std::min<std::uint64_t>(cells, reserve_cap) + 1);
   std::vector<std::uint32_t> cell;
   for (std::uint64_t c = 0; c < cells; ++c) {
     in.require_line("a cell");

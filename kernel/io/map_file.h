@@ -1,7 +1,8 @@
 // Reading and writing map files (docs/map-format.md). Writing is deterministic and
 // every double round-trips; reading checks the syntax, every index range and the
-// canonical-place rules, so that a map that loads is well formed (whether it is
-// bijective is the certificate's question, not the reader's).
+// canonical-place rules (so a loaded map has valid indices and positive weights);
+// whether its edges exist, its vertices are nodes once and it is bijective is the
+// certificate's question (validation/map_certificate.h), which morph and transfer ask.
 #pragma once
 
 #include <string>

@@ -49,7 +49,7 @@ check; "$ism" map "$n" "$b" --features "$tmp/missing.pairs" --out "$tmp/x.ismap"
 check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$n" >/dev/null 2>&1; [ $? -eq 2 ] || fail "--out onto an input should exit 2"
 
 # Morph: t = 0 is A exactly (every vertex line of A appears), t = 1 is B.
-check; "$ism" morph "$tmp/nb.ismap" --frames 3 --out-dir "$tmp/frames" >/dev/null 2>&1 && [ -s "$tmp/frames/frame_0.obj" ] && [ -s "$tmp/frames/frame_2.obj" ] || fail "morph --frames"
+check; "$ism" morph "$tmp/nb.ismap" --frames 3 --out-dir "$tmp/frames" >/dev/null 2>&1 && [ -s "$tmp/frames/frame_00.obj" ] && [ -s "$tmp/frames/frame_02.obj" ] || fail "morph --frames"
 check; "$ism" morph "$tmp/se.ismap" --t 0 --out "$tmp/t0.obj" >/dev/null 2>&1 && "$ism" morph "$tmp/se.ismap" --t 1 --out "$tmp/t1.obj" >/dev/null 2>&1 || fail "morph --t 0 and --t 1"
 # Every vertex of A (B) is a vertex of the t = 0 (t = 1) frame, bit for bit.
 contains_vertices() {
@@ -66,7 +66,7 @@ PY
 check; contains_vertices "$s" "$tmp/t0.obj" || fail "the t = 0 frame lacks a vertex of A"
 check; contains_vertices "$e" "$tmp/t1.obj" || fail "the t = 1 frame lacks a vertex of B"
 check; ! contains_vertices "$e" "$tmp/t0.obj" || fail "the t = 0 frame should not hold B's vertices"
-"$ism" info --json "$tmp/frames/frame_1.obj" >"$tmp/info.json" 2>/dev/null
+"$ism" info --json "$tmp/frames/frame_01.obj" >"$tmp/info.json" 2>/dev/null
 check; grep -q '"manifold": true' "$tmp/info.json" && grep -q '"boundary_loops": 1,' "$tmp/info.json" || fail "the morph frame is not a manifold disk"
 check; "$ism" morph "$tmp/nb.ismap" --t 1.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--t outside [0, 1] should exit 2"
 
@@ -75,4 +75,9 @@ check; "$ism" transfer "$tmp/se.ismap" --from a --attribute normals --out "$tmp/
 check; awk '/^vn /{l=sqrt($2*$2+$3*$3+$4*$4); if (l<0.999999 || l>1.000001) bad=1} END{exit bad}' "$tmp/normals.obj" || fail "transferred normals are not unit"
 check; "$ism" transfer "$tmp/se.ismap" --from b --attribute colors --out "$tmp/colors.obj" >/dev/null 2>&1 && [ "$(awk '/^v /&&NF==7' "$tmp/colors.obj" | wc -l)" -eq 162 ] || fail "transfer colors"
 check; "$ism" transfer "$tmp/se.ismap" --attribute uv --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "needs --values" "$tmp/err" || fail "uv without --values should exit 2"
+# Morph and transfer refuse maps that do not certify, and outputs that clobber inputs.
+check; "$ism" morph "$tmp/flipped.ismap" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 1 ] && grep -q "does not certify" "$tmp/err" || fail "morph of a corrupted map should exit 1"
+check; "$ism" transfer "$tmp/flipped.ismap" --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 1 ] || fail "transfer through a corrupted map should exit 1"
+check; "$ism" transfer "$tmp/se.ismap" --out "$tmp/se.ismap" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$tmp/se.ismap" "$tmp/se.ismap" && "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "transfer --out onto the map should exit 2 and leave it intact"
+check; "$ism" morph "$tmp/se.ismap" --frames 2 --out-dir "$tmp/se.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*se.ismap: cannot be created as a folder" "$tmp/err" || fail "--out-dir onto a file should exit 2"
 finish
