@@ -5,6 +5,7 @@
 add_library(ism_pipeline STATIC
   cli/certificate_json.cpp
   cli/map_pipeline.cpp
+  cli/output_guard.cpp
 )
 target_link_libraries(ism_pipeline PUBLIC ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE ism_warnings)
 

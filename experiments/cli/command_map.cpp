@@ -13,6 +13,7 @@
 
 #include "experiments/cli/commands.h"
 #include "experiments/cli/map_pipeline.h"
+#include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/mesh_hash.h"
@@ -32,13 +33,8 @@ struct MapArgs {
 
 int run_map(const MapArgs& args) {
   const auto start = Clock::now();
-  for (const std::string& input :
-       {args.a, args.b, args.features.features, args.features.landmarks_a, args.features.landmarks_b}) {
-    std::error_code error;
-    if (input.empty()) continue;
-    if (args.out == input || std::filesystem::equivalent(args.out, input, error))
-      throw InputError(args.out, "--out would overwrite an input");
-  }
+  refuse_overwriting(args.out, {args.a, args.b, args.features.features, args.features.landmarks_a,
+                                args.features.landmarks_b});
   auto stage = Clock::now();
   const Mesh mesh_a = read_mesh(args.a);
   const Mesh mesh_b = read_mesh(args.b);

@@ -14,6 +14,7 @@
 #include "algorithms/morph/morph.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/write_mesh.h"
@@ -28,11 +29,6 @@ struct MorphArgs {
   bool json = false;
 };
 
-void refuse_overwriting(const std::string& out, const std::string& input) {
-  std::error_code error;
-  if (out == input || std::filesystem::equivalent(out, input, error))
-    throw InputError(out, "the output would overwrite the input map");
-}
 
 int run_morph(const MorphArgs& args, bool t_given) {
   const auto start = std::chrono::steady_clock::now();
@@ -48,7 +44,7 @@ int run_morph(const MorphArgs& args, bool t_given) {
   const MorphMesh morph = morph_mesh(map);
   nlohmann::ordered_json outputs = nlohmann::ordered_json::array();
   const auto write_frame = [&](double t, const std::string& path) {
-    refuse_overwriting(path, args.map);
+    refuse_overwriting(path, {args.map});
     std::ostringstream header;
     header << "ism morph of " << args.map << " at t = " << exact_decimal(t);
     write_obj(path, morph_frame(morph, t), morph.triangles, {header.str()});

@@ -12,6 +12,7 @@
 #include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/overlay.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/io/write_mesh.h"
@@ -114,13 +115,8 @@ int run_overlay(const OverlayArgs& args) {
   std::vector<std::string> outputs;
   std::size_t triangles = 0;
   if (!args.out.empty()) {
-    for (const std::string& input : {args.uv_a, args.uv_b, args.meshes[0], args.meshes[1]}) {
-      std::error_code error;
-      if (args.out == input || second_geometry_path(args.out) == input ||
-          std::filesystem::equivalent(args.out, input, error)) {
-        throw InputError(args.out, "--out would overwrite an input");
-      }
-    }
+    for (const std::string& out : {args.out, second_geometry_path(args.out)})
+      refuse_overwriting(out, {args.uv_a, args.uv_b, args.meshes[0], args.meshes[1]});
     const Mesh& used_a = merged ? merged->mesh_a : mesh_a;
     const Mesh& used_b = merged ? merged->mesh_b : mesh_b;
     const InterpolationMesh f_c =

@@ -11,6 +11,7 @@
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/output_guard.h"
 #include "experiments/cli/json_output.h"
 #include "kernel/error.h"
 #include "kernel/io/write_mesh.h"
@@ -88,12 +89,7 @@ nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphe
 
 int run_param(const ParamArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  if (!args.out.empty()) {
-    std::error_code same_error;
-    if (args.out == args.mesh || std::filesystem::equivalent(args.out, args.mesh, same_error)) {
-      throw InputError(args.out, "--out would overwrite the input mesh");
-    }
-  }
+  refuse_overwriting(args.out, {args.mesh});
   if (!args.corners.empty() && (args.sphere || args.boundary == "circle")) {
     throw InputError(args.mesh, "--corners needs --boundary square, ngon or polygon");
   }

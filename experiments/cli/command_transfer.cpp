@@ -17,6 +17,7 @@
 #include "algorithms/transfer/transfer.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/text_scanner.h"
@@ -58,11 +59,7 @@ std::vector<double> read_values(const std::string& path, std::size_t rows, std::
 }
 
 int run_transfer(const TransferArgs& args) {
-  for (const std::string& input : {args.map, args.values}) {
-    std::error_code error;
-    if (!input.empty() && (args.out == input || std::filesystem::equivalent(args.out, input, error)))
-      throw InputError(args.out, "--out would overwrite an input");
-  }
+  refuse_overwriting(args.out, {args.map, args.values});
   const InterSurfaceMap map = read_map(args.map);
   if (!certified_for_use(map, args.map)) return 1;
   const MapSide from = args.from == "a" ? MapSide::a : MapSide::b;
