@@ -53,15 +53,12 @@ check; "$ism" morph "$tmp/nb.ismap" --frames 3 --out-dir "$tmp/frames" >/dev/nul
 check; "$ism" morph "$tmp/se.ismap" --t 0 --out "$tmp/t0.obj" >/dev/null 2>&1 && "$ism" morph "$tmp/se.ismap" --t 1 --out "$tmp/t1.obj" >/dev/null 2>&1 || fail "morph --t 0 and --t 1"
 # Every vertex of A (B) is a vertex of the t = 0 (t = 1) frame, bit for bit.
 contains_vertices() {
-  python3 - "$1" "$2" <<'PY'
-import sys
-def off_points(path):
-    tokens = [t for line in open(path) for t in line.split('#')[0].split()]
-    n = int(tokens[1])
-    return {tuple(float(x) for x in tokens[4 + 3 * i: 7 + 3 * i]) for i in range(n)}
-frame = {tuple(float(x) for x in line.split()[1:4]) for line in open(sys.argv[2]) if line.startswith('v ')}
-sys.exit(0 if off_points(sys.argv[1]) <= frame else 1)
-PY
+  # Keys are the coordinates read as doubles and printed with 17 significant digits.
+  awk 'function key(x, y, z) { return sprintf("%.17g %.17g %.17g", x, y, z) }
+       FNR == NR { if (NF == 0 || $1 ~ /^#/) next; ++line
+                   if (line == 2) n = $1; else if (line > 2 && line <= n + 2) want[key($1, $2, $3)] = 1; next }
+       /^v / { have[key($2, $3, $4)] = 1 }
+       END { for (k in want) if (!(k in have)) exit 1 }' "$1" "$2"
 }
 check; contains_vertices "$s" "$tmp/t0.obj" || fail "the t = 0 frame lacks a vertex of A"
 check; contains_vertices "$e" "$tmp/t1.obj" || fail "the t = 1 frame lacks a vertex of B"
