@@ -29,6 +29,7 @@ struct MapArgs {
   FeatureArgs features;
   bool json = false, write_uncertified = false;
   std::size_t max_cells = 10'000'000;
+  std::string validate = "end";
 };
 
 int run_map(const MapArgs& args) {
@@ -41,7 +42,7 @@ int run_map(const MapArgs& args) {
   const double read_seconds = seconds_since(stage);
   MapBuild build = args.method == "sphere" ? build_sphere_map(args.a, args.b, mesh_a, mesh_b, args.sphere_method)
                                            : build_kanai_map(args.a, args.b, mesh_a, mesh_b, args.features, args.disk_method,
-                                                             args.max_cells);
+                                                             args.max_cells, args.validate == "every-step");
   stage = Clock::now();
   std::cerr << "map: certifying " << build.map.cell_count() << " cells\n";
   const MapCertificate certificate = certify_map(build.map);
@@ -99,6 +100,9 @@ void add_map_command(CLI::App& app, Action& run) {
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));
   cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, simplify, tutte-lift")
       ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "simplify", "tutte-lift"}));
+  cmd->add_option("--validate", args->validate,
+                  "kanai: certify the partition's legality at the end or after every accepted path")
+      ->capture_default_str()->check(CLI::IsMember({"end", "every-step"}));
   cmd->add_option("--max-cells", args->max_cells, "kanai: refuse a map with more cells than this")
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "the map file to write (.ismap, docs/map-format.md)")->required();

@@ -54,13 +54,16 @@ FeaturePairs read_features(const FeatureArgs& args, const Mesh& a, const std::st
 }
 
 MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
-                         const FeatureArgs& features, const std::string& disk_method, std::size_t max_cells) {
+                         const FeatureArgs& features, const std::string& disk_method, std::size_t max_cells,
+                         bool validate_every_step) {
   MapBuild build;
   const FeaturePairs pairs = read_features(features, a, file_a, b, file_b);
   auto stage = Clock::now();
   std::cerr << "map: partitioning " << file_a << " and " << file_b << " from " << pairs.size() << " features\n";
   PartitionOptions options;
   options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  options.validate_every_step = validate_every_step;
+  options.validate_step = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b, false).failure; };
   options.progress = [](const std::string& line) { std::cerr << "map: " << line << "\n"; };
   MeshPartition partition;
   try {

@@ -39,10 +39,11 @@ struct MapBuild {
 };
 
 // Partition (certified legal) -> tiles -> exact overlays -> one map. InputError when
-// the inputs cannot be partitioned or a tile cannot be embedded.
+// the inputs cannot be partitioned or a tile cannot be embedded. With
+// validate_every_step the partition's legality is certified after every accepted path.
 MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, const Mesh& a, const Mesh& b,
                          const FeatureArgs& features, const std::string& disk_method,
-                         std::size_t max_cells = 10'000'000);
+                         std::size_t max_cells = 10'000'000, bool validate_every_step = false);
 
 // Both meshes mapped to the sphere (certified) and overlaid exactly. InputError when a
 // mesh is not closed genus 0 or has no certified sphere map.

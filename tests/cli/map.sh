@@ -25,6 +25,7 @@ for key in cells crossings patches certified seconds; do
 done
 check; grep -q '"certified": true' "$tmp/nb.json" || fail "nefertiti/blob map not certified"
 check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/nb2.ismap" >/dev/null 2>&1 && cmp -s "$tmp/nb.ismap" "$tmp/nb2.ismap" || fail "the same command gave different map files"
+check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --validate every-step --out "$tmp/nb3.ismap" >/dev/null 2>&1 && cmp -s "$tmp/nb.ismap" "$tmp/nb3.ismap" || fail "--validate every-step should certify each step and change nothing"
 check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" >"$tmp/out" 2>/dev/null && grep -q "^certified" "$tmp/out" || fail "certify of a fresh map"
 check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" --json >"$tmp/c.json" 2>/dev/null && grep -q '"certified": true' "$tmp/c.json" && grep -q '"patches": 5' "$tmp/c.json" || fail "certify --json"
 
