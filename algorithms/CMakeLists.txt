@@ -12,11 +12,6 @@ add_library(ism_algorithms STATIC
   overlay/interpolation_mesh.cpp
   overlay/overlay.cpp
   overlay/segment_trace.cpp
-  partition/consistent_partition.cpp
-  transfer/transfer.cpp
-  partition/feature_input.cpp
-  partition/path_network.cpp
-  partition/refined_mesh.cpp
   parameterization/area_preserving.cpp
   parameterization/boundary_map.cpp
   parameterization/disk_map.cpp
@@ -27,5 +22,10 @@ add_library(ism_algorithms STATIC
   parameterization/star_point.cpp
   parameterization/untangle.cpp
   parameterization/weights.cpp
+  partition/consistent_partition.cpp
+  partition/feature_input.cpp
+  partition/path_network.cpp
+  partition/refined_mesh.cpp
+  transfer/transfer.cpp
 )
 target_link_libraries(ism_algorithms PUBLIC ism_kernel Eigen3::Eigen PRIVATE ism_warnings)

@@ -1,5 +1,7 @@
 #include "algorithms/map/map_builder.h"
 
+#include <algorithm>
+
 #include "kernel/error.h"
 #include "kernel/mesh_hash.h"
 #include "kernel/predicates.h"
@@ -46,6 +48,26 @@ std::string node_key(const MapNode& node) {
 }
 
 }  // namespace
+
+bool lies_on_face(const ExactPlace& p, std::uint32_t face, const std::vector<Triangle>& triangles) {
+  const Triangle& frame = triangles.at(face);
+  const Triangle& from = triangles.at(p.face);
+  for (int j = 0; j < 3; ++j)
+    if (CGAL::sign(p.weights[j]) != 0 && std::find(frame.begin(), frame.end(), from[j]) == frame.end()) return false;
+  return true;
+}
+
+void add_scaled(ExactPlace& out, const ExactPlace& p, const Exact_rational& scale,
+                const std::vector<Triangle>& triangles) {
+  const Triangle& frame = triangles.at(out.face);
+  const Triangle& from = triangles.at(p.face);
+  for (int j = 0; j < 3; ++j) {
+    if (CGAL::sign(p.weights[j]) == 0) continue;
+    const auto slot = std::find(frame.begin(), frame.end(), from[j]);
+    if (slot == frame.end()) throw PreconditionError("a place does not lie on the face it is written in");
+    out.weights[slot - frame.begin()] += scale * p.weights[j];
+  }
+}
 
 MapBuilder::MapBuilder(const std::vector<Point_3>& points_a, const std::vector<Triangle>& triangles_a,
                        const std::vector<Point_3>& points_b, const std::vector<Triangle>& triangles_b) {

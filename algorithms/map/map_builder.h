@@ -35,6 +35,15 @@ struct ExactPlace {
   std::array<Exact_rational, 3> weights;
 };
 
+// Whether every vertex carrying weight in `p` is a corner of face `face`.
+bool lies_on_face(const ExactPlace& p, std::uint32_t face, const std::vector<Triangle>& triangles);
+
+// out += scale * p, p's weights moved to the slots of the same vertices in out's face
+// (how a place of one face is written in the frame of another face holding it).
+// \throw PreconditionError when p does not lie on out's face.
+void add_scaled(ExactPlace& out, const ExactPlace& p, const Exact_rational& scale,
+                const std::vector<Triangle>& triangles);
+
 class MapBuilder {
  public:
   // The meshes the places refer to (embedded in the map, hashed).

@@ -61,21 +61,10 @@ ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationN
 ExactPlace to_original(const ExactPlace& place, const Mesh& mesh, const Refinement& refine,
                        const std::vector<Triangle>& original_triangles) {
   ExactPlace out{refine.face_original.at(place.face), {0, 0, 0}};
-  const Triangle& frame = original_triangles.at(out.face);
   const auto corners = face_corners(Face_index(place.face), mesh);
-  for (int i = 0; i < 3; ++i) {
-    if (CGAL::sign(place.weights[i]) == 0) continue;
-    const ExactPlace& corner = refine.vertex_place.at(corners[i].idx());
-    const Triangle& from = original_triangles.at(corner.face);
-    for (int j = 0; j < 3; ++j) {
-      if (CGAL::sign(corner.weights[j]) == 0) continue;
-      int slot = -1;
-      for (int k = 0; k < 3; ++k)
-        if (frame[k] == from[j]) slot = k;
-      if (slot < 0) throw PreconditionError("add_overlay: a refined face leaves its original face");
-      out.weights[slot] += place.weights[i] * corner.weights[j];
-    }
-  }
+  for (int i = 0; i < 3; ++i)
+    if (CGAL::sign(place.weights[i]) != 0)
+      add_scaled(out, refine.vertex_place.at(corners[i].idx()), place.weights[i], original_triangles);
   return out;
 }
 

@@ -19,12 +19,10 @@ constexpr double pi = 3.14159265358979323846;
 
 // One point of a path where either mesh has a vertex: its arc-length fraction and its
 // exact place on each ORIGINAL mesh. `vertex[s]` is the refined vertex of side s at
-// this point, or -1 when side s has an edge point here (between path vertices
-// segment[s] and segment[s] + 1).
+// this point, or -1 when side s has a point inside one of its path's edges here.
 struct PathSample {
   double s = 0;
   std::array<long, 2> vertex{-1, -1};
-  std::array<std::size_t, 2> segment{0, 0};
   std::array<ExactPlace, 2> place;
 };
 
@@ -44,14 +42,6 @@ std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint3
   return s;
 }
 
-// Whether the nonzero weights of p sit on corners of `frame`.
-bool support_in(const ExactPlace& p, const Triangle& frame, const std::vector<Triangle>& triangles) {
-  const Triangle& from = triangles.at(p.face);
-  for (int j = 0; j < 3; ++j)
-    if (CGAL::sign(p.weights[j]) != 0 && std::find(frame.begin(), frame.end(), from[j]) == frame.end()) return false;
-  return true;
-}
-
 // The exact place of the point at exact parameter t of the refined segment u -> v,
 // expressed in an original face holding both ends (one exists: a refined edge lies in
 // an original face).
@@ -66,22 +56,15 @@ ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t
   }
   std::uint32_t face = static_cast<std::uint32_t>(-1);
   for (std::uint32_t f : candidates)
-    if (support_in(u, triangles.at(f), triangles) && support_in(v, triangles.at(f), triangles)) {
+    if (lies_on_face(u, f, triangles) && lies_on_face(v, f, triangles)) {
       face = f;
       break;
     }
   if (face == static_cast<std::uint32_t>(-1))
     throw PreconditionError("map_tiles: a refined path edge leaves every original face");
-  const Triangle& frame = triangles.at(face);
   ExactPlace out{face, {0, 0, 0}};
-  for (const auto& [p, w] : {std::pair<const ExactPlace&, Q>{u, Q(1) - t}, {v, t}}) {
-    const Triangle& corners = triangles.at(p.face);
-    for (int j = 0; j < 3; ++j) {
-      if (CGAL::sign(p.weights[j]) == 0) continue;
-      const int slot = static_cast<int>(std::find(frame.begin(), frame.end(), corners[j]) - frame.begin());
-      out.weights[slot] += w * p.weights[j];
-    }
-  }
+  add_scaled(out, u, Q(1) - t, triangles);
+  add_scaled(out, v, t, triangles);
   return out;
 }
 
@@ -108,12 +91,10 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
       if (here) {
         sample.vertex[side] = (*chain[side])[next[side]];
         sample.place[side] = refined_place[side].at((*chain[side])[next[side]]);
-        sample.segment[side] = next[side];
       } else {
         // Strictly inside segment (next - 1, next) of this side, at the exact fraction.
         const std::size_t j = next[side] - 1;
         const Q t = (Q(sample.s) - Q(s[side][j])) / (Q(s[side][j + 1]) - Q(s[side][j]));
-        sample.segment[side] = j;
         sample.place[side] = place_on_segment(refined_place[side].at((*chain[side])[j]),
                                               refined_place[side].at((*chain[side])[j + 1]), t, *original[side],
                                               *triangles[side]);
@@ -238,11 +219,9 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
       const PathSample& sample = along[q];
       // Side k spans angles [2 pi k / n, 2 pi (k + 1) / n] on the circle.
       const double fraction = ps.reversed ? 1.0 - sample.s : sample.s;
+      // Corner k is fraction 0 of side k, evaluated by the same expression on both tiles.
       const double angle = 2 * pi * (static_cast<double>(k) + fraction) / static_cast<double>(n);
-      const Point_2 position = fraction == 0.0 ? Point_2(std::cos(2 * pi * k / n), std::sin(2 * pi * k / n))
-                               : fraction == 1.0
-                                   ? Point_2(std::cos(2 * pi * ((k + 1) % n) / n), std::sin(2 * pi * ((k + 1) % n) / n))
-                                   : Point_2(std::cos(angle), std::sin(angle));
+      const Point_2 position(std::cos(angle), std::sin(angle));
       if (q + 1 == along.size()) break;  // the next side's first sample (its corner)
       if (sample.vertex[side] >= 0) {
         const std::uint32_t v = loop[at % loop.size()].idx();
@@ -315,17 +294,7 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
     refined_soup.points.push_back(Point_3(0, 0, 0));
     fixed.push_back(Point_2(0, 0));
     ExactPlace middle{original, {0, 0, 0}};
-    const Triangle& frame = original_triangles.at(original);
-    for (int k = 0; k < 3; ++k) {
-      const ExactPlace& p = tile_place[t[k]];
-      const Triangle& from = original_triangles.at(p.face);
-      for (int j = 0; j < 3; ++j) {
-        if (CGAL::sign(p.weights[j]) == 0) continue;
-        const int slot = static_cast<int>(std::find(frame.begin(), frame.end(), from[j]) - frame.begin());
-        if (slot == 3) throw PreconditionError("map_tiles: a tile face leaves its original face");
-        middle.weights[slot] += p.weights[j] / Q(3);
-      }
-    }
+    for (int k = 0; k < 3; ++k) add_scaled(middle, tile_place[t[k]], Q(1) / Q(3), original_triangles);
     refine.vertex_place.push_back(middle);
     for (std::size_t j = 0; j < polygon.size(); ++j) {
       refined_soup.triangles.push_back({centre, polygon[j], polygon[(j + 1) % polygon.size()]});
@@ -371,8 +340,6 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   TileMapResult result;
   std::size_t cells = 0;
   for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
-    if (options.progress && (patch % 16 == 0 || patch + 1 == partition.patches.size()))
-      options.progress("tile " + std::to_string(patch + 1) + "/" + std::to_string(partition.patches.size()));
     std::array<TileSide, 2> tile;
     std::array<std::vector<Point_2>, 2> uv;
     for (int side = 0; side < 2; ++side) {
@@ -414,7 +381,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
                               std::to_string(tile[1].mesh.number_of_faces()) +
                               " faces: the tiles are shaped very differently; give more features)");
     if (options.progress)
-      options.progress("tile " + std::to_string(patch) + ": " + std::to_string(tile[0].mesh.number_of_faces()) + " + " +
+      options.progress("tile " + std::to_string(patch + 1) + "/" + std::to_string(partition.patches.size()) + ": " + std::to_string(tile[0].mesh.number_of_faces()) + " + " +
                        std::to_string(tile[1].mesh.number_of_faces()) + " faces, " + std::to_string(m.cells.size()) +
                        " cells, " + std::to_string(m.crossings) + " crossings");
     add_overlay(builder, m, OverlayDomain::planar, tile[0].mesh, tile[0].refine, tile[1].mesh, tile[1].refine,

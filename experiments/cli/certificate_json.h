@@ -1,5 +1,5 @@
-// The map certificate as JSON, one shape for `ism map`, `ism certify` and the
-// experiments runner.
+// How the CLI reports the map certificate: one JSON shape for `ism map`, `ism certify`
+// and the experiments runner, and the one-line refusal of morph and transfer.
 #pragma once
 
 #include <nlohmann/json.hpp>

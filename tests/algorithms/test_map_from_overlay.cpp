@@ -114,7 +114,7 @@ TEST_CASE("map files: malformed content is refused with a located error", "[map]
   CHECK(refused("") .find("empty") != std::string::npos);
   CHECK(refused("ismap 2\n").find("version 2") != std::string::npos);
   std::string edited = text;
-  edited.replace(edited.find("\n0 ") + 1, 1, "1");  // first face edited: hash mismatch
+  edited.replace(edited.find("\n0 ") + 1, 1, "1");  // a mesh line edited: hash mismatch
   CHECK(refused(edited).find("hash") != std::string::npos);
   std::string truncated = text.substr(0, text.size() / 2);
   CHECK(refused(truncated).find("line") != std::string::npos);

@@ -76,6 +76,7 @@ check; "$ism" transfer "$tmp/se.ismap" --attribute uv --out "$tmp/x.obj" >/dev/n
 # Morph and transfer refuse maps that do not certify, and outputs that clobber inputs.
 check; "$ism" morph "$tmp/flipped.ismap" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 1 ] && grep -q "does not certify" "$tmp/err" || fail "morph of a corrupted map should exit 1"
 check; "$ism" transfer "$tmp/flipped.ismap" --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 1 ] || fail "transfer through a corrupted map should exit 1"
-check; "$ism" transfer "$tmp/se.ismap" --out "$tmp/se.ismap" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$tmp/se.ismap" "$tmp/se.ismap" && "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "transfer --out onto the map should exit 2 and leave it intact"
+cp "$tmp/se.ismap" "$tmp/se.before"
+check; "$ism" transfer "$tmp/se.ismap" --out "$tmp/se.ismap" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$tmp/se.ismap" "$tmp/se.before" && "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "transfer --out onto the map should exit 2 and leave it intact"
 check; "$ism" morph "$tmp/se.ismap" --frames 2 --out-dir "$tmp/se.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*se.ismap: cannot be created as a folder" "$tmp/err" || fail "--out-dir onto a file should exit 2"
 finish
