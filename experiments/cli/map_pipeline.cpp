@@ -73,6 +73,7 @@ MapBuild build_kanai_map(const std::string& file_a, const std::string& file_b, c
   }
   if (!partition.legal)
     throw InputError(file_b, "the partition with " + file_a + " is not legal: " + partition.failure);
+  build.features = pairs.size();
   build.inserted_features = partition.inserted_features;
   build.seconds.emplace_back("partition", seconds_since(stage));
   stage = Clock::now();

@@ -34,6 +34,7 @@ FeaturePairs read_features(const FeatureArgs& args, const Mesh& a, const std::st
 
 struct MapBuild {
   InterSurfaceMap map;
+  std::size_t features = 0;  // given by the user (0 for the sphere method)
   std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
   std::vector<std::pair<std::string, double>> seconds;  // per stage, in order
 };

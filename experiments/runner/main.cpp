@@ -74,8 +74,7 @@ PairResult run_pair(const PairSpec& pair) {
                               : cli::build_kanai_map(pair.mesh_a, pair.mesh_b, mesh_a, mesh_b, features, "eck");
     result.seconds.insert(result.seconds.end(), build.seconds.begin(), build.seconds.end());
     const InterSurfaceMap& map = build.map;
-    const Json recorded = Json::parse(map.options_json, nullptr, false);
-    row["features"] = recorded.is_object() && recorded.contains("features") ? recorded["features"] : Json(0);
+    row["features"] = build.features;
     row["inserted_features"] = build.inserted_features;
     row["patches"] = map.has_partition ? map.partition.patches : 0;
     row["nodes"] = map.nodes.size();
