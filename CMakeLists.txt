@@ -40,6 +40,7 @@ target_compile_options(ism_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_subdirectory(kernel)
 add_subdirectory(algorithms)
 add_subdirectory(validation)
+add_subdirectory(algorithms/pipeline)
 add_subdirectory(experiments)
 
 if(BUILD_TESTING)

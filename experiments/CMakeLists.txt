@@ -1,16 +1,12 @@
 # experiments: the `ism` command-line driver, benchmarks and experiment runners.
 # Nothing here feeds back into the libraries.
 
-# The map pipeline and certificate reports shared by `ism` and `ism_experiments`.
-add_library(ism_pipeline STATIC
-  cli/certificate_json.cpp
-  cli/map_pipeline.cpp
-  cli/output_guard.cpp
-)
-target_link_libraries(ism_pipeline PUBLIC ism_validation CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE ism_warnings)
 
 add_executable(ism
   cli/main.cpp
+  cli/certificate_json.cpp
+  cli/feature_options.cpp
+  cli/output_guard.cpp
   cli/command_info.cpp
   cli/command_overlay.cpp
   cli/command_param.cpp
@@ -20,7 +16,7 @@ add_executable(ism
   cli/command_certify.cpp
   cli/command_transfer.cpp
 )
-target_link_libraries(ism PRIVATE ism_pipeline ism_warnings)
+target_link_libraries(ism PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.
 set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -30,7 +26,7 @@ add_executable(ism_experiments
   runner/manifest.cpp
   runner/results.cpp
 )
-target_link_libraries(ism_experiments PRIVATE ism_pipeline ism_warnings)
+target_link_libraries(ism_experiments PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
 set_target_properties(ism_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -42,7 +38,7 @@ if(ISM_BUILD_BENCHMARKS)
   add_executable(ism_bench_overlay bench/bench_overlay.cpp)
   add_executable(ism_bench_certify bench/bench_certify.cpp)
   foreach(bench ism_bench_param ism_bench_overlay ism_bench_certify)
-    target_link_libraries(${bench} PRIVATE ism_validation benchmark::benchmark ism_warnings)
+    target_link_libraries(${bench} PRIVATE ism_pipeline benchmark::benchmark ism_warnings)
     target_compile_definitions(${bench} PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
     set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()

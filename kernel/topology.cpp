@@ -239,4 +239,24 @@ TopologyReport analyze_topology(const TriangleSoup& soup) {
   return report;
 }
 
+long long euler_characteristic(const Mesh& mesh) {
+  return static_cast<long long>(mesh.number_of_vertices()) - static_cast<long long>(mesh.number_of_edges()) +
+         static_cast<long long>(mesh.number_of_faces());
+}
+
+std::size_t boundary_loop_count(const Mesh& mesh) {
+  std::size_t loops = 0;
+  std::vector<bool> seen(mesh.number_of_halfedges(), false);
+  for (const Halfedge_index h : mesh.halfedges()) {
+    if (!mesh.is_border(h) || seen[h.idx()]) continue;
+    ++loops;
+    for (Halfedge_index g = h; !seen[g.idx()]; g = mesh.next(g)) seen[g.idx()] = true;
+  }
+  return loops;
+}
+
+long long genus(const Mesh& mesh) {
+  return (2 - euler_characteristic(mesh) - static_cast<long long>(boundary_loop_count(mesh))) / 2;
+}
+
 }  // namespace ism

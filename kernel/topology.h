@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "kernel/mesh.h"
 #include "kernel/triangle_soup.h"
 
 namespace ism {
@@ -63,5 +64,12 @@ struct TopologyReport {
 };
 
 TopologyReport analyze_topology(const TriangleSoup& soup);
+
+// The same definitions on a halfedge mesh (every vertex, edge and face of it): the one
+// place the project computes them.
+long long euler_characteristic(const Mesh& mesh);
+std::size_t boundary_loop_count(const Mesh& mesh);
+// (2 - chi - boundary loops) / 2; meaningful for a connected mesh.
+long long genus(const Mesh& mesh);
 
 }  // namespace ism

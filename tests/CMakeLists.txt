@@ -17,7 +17,7 @@ add_executable(ism_tests
   validation/test_map_certificate.cpp
   validation/test_partition_certificate.cpp
 )
-target_link_libraries(ism_tests PRIVATE ism_validation Catch2::Catch2WithMain ism_warnings)
+target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
   ISM_SHARED_DIR="${ISM_SHARED_DIR}"
   ISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

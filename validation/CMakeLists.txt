@@ -5,4 +5,5 @@ add_library(ism_validation STATIC
   partition_certificate.cpp
   map_certificate.cpp
 )
-target_link_libraries(ism_validation PUBLIC ism_algorithms PRIVATE ism_warnings)
+# Linked to the kernel only, so the build enforces their independence.
+target_link_libraries(ism_validation PUBLIC ism_kernel PRIVATE ism_warnings)

@@ -1,5 +1,6 @@
 #include "algorithms/map/stretch.h"
 
+#include <array>
 #include <cmath>
 
 namespace ism {
@@ -28,28 +29,29 @@ double frobenius_squared(const std::array<Point_3, 3>& p, const std::array<Point
 
 }  // namespace
 
-MapStretch map_stretch(const MorphMesh& morph) {
+MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point_3>& on_b,
+                       const std::vector<Triangle>& triangles) {
   MapStretch out;
   double total_a = 0, total_b = 0;
-  for (const Triangle& t : morph.triangles) {
-    total_a += area(morph.on_a[t[0]], morph.on_a[t[1]], morph.on_a[t[2]]);
-    total_b += area(morph.on_b[t[0]], morph.on_b[t[1]], morph.on_b[t[2]]);
+  for (const Triangle& t : triangles) {
+    total_a += area(on_a[t[0]], on_a[t[1]], on_a[t[2]]);
+    total_b += area(on_b[t[0]], on_b[t[1]], on_b[t[2]]);
   }
   if (!(total_a > 0 && total_b > 0)) return out;
-  // Scaling A to unit area multiplies its lengths by 1/sqrt(total_a); the map's
-  // singular values then scale by sqrt(total_a / total_b).
+  // Scaling both surfaces to unit area multiplies the map's singular values by
+  // sqrt(total_a / total_b), so |J|^2 scales by `scale` and |J^-1|^2 by 1 / scale.
   const double scale = total_a / total_b;
   double energy_ab = 0, energy_ba = 0;
-  for (const Triangle& t : morph.triangles) {
-    const std::array<Point_3, 3> a{morph.on_a[t[0]], morph.on_a[t[1]], morph.on_a[t[2]]};
-    const std::array<Point_3, 3> b{morph.on_b[t[0]], morph.on_b[t[1]], morph.on_b[t[2]]};
+  for (const Triangle& t : triangles) {
+    const std::array<Point_3, 3> a{on_a[t[0]], on_a[t[1]], on_a[t[2]]};
+    const std::array<Point_3, 3> b{on_b[t[0]], on_b[t[1]], on_b[t[2]]};
     const double area_a = area(a[0], a[1], a[2]), area_b = area(b[0], b[1], b[2]);
     ++out.triangles;
     if (!(area_a > 0 && area_b > 0)) {
       ++out.skipped;
       continue;
     }
-    // G^2 + g^2 = |J|^2 and 1/G^2 + 1/g^2 = |J^-1|^2 (in unit-area scaling).
+    // G^2 + g^2 = |J|^2 and 1/G^2 + 1/g^2 = |J^-1|^2, each weighted by its image's area.
     energy_ab += (area_a / total_a) * scale * frobenius_squared(a, b, area_a) / 2;
     energy_ba += (area_b / total_b) * frobenius_squared(b, a, area_b) / scale / 2;
   }

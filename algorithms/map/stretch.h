@@ -12,18 +12,25 @@
 // the rounded morph geometry: it measures quality, it decides nothing.
 #pragma once
 
-#include "algorithms/morph/morph.h"
+#include <cstddef>
+#include <vector>
+
+#include "kernel/triangle_soup.h"
 
 namespace ism {
 
 struct MapStretch {
-  double symmetric = 0;   // sqrt(E / 2), 1 for an isometry
-  double a_to_b = 0;      // L2 stretch of A -> B: sqrt(sum area_A (G^2 + g^2)/2)
-  double b_to_a = 0;      // L2 stretch of B -> A
+  double symmetric = 0;  // sqrt((E_ab + E_ba) / 2), 1 for an isometry
+  double a_to_b = 0;     // sqrt(E_ab)
+  double b_to_a = 0;     // sqrt(E_ba)
   std::size_t triangles = 0;
   std::size_t skipped = 0;  // triangles flat in double precision on A or B (rounding slivers)
 };
 
-MapStretch map_stretch(const MorphMesh& morph);
+// The stretch of the piecewise-linear map that sends triangle t of (on_a, triangles)
+// to triangle t of (on_b, triangles), e.g. a morph mesh's two geometries
+// (algorithms/morph/morph.h).
+MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point_3>& on_b,
+                       const std::vector<Triangle>& triangles);
 
 }  // namespace ism

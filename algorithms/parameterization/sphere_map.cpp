@@ -9,6 +9,7 @@
 #include "kernel/error.h"
 #include "kernel/predicates.h"
 #include "kernel/surface_point.h"
+#include "kernel/topology.h"
 
 namespace ism {
 namespace {
@@ -152,9 +153,7 @@ std::vector<Face_index> non_positive_sphere_faces(const Mesh& mesh, const std::v
 }
 
 SphereMap map_to_sphere(const Mesh& mesh, const SphereMapOptions& options) {
-  const long long chi = static_cast<long long>(mesh.number_of_vertices()) -
-                        static_cast<long long>(mesh.number_of_edges()) +
-                        static_cast<long long>(mesh.number_of_faces());
+  const long long chi = euler_characteristic(mesh);
   for (Halfedge_index h : mesh.halfedges()) {
     if (mesh.is_border(h)) throw PreconditionError("a sphere map needs a closed mesh (this one has a boundary)");
   }

@@ -6,6 +6,7 @@
 
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
+#include "kernel/topology.h"
 
 namespace ism {
 namespace {
@@ -148,11 +149,6 @@ std::size_t components(const Mesh& m) {
   return n;
 }
 
-long long euler(const Mesh& m) {
-  return static_cast<long long>(m.number_of_vertices()) - static_cast<long long>(m.number_of_edges()) +
-         static_cast<long long>(m.number_of_faces());
-}
-
 }  // namespace
 
 void check_partitionable(const Mesh& a, const std::string& file_a, const Mesh& b, const std::string& file_b) {
@@ -166,8 +162,25 @@ void check_partitionable(const Mesh& a, const std::string& file_a, const Mesh& b
   if (la != lb) {
     throw InputError(file_b, "has " + std::to_string(lb) + " boundary loops, " + file_a + " has " + std::to_string(la));
   }
-  const long long ga = (2 - euler(a) - static_cast<long long>(la)) / 2, gb = (2 - euler(b) - static_cast<long long>(lb)) / 2;
+  const long long ga = genus(a), gb = genus(b);
   if (ga != gb) throw InputError(file_b, "has genus " + std::to_string(gb) + ", " + file_a + " has genus " + std::to_string(ga));
+}
+
+FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& a, const std::string& file_a,
+                                         const Mesh& b, const std::string& file_b) {
+  if (files.pairs.empty() == (files.landmarks_a.empty() || files.landmarks_b.empty()))
+    throw InputError(file_a, "give either --features or both --landmarks-a and --landmarks-b");
+  check_partitionable(a, file_a, b, file_b);
+  FeaturePairs pairs;
+  std::string file = files.pairs;
+  if (!files.pairs.empty()) {
+    pairs = read_feature_pairs(files.pairs);
+  } else {
+    pairs = pair_landmarks(read_landmarks(files.landmarks_a), read_landmarks(files.landmarks_b), files.landmarks_b);
+    file = files.landmarks_b;
+  }
+  check_features(pairs, a, b, file);
+  return pairs;
 }
 
 }  // namespace ism

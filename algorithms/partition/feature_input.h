@@ -37,4 +37,15 @@ void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, con
 // (InputError naming file_b, or file_a for a mesh that is unusable on its own).
 void check_partitionable(const Mesh& a, const std::string& file_a, const Mesh& b, const std::string& file_b);
 
+// Where a correspondence comes from: a pair file, or two landmark lists (exactly one
+// of the two forms).
+struct FeatureFiles {
+  std::string pairs, landmarks_a, landmarks_b;
+};
+
+// The correspondence the files name, checked against both meshes (check_partitionable,
+// then check_features); InputError naming the file at fault.
+FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& a, const std::string& file_a,
+                                         const Mesh& b, const std::string& file_b);
+
 }  // namespace ism

@@ -1,24 +1,19 @@
 // `ism map A B --method sphere|kanai ... --out M.ismap`: a bijective map between two
-// meshes, certified exactly (validation/map_certificate.h) before it is written.
-//
-//  - sphere (genus 0, closed): both meshes mapped to the sphere and overlaid exactly
-//    (Alexa 2002, sections 3.2 and 4.4); feature points are not used.
-//  - kanai (any genus, with or without boundary): a consistent partition from the
-//    feature correspondences, each pair of tiles embedded in one disk and overlaid
-//    exactly, the tiles stitched into one mutual tessellation (Kanai et al. 2000).
-#include <chrono>
-#include <filesystem>
+// meshes, certified exactly (validation/map_certificate.h) before it is written. The
+// stages and their order are the library's (algorithms/pipeline/map_pipeline.h); this
+// command reads the files, names them in messages and writes the result.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "algorithms/pipeline/map_pipeline.h"
+#include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
-#include "experiments/cli/map_pipeline.h"
+#include "experiments/cli/feature_options.h"
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/mesh_hash.h"
-#include "experiments/cli/certificate_json.h"
-#include "validation/map_certificate.h"
+#include "kernel/stopwatch.h"
 
 namespace ism::cli {
 namespace {
@@ -26,31 +21,41 @@ namespace {
 
 struct MapArgs {
   std::string a, b, out, method = "kanai", sphere_method = "auto", disk_method = "eck";
-  FeatureArgs features;
+  FeatureFiles features;
   bool json = false, write_uncertified = false;
   std::size_t max_cells = 10'000'000;
   std::string validate = "end";
 };
 
 int run_map(const MapArgs& args) {
-  const auto start = Clock::now();
-  refuse_overwriting(args.out, {args.a, args.b, args.features.features, args.features.landmarks_a,
+  const Stopwatch total;
+  refuse_overwriting(args.out, {args.a, args.b, args.features.pairs, args.features.landmarks_a,
                                 args.features.landmarks_b});
-  auto stage = Clock::now();
+  Stopwatch stage;
   const Mesh mesh_a = read_mesh(args.a);
   const Mesh mesh_b = read_mesh(args.b);
-  const double read_seconds = seconds_since(stage);
-  MapBuild build = args.method == "sphere" ? build_sphere_map(args.a, args.b, mesh_a, mesh_b, args.sphere_method)
-                                           : build_kanai_map(args.a, args.b, mesh_a, mesh_b, args.features, args.disk_method,
-                                                             args.max_cells, args.validate == "every-step");
-  stage = Clock::now();
-  std::cerr << "map: certifying " << build.map.cell_count() << " cells\n";
-  const MapCertificate certificate = certify_map(build.map);
-  const double certify_seconds = seconds_since(stage);
-  stage = Clock::now();
+  const double read_seconds = stage.seconds();
+  MapPipelineOptions options;
+  options.method = map_method_from_string(args.method);
+  options.disk_method = disk_method_from_string(args.disk_method);
+  options.sphere_method = sphere_method_from_string(args.sphere_method);
+  options.validate = args.validate == "every-step" ? StepValidation::every_step : StepValidation::end;
+  options.max_cells = args.max_cells;
+  options.progress = [](const std::string& line) { std::cerr << "map: " << line << "\n"; };
+  FeaturePairs features;
+  if (options.method == MapMethod::kanai)
+    features = read_feature_correspondence(args.features, mesh_a, args.a, mesh_b, args.b);
+  MapPipelineResult build;
+  try {
+    build = compute_map(mesh_a, mesh_b, features, options);
+  } catch (const MapPipelineError& e) {
+    throw describe_failure(e, args.a, args.b);
+  }
+  const MapCertificate& certificate = build.certificate;
+  stage.restart();
   const bool write = certificate.valid || args.write_uncertified;
   if (write) write_map(args.out, build.map);
-  const double write_seconds = seconds_since(stage);
+  const double write_seconds = stage.seconds();
 
   if (args.json) {
     nlohmann::ordered_json j;
@@ -69,10 +74,9 @@ int run_map(const MapArgs& args) {
     nlohmann::ordered_json seconds;
     seconds["read"] = read_seconds;
     for (const auto& [name, value] : build.seconds) seconds[name] = value;
-    seconds["certify"] = certify_seconds;
     seconds["write"] = write_seconds;
     j["seconds"] = seconds;
-    j["total_seconds"] = seconds_since(start);
+    j["total_seconds"] = total.seconds();
     j["output"] = write ? nlohmann::ordered_json(args.out) : nlohmann::ordered_json(nullptr);
     std::cout << j.dump(2) << "\n";
   } else {

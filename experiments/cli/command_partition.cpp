@@ -7,10 +7,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "algorithms/partition/consistent_partition.h"
+#include "algorithms/pipeline/certified_partition.h"
 #include "algorithms/partition/feature_input.h"
 #include "experiments/cli/commands.h"
-#include "experiments/cli/map_pipeline.h"
+#include "experiments/cli/feature_options.h"
 #include "kernel/error.h"
 #include "kernel/io/write_mesh.h"
 #include "kernel/mesh.h"
@@ -21,7 +21,7 @@ namespace {
 
 struct PartitionArgs {
   std::string a, b, pcm, validate = "end", out;
-  FeatureArgs features;
+  FeatureFiles features;
   bool json = false;
 };
 
@@ -56,20 +56,18 @@ int run_partition(const PartitionArgs& args) {
   } catch (const PreconditionError& e) {
     throw InputError(args.b, e.what());
   }
-  const FeaturePairs pairs = read_features(args.features, a, args.a, b, args.b);
+  const FeaturePairs pairs = read_feature_correspondence(args.features, a, args.a, b, args.b);
   std::cerr << "partition: " << args.a << " (" << a.number_of_vertices() << " vertices) and " << args.b << " ("
             << b.number_of_vertices() << " vertices), " << pairs.size() << " features\n";
-  PartitionOptions options;
+  CertifiedPartitionOptions options;
   if (!args.pcm.empty()) options.control_faces = read_control_mesh(args.pcm, pairs.size());
-  options.validate_every_step = args.validate == "every-step";
-  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
-  options.validate_step = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b, false).failure; };
+  options.validate = args.validate == "every-step" ? StepValidation::every_step : StepValidation::end;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   MeshPartition result;
   try {
-    result = partition_consistently(a, b, pairs, options);
+    result = certified_partition(a, b, pairs, options);
   } catch (const PreconditionError& e) {
-    throw InputError(args.features.features.empty() ? args.features.landmarks_b : args.features.features, e.what());
+    throw InputError(args.features.pairs.empty() ? args.features.landmarks_b : args.features.pairs, e.what());
   }
   const PartitionCertificate certificate = certify_partition(result, a, b);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

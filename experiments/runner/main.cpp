@@ -1,29 +1,29 @@
 // ism_experiments MANIFEST --out DIR [--json] [--shared DIR]: for every mesh pair of the
-// manifest, build a map (experiments/cli/map_pipeline.h), certify it exactly, measure
+// manifest, build a map (algorithms/pipeline/map_pipeline.h), certify it exactly, measure
 // its symmetric L2 stretch, and write DIR/results.csv, DIR/results.md (deterministic)
 // and DIR/timings.csv (per-stage seconds). See docs/experiments.md.
 //
 // Exit status: 0 when every pair is certified, 1 when a pair failed or was not
 // certified (the run goes on and records it), 2 for an unusable manifest or --out.
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "algorithms/map/stretch.h"
 #include "algorithms/morph/morph.h"
-#include "experiments/cli/map_pipeline.h"
+#include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/runner/manifest.h"
 #include "experiments/runner/results.h"
 #include "kernel/error.h"
 #include "kernel/io/write_mesh.h"
 #include "kernel/mesh_hash.h"
-#include "validation/map_certificate.h"
+#include "kernel/stopwatch.h"
+#include "kernel/topology.h"
 
 namespace ism::experiments {
 namespace {
 
-using cli::Clock;
-using cli::seconds_since;
 using Json = nlohmann::ordered_json;
 
 const std::vector<std::string> columns = {
@@ -31,21 +31,6 @@ const std::vector<std::string> columns = {
     "inserted_features", "patches", "nodes",   "cells",             "crossings",      "certified",
     "failed_check", "stretch_symmetric", "stretch_a_to_b", "stretch_b_to_a", "hash_a",  "hash_b",
     "status"};
-
-// (2 - chi - boundary loops) / 2 of a connected mesh.
-long long genus(const Mesh& mesh) {
-  std::size_t loops = 0;
-  std::vector<bool> seen(mesh.number_of_halfedges(), false);
-  for (const auto h : mesh.halfedges()) {
-    if (!mesh.is_border(h) || seen[h.idx()]) continue;
-    ++loops;
-    for (auto g = h; !seen[g.idx()]; g = mesh.next(g)) seen[g.idx()] = true;
-  }
-  const long long chi = static_cast<long long>(mesh.number_of_vertices()) -
-                        static_cast<long long>(mesh.number_of_edges()) +
-                        static_cast<long long>(mesh.number_of_faces());
-  return (2 - chi - static_cast<long long>(loops)) / 2;
-}
 
 struct PairResult {
   Json row;
@@ -59,19 +44,28 @@ PairResult run_pair(const PairSpec& pair) {
   for (const std::string& column : columns) row[column] = nullptr;
   row["name"] = pair.name;
   row["method"] = pair.method;
-  const auto start = Clock::now();
+  const Stopwatch total;
   try {
-    auto stage = Clock::now();
+    Stopwatch stage;
     const Mesh mesh_a = read_mesh(pair.mesh_a);
     const Mesh mesh_b = read_mesh(pair.mesh_b);
-    result.seconds.emplace_back("read", seconds_since(stage));
+    result.seconds.emplace_back("read", stage.seconds());
     row["genus"] = genus(mesh_a);
     row["faces_a"] = mesh_a.number_of_faces();
     row["faces_b"] = mesh_b.number_of_faces();
-    const cli::FeatureArgs features{pair.features, pair.landmarks_a, pair.landmarks_b};
-    cli::MapBuild build = pair.method == "sphere"
-                              ? cli::build_sphere_map(pair.mesh_a, pair.mesh_b, mesh_a, mesh_b, "auto")
-                              : cli::build_kanai_map(pair.mesh_a, pair.mesh_b, mesh_a, mesh_b, features, "eck");
+    MapPipelineOptions options;
+    options.method = map_method_from_string(pair.method);
+    options.progress = [&pair](const std::string& line) { std::cerr << "experiments: " << pair.name << ": " << line << "\n"; };
+    FeaturePairs features;
+    if (options.method == MapMethod::kanai)
+      features = read_feature_correspondence({pair.features, pair.landmarks_a, pair.landmarks_b}, mesh_a, pair.mesh_a,
+                                             mesh_b, pair.mesh_b);
+    MapPipelineResult build;
+    try {
+      build = compute_map(mesh_a, mesh_b, features, options);
+    } catch (const MapPipelineError& e) {
+      throw describe_failure(e, pair.mesh_a, pair.mesh_b);
+    }
     result.seconds.insert(result.seconds.end(), build.seconds.begin(), build.seconds.end());
     const InterSurfaceMap& map = build.map;
     row["features"] = build.features;
@@ -82,16 +76,14 @@ PairResult run_pair(const PairSpec& pair) {
     row["crossings"] = build.crossings;
     row["hash_a"] = hash_hex(map.mesh_a.hash);
     row["hash_b"] = hash_hex(map.mesh_b.hash);
-    stage = Clock::now();
-    std::cerr << "experiments: " << pair.name << ": certifying " << map.cell_count() << " cells\n";
-    const MapCertificate certificate = certify_map(map);
-    result.seconds.emplace_back("certify", seconds_since(stage));
+    const MapCertificate& certificate = build.certificate;
     result.certified = certificate.valid;
     row["certified"] = certificate.valid;
     if (certificate.valid) {
-      stage = Clock::now();
-      const MapStretch stretch = map_stretch(morph_mesh(map));
-      result.seconds.emplace_back("stretch", seconds_since(stage));
+      stage.restart();
+      const MorphMesh morph = morph_mesh(map);
+      const MapStretch stretch = map_stretch(morph.on_a, morph.on_b, morph.triangles);
+      result.seconds.emplace_back("stretch", stage.seconds());
       row["failed_check"] = "";
       row["stretch_symmetric"] = stretch.symmetric;
       row["stretch_a_to_b"] = stretch.a_to_b;
@@ -104,7 +96,7 @@ PairResult run_pair(const PairSpec& pair) {
   } catch (const std::exception& e) {  // InputError, PreconditionError, bad_alloc: this pair only
     row["status"] = std::string("failed: ") + e.what();
   }
-  result.seconds.emplace_back("total", seconds_since(start));
+  result.seconds.emplace_back("total", total.seconds());
   return result;
 }
 

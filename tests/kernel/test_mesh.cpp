@@ -42,10 +42,7 @@ TEST_CASE("build_mesh keeps vertex and face numbering on real meshes", "[kernel]
     for (ism::Face_index f : mesh.faces()) all_same = all_same && same_cycle(ism::face_corners(f, mesh), soup.triangles[f.idx()]);
     CHECK(all_same);
     const auto t = ism::analyze_topology(soup);
-    const long long chi = static_cast<long long>(mesh.number_of_vertices()) -
-                          static_cast<long long>(mesh.number_of_edges()) +
-                          static_cast<long long>(mesh.number_of_faces());
-    CHECK(chi == t.euler_characteristic);
+    CHECK(ism::euler_characteristic(mesh) == t.euler_characteristic);
   }
 }
 

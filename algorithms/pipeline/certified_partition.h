@@ -1,0 +1,34 @@
+// The consistent partition with the validation layer wired in (Schreiner et al. 2004,
+// slides 11-12): the full certificate at the end (its verdict is partition.legal), and
+// the refinement/path/rotation checks after every accepted path on request. Shared by
+// `ism partition` and the map pipeline so the certificate is wired in one place.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "algorithms/partition/feature_input.h"
+#include "kernel/mesh.h"
+#include "kernel/mesh_partition.h"
+
+namespace ism {
+
+// When a certificate runs: once at the end (always), or also after every step.
+enum class StepValidation { end, every_step };
+
+struct CertifiedPartitionOptions {
+  StepValidation validate = StepValidation::end;
+  // Kanai's partition control mesh (faces over feature ids); empty for ISM's own.
+  std::vector<std::vector<std::uint32_t>> control_faces;
+  std::function<void(const std::string&)> progress;  // one line per event, may be empty
+};
+
+// \throw PreconditionError when the meshes cannot be partitioned (see
+//        partition_consistently); a partition that does not certify is returned with
+//        legal == false and its failure.
+MeshPartition certified_partition(const Mesh& a, const Mesh& b, const FeaturePairs& features,
+                                  const CertifiedPartitionOptions& options = {});
+
+}  // namespace ism

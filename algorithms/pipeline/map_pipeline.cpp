@@ -1,0 +1,153 @@
+#include "algorithms/pipeline/map_pipeline.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/map/map_from_overlay.h"
+#include "algorithms/map/tile_map.h"
+#include "algorithms/overlay/overlay.h"
+#include "kernel/topology.h"
+#include "validation/embedding_certificate.h"
+
+namespace ism {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+void report(const MapPipelineOptions& options, const std::string& line) {
+  if (options.progress) options.progress(line);
+}
+
+using Stage = MapPipelineError::Stage;
+
+void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
+                 MapPipelineResult& out) {
+  auto stage = Clock::now();
+  report(options, "partitioning from " + std::to_string(pairs.size()) + " features");
+  CertifiedPartitionOptions partition_options;
+  partition_options.validate = options.validate;
+  partition_options.progress = options.progress;
+  MeshPartition partition;
+  try {
+    partition = certified_partition(a, b, pairs, partition_options);
+  } catch (const PreconditionError& e) {
+    throw MapPipelineError(Stage::partition, 1, e.what());
+  }
+  if (!partition.legal) throw MapPipelineError(Stage::partition_legality, 1, partition.failure);
+  out.features = pairs.size();
+  out.inserted_features = partition.inserted_features;
+  out.seconds.emplace_back("partition", seconds_since(stage));
+
+  stage = Clock::now();
+  // Informative only (docs/map-format.md); the key order is part of the file's bytes.
+  nlohmann::ordered_json recorded;
+  recorded["method"] = "kanai";
+  recorded["disk_method"] = to_string(options.disk_method);
+  recorded["features"] = pairs.size();
+  recorded["inserted_features"] = partition.inserted_features;
+  TileMapOptions tile_options;
+  tile_options.method = options.disk_method;
+  tile_options.max_cells = options.max_cells;
+  tile_options.progress = options.progress;
+  report(options, std::to_string(partition.patches.size()) + " patches; embedding and overlaying the tiles");
+  try {
+    TileMapResult tiles = map_tiles(partition, a, b, recorded.dump(), tile_options);
+    out.map = std::move(tiles.map);
+    out.crossings = tiles.crossings;
+    out.centroid_splits = tiles.centroid_splits;
+  } catch (const PreconditionError& e) {
+    throw MapPipelineError(Stage::tiles, 1, e.what());
+  }
+  out.seconds.emplace_back("tiles", seconds_since(stage));
+}
+
+std::vector<Point_3> certified_sphere_map(const Mesh& mesh, int side, SphereMethod method) {
+  SphereMapOptions options;
+  options.method = method;
+  const SphereMap map = map_to_sphere(mesh, options);
+  const EmbeddingCertificate certificate = certify_sphere_embedding(mesh, map.xyz);
+  if (!certificate.valid) throw MapPipelineError(Stage::sphere_map, side, certificate.failure);
+  return map.xyz;
+}
+
+void build_sphere(const Mesh& a, const Mesh& b, const MapPipelineOptions& options, MapPipelineResult& out) {
+  int side = 0;
+  for (const Mesh* mesh : {&a, &b}) {
+    if (!CGAL::is_closed(*mesh) || euler_characteristic(*mesh) != 2)
+      throw MapPipelineError(Stage::sphere_topology, side, "");
+    ++side;
+  }
+  auto stage = Clock::now();
+  report(options, "sphere maps of A and B");
+  const std::vector<Point_3> xyz_a = certified_sphere_map(a, 0, options.sphere_method);
+  const std::vector<Point_3> xyz_b = certified_sphere_map(b, 1, options.sphere_method);
+  out.seconds.emplace_back("parameterize", seconds_since(stage));
+  stage = Clock::now();
+  report(options, "exact overlay on the sphere");
+  const MutualTessellation m = overlay_sphere({a, xyz_a}, {b, xyz_b});
+  out.crossings = m.crossings;
+  out.seconds.emplace_back("overlay", seconds_since(stage));
+  stage = Clock::now();
+  nlohmann::ordered_json recorded;
+  recorded["method"] = "sphere";
+  recorded["sphere_method"] = to_string(options.sphere_method);
+  try {
+    out.map = map_from_sphere_overlay(m, a, b, recorded.dump(), &out.centroid_splits);
+  } catch (const PreconditionError& e) {
+    throw MapPipelineError(Stage::sphere_overlay, 1, e.what());
+  }
+  out.seconds.emplace_back("build_map", seconds_since(stage));
+}
+
+// The problem of the mesh at fault, naming the other mesh as `other`.
+std::string problem_text(Stage stage, const std::string& other, const std::string& detail) {
+  const std::string tail = detail.empty() ? "" : ": " + detail;
+  switch (stage) {
+    case Stage::partition: return "cannot be partitioned consistently with " + other + tail;
+    case Stage::partition_legality: return "the partition with " + other + " is not legal" + tail;
+    case Stage::tiles: return "the tile maps with " + other + " failed" + tail;
+    case Stage::sphere_topology: return "--method sphere needs a closed genus-0 mesh (use --method kanai)";
+    case Stage::sphere_map: return "no certified sphere map" + tail;
+    case Stage::sphere_overlay: return "the sphere overlay with " + other + " gives no map" + tail;
+  }
+  return "failed" + tail;
+}
+
+}  // namespace
+
+MapMethod map_method_from_string(const std::string& name) {
+  if (name == "kanai") return MapMethod::kanai;
+  if (name == "sphere") return MapMethod::sphere;
+  throw PreconditionError("unknown map method '" + name + "' (kanai, sphere)");
+}
+
+std::string to_string(MapMethod method) { return method == MapMethod::kanai ? "kanai" : "sphere"; }
+
+MapPipelineError::MapPipelineError(Stage stage, int mesh, std::string detail)
+    : PreconditionError(std::string("mesh ") + (mesh == 0 ? "A: " : "B: ") +
+                        problem_text(stage, mesh == 0 ? "mesh B" : "mesh A", detail)),
+      stage_(stage),
+      mesh_(mesh),
+      detail_(std::move(detail)) {}
+
+InputError describe_failure(const MapPipelineError& e, const std::string& file_a, const std::string& file_b) {
+  return InputError(e.mesh() == 0 ? file_a : file_b, problem_text(e.stage(), e.mesh() == 0 ? file_b : file_a, e.detail()));
+}
+
+MapPipelineResult compute_map(const Mesh& a, const Mesh& b, const FeaturePairs& features,
+                              const MapPipelineOptions& options) {
+  MapPipelineResult out;
+  if (options.method == MapMethod::kanai)
+    build_kanai(a, b, features, options, out);
+  else
+    build_sphere(a, b, options, out);
+  const auto stage = Clock::now();
+  report(options, "certifying " + std::to_string(out.map.cell_count()) + " cells");
+  out.certificate = certify_map(out.map);
+  out.seconds.emplace_back("certify", seconds_since(stage));
+  return out;
+}
+
+}  // namespace ism

@@ -1,0 +1,84 @@
+// The stages of a map in order, as one library call: from two meshes and their
+// feature correspondence to a map and its exact certificate. `ism map` and
+// `ism_experiments` both call this; the validation layer is wired here, once.
+//
+// This room of algorithms/ sits above validation/: it is the only place where the
+// algorithms that build a map meet the certificates that check it (the layer
+// contract kernel <- algorithms <- validation <- pipeline <- experiments is enforced
+// by the targets it links). Options are typed; no file names come in, so a message
+// that should name a file is made by describe_failure() from the caller's names.
+//
+//  - kanai (any genus, closed or with boundary): consistent partition from the
+//    features (Schreiner et al. 2004 slides 11-12, certified legal), each pair of tiles
+//    embedded in one disk and overlaid exactly, stitched into one mutual tessellation
+//    (Kanai et al. 2000);
+//  - sphere (closed genus 0): both meshes mapped to the sphere (certified) and overlaid
+//    exactly (Alexa 2002, sections 3.2 and 4.4); features are not used.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "algorithms/parameterization/disk_map.h"
+#include "algorithms/parameterization/sphere_map.h"
+#include "algorithms/partition/feature_input.h"
+#include "algorithms/pipeline/certified_partition.h"
+#include "kernel/error.h"
+#include "kernel/inter_surface_map.h"
+#include "kernel/mesh.h"
+#include "validation/map_certificate.h"
+
+namespace ism {
+
+enum class MapMethod { kanai, sphere };
+MapMethod map_method_from_string(const std::string& name);  // PreconditionError for an unknown name
+std::string to_string(MapMethod method);
+
+struct MapPipelineOptions {
+  MapMethod method = MapMethod::kanai;
+  DiskMethod disk_method = DiskMethod::eck;                // kanai: Kanai's harmonic tile maps
+  SphereMethod sphere_method = SphereMethod::automatic;    // sphere: first certified method
+  StepValidation validate = StepValidation::end;           // kanai
+  std::size_t max_cells = 10'000'000;                      // kanai: refuse larger maps
+  std::function<void(const std::string&)> progress;        // one line per event, may be empty
+};
+
+// Why no map could be built. `mesh` is the mesh at fault (0 = A, 1 = B); the message
+// (what()) names the meshes as "A" and "B".
+class MapPipelineError : public PreconditionError {
+ public:
+  enum class Stage { partition, partition_legality, tiles, sphere_topology, sphere_map, sphere_overlay };
+  MapPipelineError(Stage stage, int mesh, std::string detail);
+  Stage stage() const { return stage_; }
+  int mesh() const { return mesh_; }
+  const std::string& detail() const { return detail_; }
+
+ private:
+  Stage stage_;
+  int mesh_;
+  std::string detail_;
+};
+
+// The same failure as an InputError naming the file at fault and, where it matters,
+// the other file: `error: B.off: cannot be partitioned consistently with A.off: ...`.
+InputError describe_failure(const MapPipelineError& e, const std::string& file_a, const std::string& file_b);
+
+struct MapPipelineResult {
+  InterSurfaceMap map;
+  MapCertificate certificate;  // of `map`, exact (validation/map_certificate.h)
+  std::size_t features = 0;    // given (0 for the sphere method)
+  std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
+  std::vector<std::pair<std::string, double>> seconds;  // per stage in order, "certify" last
+};
+
+// \pre for kanai: `features` passed check_features and the meshes check_partitionable
+//      (algorithms/partition/feature_input.h).
+// \throw MapPipelineError when a stage cannot produce its result. A map that is built
+//        but does not certify is returned with certificate.valid == false.
+MapPipelineResult compute_map(const Mesh& a, const Mesh& b, const FeaturePairs& features,
+                              const MapPipelineOptions& options = {});
+
+}  // namespace ism

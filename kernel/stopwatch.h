@@ -1,0 +1,19 @@
+// Wall-clock seconds of one stage, for the per-stage timings that commands report
+// (timings are never part of a deterministic result).
+#pragma once
+
+#include <chrono>
+
+namespace ism {
+
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  void restart() { start_ = std::chrono::steady_clock::now(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace ism
