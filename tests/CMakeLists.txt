@@ -16,6 +16,7 @@ add_executable(ism_tests
   algorithms/test_partition.cpp
   validation/test_map_certificate.cpp
   validation/test_partition_certificate.cpp
+  algorithms/map/test_stretch.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

@@ -52,8 +52,8 @@ MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point
       continue;
     }
     // G^2 + g^2 = |J|^2 and 1/G^2 + 1/g^2 = |J^-1|^2, each weighted by its image's area.
-    energy_ab += (area_a / total_a) * scale * frobenius_squared(a, b, area_a) / 2;
-    energy_ba += (area_b / total_b) * frobenius_squared(b, a, area_b) / scale / 2;
+    energy_ab += (area_b / total_b) * scale * frobenius_squared(a, b, area_a) / 2;
+    energy_ba += (area_a / total_a) * frobenius_squared(b, a, area_b) / scale / 2;
   }
   out.a_to_b = std::sqrt(energy_ab);
   out.b_to_a = std::sqrt(energy_ba);

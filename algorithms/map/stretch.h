@@ -2,14 +2,18 @@
 // metric", slides 20-21, built on Sander et al. 2001's L2 stretch). The transcript's
 // formula is garbled; this is the paper's definition as we reconstruct it:
 //
-// Both surfaces are scaled to unit area. On every pair of corresponding triangles
-// (the fans of the map's cells, on A and on B) the map is affine with singular values
-// G >= g; its L2 stretch is (G^2 + g^2) / 2 and that of the inverse (1/G^2 + 1/g^2) / 2.
-// The symmetric energy is
-//     E = sum_t area_A(t) (G^2 + g^2) / 2 + sum_t area_B(t) (1/G^2 + 1/g^2) / 2,
-// which is 2 for an isometry and grows with distortion either way; we report
-// sqrt(E / 2) (1 = isometric) and both one-sided L2 norms. Evaluated in doubles on
-// the rounded morph geometry: it measures quality, it decides nothing.
+// Both surfaces are scaled to unit area. On every pair of corresponding triangles (the
+// fans of the map's cells, on A and on B) the map A -> B is affine with singular values
+// G >= g. Sander et al. define the L2 stretch of a map S: domain -> surface as the
+// root of the mean of (G^2 + g^2) / 2 weighted by the area of the IMAGE, A'(T) (the
+// surface area). For A -> B the image is on B, for B -> A (singular values 1/g, 1/G)
+// on A:
+//     E_ab = sum_t area_B(t) (G^2 + g^2) / 2,   E_ba = sum_t area_A(t) (1/G^2 + 1/g^2) / 2,
+// and the symmetric stretch is sqrt((E_ab + E_ba) / 2). An isometry gives exactly 1;
+// any area distortion gives more, also for a conformal map (G = g = s: E_ab = sum area_A
+// s^4 >= (sum area_A s^2)^2 = 1, equality iff s is constant). Weighting by the source
+// area instead would score every conformal map 1, however much it shrinks a head into
+// a neck. Evaluated in doubles on the rounded geometry: it measures, it decides nothing.
 #pragma once
 
 #include <cstddef>
