@@ -3,6 +3,8 @@
 add_library(ism_algorithms STATIC
   geodesic/shortest_path.cpp
   geodesic/steiner_graph.cpp
+  ism/constrained_simplification.cpp
+  ism/progressive_mesh.cpp
   map/map_builder.cpp
   map/map_from_overlay.cpp
   map/stretch.cpp

@@ -42,6 +42,36 @@ Orientation orientation_3_origin(const Point_3& u, const Point_3& v, const Point
   return orientation_3(CGAL::ORIGIN, u, v, w);
 }
 
+namespace {
+
+// ((b - a) x (c - a)) . ((e - d) x (f - d)) in the number type NT, from exact doubles.
+template <class NT>
+NT normal_dot(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& d, const Point_3& e,
+              const Point_3& f) {
+  const NT ux = NT(b.x()) - NT(a.x()), uy = NT(b.y()) - NT(a.y()), uz = NT(b.z()) - NT(a.z());
+  const NT vx = NT(c.x()) - NT(a.x()), vy = NT(c.y()) - NT(a.y()), vz = NT(c.z()) - NT(a.z());
+  const NT px = NT(e.x()) - NT(d.x()), py = NT(e.y()) - NT(d.y()), pz = NT(e.z()) - NT(d.z());
+  const NT qx = NT(f.x()) - NT(d.x()), qy = NT(f.y()) - NT(d.y()), qz = NT(f.z()) - NT(d.z());
+  const NT nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+  const NT mx = py * qz - pz * qy, my = pz * qx - px * qz, mz = px * qy - py * qx;
+  return nx * mx + ny * my + nz * mz;
+}
+
+}  // namespace
+
+Orientation normal_agreement_3(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& d,
+                               const Point_3& e, const Point_3& f) {
+  // Filter first (interval arithmetic), exact rationals only when the interval holds 0.
+  {
+    CGAL::Protect_FPU_rounding<true> protect;
+    const CGAL::Interval_nt<false> dot = normal_dot<CGAL::Interval_nt<false>>(a, b, c, d, e, f);
+    if (dot.inf() > 0) return Orientation::positive;
+    if (dot.sup() < 0) return Orientation::negative;
+  }
+  const Exact_rational dot = normal_dot<Exact_rational>(a, b, c, d, e, f);
+  return static_cast<Orientation>(CGAL::sign(dot));
+}
+
 double round_to_double(const Exact_rational& x) {
   // CGAL::to_double on a rational may truncate; round to nearest (ties to even) by
   // comparing exactly with the midpoint of the enclosing double interval.

@@ -39,4 +39,11 @@ int direction_quadrant(const Point_2& from, const Point_2& to);
 // spherical triangle u, v, w (positive = counterclockwise seen from outside).
 Orientation orientation_3_origin(const Point_3& u, const Point_3& v, const Point_3& w);
 
+// Sign of ((b - a) x (c - a)) . ((e - d) x (f - d)): positive when the normals of the
+// triangles abc and def point into the same open half-space, zero when they are
+// perpendicular or a triangle is degenerate. A collapse "flips" a face when the sign
+// between its normal before and after is not positive (Hoppe 1996).
+Orientation normal_agreement_3(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& d,
+                               const Point_3& e, const Point_3& f);
+
 }  // namespace ism

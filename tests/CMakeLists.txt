@@ -17,6 +17,7 @@ add_executable(ism_tests
   validation/test_map_certificate.cpp
   validation/test_partition_certificate.cpp
   algorithms/map/test_stretch.cpp
+  algorithms/ism/test_constrained_simplification.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

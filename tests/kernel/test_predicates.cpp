@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "kernel/predicates.h"
 
@@ -112,4 +113,35 @@ TEST_CASE("round_to_double rounds to the nearest double", "[kernel][numbers]") {
   // Just above halfway rounds up.
   CHECK(ism::round_to_double(Exact_rational(1) + half_ulp + half_ulp / 1024) ==
         std::nextafter(1.0, 2.0));
+}
+
+TEST_CASE("normal_agreement_3 agrees with exact constructions where doubles do not", "[kernel][predicates]") {
+  // Two triangles whose normals are perpendicular up to a few ulps: the dot product of
+  // the normals is decided exactly, like Epeck's constructed vectors decide it.
+  std::mt19937_64 random(7);
+  std::uniform_int_distribution<int> ulps(-4, 4);
+  std::size_t disagreements_with_doubles = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    auto jitter = [&](double x) {
+      for (int k = ulps(random); k != 0; k += k > 0 ? -1 : 1) x = std::nextafter(x, k > 0 ? HUGE_VAL : -HUGE_VAL);
+      return x;
+    };
+    // def contains the direction of abc's normal (up to rounding), so the normals are
+    // perpendicular in real numbers and the exact dot product is a rounding residue.
+    const Point_3 a(0.1, 0.2, 0.3), b(1.1, 0.25, 0.35), c(0.15, 1.2, 0.33);
+    const ism::Vector_3 n0 = CGAL::cross_product(b - a, c - a);
+    const Point_3 d(0.7, 0.3, 0.1), e(1.7, 0.9, 0.4);
+    const double s = 0.37 + 1e-3 * trial;
+    const Point_3 f(jitter(d.x() + s * n0.x()), jitter(d.y() + s * n0.y()), jitter(d.z() + s * n0.z()));
+    const Orientation ours = ism::normal_agreement_3(a, b, c, d, e, f);
+    const ism::Exact_point_3 ea(a.x(), a.y(), a.z()), eb(b.x(), b.y(), b.z()), ec(c.x(), c.y(), c.z());
+    const ism::Exact_point_3 ed(d.x(), d.y(), d.z()), ee(e.x(), e.y(), e.z()), ef(f.x(), f.y(), f.z());
+    const auto reference = CGAL::sign(CGAL::cross_product(eb - ea, ec - ea) * CGAL::cross_product(ee - ed, ef - ed));
+    CHECK(static_cast<int>(ours) == static_cast<int>(reference));
+    const ism::Vector_3 n = CGAL::cross_product(b - a, c - a), m = CGAL::cross_product(e - d, f - d);
+    const double naive = n * m;
+    disagreements_with_doubles += (naive > 0) - (naive < 0) != static_cast<int>(reference);
+  }
+  INFO("double-precision dot products with the wrong sign: " << disagreements_with_doubles);
+  CHECK(disagreements_with_doubles > 0);
 }
