@@ -16,8 +16,10 @@ add_executable(ism_tests
   algorithms/test_partition.cpp
   validation/test_map_certificate.cpp
   validation/test_partition_certificate.cpp
+  validation/test_chart_certificate.cpp
   algorithms/map/test_stretch.cpp
   algorithms/ism/test_constrained_simplification.cpp
+  algorithms/ism/test_coarse_to_fine.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

@@ -1,6 +1,7 @@
 # validation: exact certificates that return reports and never compile out. They use
 # only the kernel's predicates and queries, never the code that built what they check.
 add_library(ism_validation STATIC
+  chart_certificate.cpp
   embedding_certificate.cpp
   partition_certificate.cpp
   map_certificate.cpp

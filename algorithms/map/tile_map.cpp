@@ -10,6 +10,7 @@
 #include "algorithms/overlay/overlay.h"
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
+#include "kernel/predicates.h"
 
 namespace ism {
 namespace {
@@ -107,6 +108,15 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
   return out;
 }
 
+// Every face strictly counterclockwise (exact orientation).
+bool all_counterclockwise(const Mesh& mesh, const std::vector<Point_2>& uv) {
+  for (Face_index f : mesh.faces()) {
+    const auto c = face_corners(f, mesh);
+    if (orientation_2(uv[c[0].idx()], uv[c[1].idx()], uv[c[2].idx()]) != Orientation::positive) return false;
+  }
+  return true;
+}
+
 // Union-find over face corners.
 struct CornerSets {
   std::vector<std::uint32_t> parent;
@@ -124,6 +134,7 @@ struct TileSide {
   Mesh mesh;
   Refinement refine;             // tile vertex -> exact place on the original mesh
   std::vector<Point_2> fixed;    // per tile vertex; boundary entries are set
+  std::vector<long> refined_vertex;  // per tile vertex: its refined vertex, -1 for inserted ones
 };
 
 TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id,
@@ -304,6 +315,8 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
   TileSide tile;
   tile.mesh = build_mesh(refined_soup);
   tile.refine = std::move(refine);
+  tile.refined_vertex.assign(tile.mesh.number_of_vertices(), -1);
+  for (std::size_t v = 0; v < refined_of_tile.size(); ++v) tile.refined_vertex[v] = refined_of_tile[v];
   tile.fixed = std::move(fixed);
   return tile;
 }
@@ -357,6 +370,15 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
           z += place.weights[k] * Q(c.z());
         }
         tile[side].mesh.point(v) = Point_3(round_to_double(x), round_to_double(y), round_to_double(z));
+      }
+      if (options.embed) {
+        const TileEmbeddingInput input{patch, side, &tile[side].mesh, tile[side].refined_vertex, &tile[side].fixed};
+        std::vector<Point_2> custom = options.embed(input);
+        if (custom.size() == tile[side].mesh.number_of_vertices() && all_counterclockwise(tile[side].mesh, custom)) {
+          uv[side] = std::move(custom);
+          continue;
+        }
+        ++result.custom_fallbacks;
       }
       DiskMapOptions disk;
       disk.method = options.method;

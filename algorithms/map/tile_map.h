@@ -32,6 +32,18 @@
 
 namespace ism {
 
+// What a custom tile embedding sees: the tile (the patch cut out, both meshes'
+// boundary points inserted), per tile vertex its refined vertex (-1 for a point that
+// only the other mesh has, or a centre added to split a face), and the boundary
+// positions on the circle (set for border vertices, (0, 0) elsewhere).
+struct TileEmbeddingInput {
+  std::size_t patch = 0;
+  int side = 0;  // 0 = A, 1 = B
+  const Mesh* tile = nullptr;
+  std::vector<long> refined_vertex;
+  const std::vector<Point_2>* boundary = nullptr;
+};
+
 struct TileMapOptions {
   DiskMethod method = DiskMethod::eck;  // Kanai's harmonic map
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
@@ -39,6 +51,11 @@ struct TileMapOptions {
   // tiles shaped differently on A and B overlay into up to n * m cells, and a map of
   // tens of millions of cells is better refused than written.
   std::size_t max_cells = 10'000'000;
+  // When set, gives each tile's embedding (positions per tile vertex) instead of the
+  // disk method, e.g. ISM's optimized charts; an empty result, or one that is not
+  // strictly counterclockwise everywhere (exact), falls back to the disk method
+  // (counted in TileMapResult::custom_fallbacks).
+  std::function<std::vector<Point_2>(const TileEmbeddingInput&)> embed;
 };
 
 struct TileMapResult {
@@ -47,6 +64,7 @@ struct TileMapResult {
   std::size_t crossings = 0;
   std::size_t centroid_splits = 0;
   std::vector<std::string> fallbacks;  // per tile side, repair steps of the disk maps
+  std::size_t custom_fallbacks = 0;    // tile sides whose custom embedding was refused
 };
 
 // \pre partition.legal; original_a and original_b are the meshes it was computed on.

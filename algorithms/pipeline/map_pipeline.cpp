@@ -3,10 +3,12 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "algorithms/ism/constrained_simplification.h"
 #include "algorithms/map/map_from_overlay.h"
 #include "algorithms/map/tile_map.h"
 #include "algorithms/overlay/overlay.h"
 #include "kernel/topology.h"
+#include "validation/chart_certificate.h"
 #include "validation/embedding_certificate.h"
 
 namespace ism {
@@ -22,9 +24,9 @@ void report(const MapPipelineOptions& options, const std::string& line) {
 
 using Stage = MapPipelineError::Stage;
 
-void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
-                 MapPipelineResult& out) {
-  auto stage = Clock::now();
+MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
+                              MapPipelineResult& out) {
+  const auto stage = Clock::now();
   report(options, "partitioning from " + std::to_string(pairs.size()) + " features");
   CertifiedPartitionOptions partition_options;
   partition_options.validate = options.validate;
@@ -39,8 +41,13 @@ void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const 
   out.features = pairs.size();
   out.inserted_features = partition.inserted_features;
   out.seconds.emplace_back("partition", seconds_since(stage));
+  return partition;
+}
 
-  stage = Clock::now();
+void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
+                 MapPipelineResult& out) {
+  const MeshPartition partition = partition_stage(a, b, pairs, options, out);
+  auto stage = Clock::now();
   // Informative only (docs/map-format.md); the key order is part of the file's bytes.
   nlohmann::ordered_json recorded;
   recorded["method"] = "kanai";
@@ -61,6 +68,103 @@ void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const 
     throw MapPipelineError(Stage::tiles, 1, e.what());
   }
   out.seconds.emplace_back("tiles", seconds_since(stage));
+}
+
+// The tile embedding from ISM's charts: border vertices on the circle as the tile
+// layout puts them, patch vertices where the optimization left them, the centres the
+// tile adds to split a face at the mean of their neighbours.
+std::vector<Point_2> chart_embedding(const TileEmbeddingInput& in, const std::vector<Point_2>& chart) {
+  const Mesh& tile = *in.tile;
+  std::vector<Point_2> uv(tile.number_of_vertices(), Point_2(0, 0));
+  std::vector<char> known(tile.number_of_vertices(), 0);
+  for (const Vertex_index v : tile.vertices()) {
+    if (tile.is_border(v)) {
+      uv[v.idx()] = (*in.boundary)[v.idx()];
+      known[v.idx()] = 1;
+    } else if (in.refined_vertex[v.idx()] >= 0) {
+      uv[v.idx()] = chart[static_cast<std::size_t>(in.refined_vertex[v.idx()])];
+      known[v.idx()] = 1;
+    }
+  }
+  for (const Vertex_index v : tile.vertices()) {
+    if (known[v.idx()]) continue;
+    double x = 0, y = 0, n = 0;
+    for (const Vertex_index w : CGAL::vertices_around_target(tile.halfedge(v), tile)) {
+      if (!known[w.idx()]) continue;
+      x += uv[w.idx()].x();
+      y += uv[w.idx()].y();
+      n += 1;
+    }
+    if (n > 0) uv[v.idx()] = Point_2(x / n, y / n);
+  }
+  return uv;
+}
+
+void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
+               MapPipelineResult& out) {
+  const MeshPartition partition = partition_stage(a, b, pairs, options, out);
+  MapPipelineResult::IsmReport ism;
+
+  auto stage = Clock::now();
+  std::array<ConstrainedSimplification, 2> simplified;
+  for (int s = 0; s < 2; ++s) {
+    report(options, std::string("simplifying mesh ") + (s == 0 ? "A" : "B") + " to its base mesh");
+    SimplificationOptions simplification;
+    simplification.progress = options.progress;
+    simplified[s] = simplify_to_base(partition, s, simplification);
+    if (!simplified[s].reached_base)
+      throw MapPipelineError(Stage::simplification, s,
+                             std::to_string(simplified[s].remaining_vertices) +
+                                 " vertices cannot be collapsed without breaking the partition (link condition)");
+    ism.strict_collapses[s] = simplified[s].strict_collapses;
+    ism.relaxed_collapses[s] = simplified[s].relaxed_collapses;
+  }
+  out.seconds.emplace_back("simplify", seconds_since(stage));
+
+  stage = Clock::now();
+  report(options, "coarse-to-fine optimization");
+  CoarseToFineOptions c2f;
+  c2f.metric = options.metric;
+  c2f.validate = options.ism_validate;
+  c2f.certify_region = [](const std::vector<std::array<Point_2, 3>>& triangles) {
+    return certify_chart_region(triangles).valid;
+  };
+  c2f.progress = options.progress;
+  CoarseToFineResult optimized;
+  try {
+    optimized = optimize_coarse_to_fine(partition, simplified, c2f);
+  } catch (const PreconditionError& e) {
+    throw MapPipelineError(Stage::optimization, 1, e.what());
+  }
+  out.seconds.emplace_back("optimize", seconds_since(stage));
+
+  stage = Clock::now();
+  nlohmann::ordered_json recorded;
+  recorded["method"] = "ism";
+  recorded["metric"] = options.metric == IsmMetric::stretch ? "stretch" : "conformal";
+  recorded["features"] = pairs.size();
+  recorded["inserted_features"] = partition.inserted_features;
+  TileMapOptions tile_options;
+  tile_options.method = options.disk_method;
+  tile_options.max_cells = options.max_cells;
+  tile_options.progress = options.progress;
+  tile_options.embed = [&optimized](const TileEmbeddingInput& in) {
+    return chart_embedding(in, optimized.chart[static_cast<std::size_t>(in.side)]);
+  };
+  report(options, "overlaying the optimized charts of " + std::to_string(partition.patches.size()) + " patches");
+  try {
+    TileMapResult tiles = map_tiles(partition, a, b, recorded.dump(), tile_options);
+    out.map = std::move(tiles.map);
+    out.crossings = tiles.crossings;
+    out.centroid_splits = tiles.centroid_splits;
+    ism.tile_fallbacks = tiles.custom_fallbacks;
+  } catch (const PreconditionError& e) {
+    throw MapPipelineError(Stage::tiles, 1, e.what());
+  }
+  out.seconds.emplace_back("tiles", seconds_since(stage));
+  optimized.chart = {};
+  ism.optimization = std::move(optimized);
+  out.ism = std::move(ism);
 }
 
 std::vector<Point_3> certified_sphere_map(const Mesh& mesh, int side, SphereMethod method) {
@@ -107,6 +211,8 @@ std::string problem_text(Stage stage, const std::string& other, const std::strin
   switch (stage) {
     case Stage::partition: return "cannot be partitioned consistently with " + other + tail;
     case Stage::partition_legality: return "the partition with " + other + " is not legal" + tail;
+    case Stage::simplification: return "cannot be simplified to the base mesh of its partition with " + other + tail;
+    case Stage::optimization: return "the coarse-to-fine optimization with " + other + " failed" + tail;
     case Stage::tiles: return "the tile maps with " + other + " failed" + tail;
     case Stage::sphere_topology: return "--method sphere needs a closed genus-0 mesh (use --method kanai)";
     case Stage::sphere_map: return "no certified sphere map" + tail;
@@ -120,10 +226,18 @@ std::string problem_text(Stage stage, const std::string& other, const std::strin
 MapMethod map_method_from_string(const std::string& name) {
   if (name == "kanai") return MapMethod::kanai;
   if (name == "sphere") return MapMethod::sphere;
-  throw PreconditionError("unknown map method '" + name + "' (kanai, sphere)");
+  if (name == "ism") return MapMethod::ism;
+  throw PreconditionError("unknown map method '" + name + "' (ism, kanai, sphere)");
 }
 
-std::string to_string(MapMethod method) { return method == MapMethod::kanai ? "kanai" : "sphere"; }
+std::string to_string(MapMethod method) {
+  switch (method) {
+    case MapMethod::kanai: return "kanai";
+    case MapMethod::sphere: return "sphere";
+    case MapMethod::ism: return "ism";
+  }
+  return "?";
+}
 
 MapPipelineError::MapPipelineError(Stage stage, int mesh, std::string detail)
     : PreconditionError(std::string("mesh ") + (mesh == 0 ? "A: " : "B: ") +
@@ -139,10 +253,11 @@ InputError describe_failure(const MapPipelineError& e, const std::string& file_a
 MapPipelineResult compute_map(const Mesh& a, const Mesh& b, const FeaturePairs& features,
                               const MapPipelineOptions& options) {
   MapPipelineResult out;
-  if (options.method == MapMethod::kanai)
-    build_kanai(a, b, features, options, out);
-  else
-    build_sphere(a, b, options, out);
+  switch (options.method) {
+    case MapMethod::kanai: build_kanai(a, b, features, options, out); break;
+    case MapMethod::ism: build_ism(a, b, features, options, out); break;
+    case MapMethod::sphere: build_sphere(a, b, options, out); break;
+  }
   const auto stage = Clock::now();
   report(options, "certifying " + std::to_string(out.map.cell_count()) + " cells");
   out.certificate = certify_map(out.map);

@@ -12,16 +12,23 @@
 //    features (Schreiner et al. 2004 slides 11-12, certified legal), each pair of tiles
 //    embedded in one disk and overlaid exactly, stitched into one mutual tessellation
 //    (Kanai et al. 2000);
+//  - ism (any genus, closed or with boundary): Schreiner et al. 2004: the certified
+//    partition, constrained simplification of both meshes to base meshes of identical
+//    connectivity, the coarse-to-fine symmetric-stretch optimization certified at every
+//    step (algorithms/ism/coarse_to_fine.h), then the optimized charts overlaid exactly
+//    patch by patch into one mutual tessellation;
 //  - sphere (closed genus 0): both meshes mapped to the sphere (certified) and overlaid
 //    exactly (Alexa 2002, sections 3.2 and 4.4); features are not used.
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "algorithms/ism/coarse_to_fine.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "algorithms/partition/feature_input.h"
@@ -33,7 +40,7 @@
 
 namespace ism {
 
-enum class MapMethod { kanai, sphere };
+enum class MapMethod { kanai, sphere, ism };
 MapMethod map_method_from_string(const std::string& name);  // PreconditionError for an unknown name
 std::string to_string(MapMethod method);
 
@@ -41,7 +48,9 @@ struct MapPipelineOptions {
   MapMethod method = MapMethod::kanai;
   DiskMethod disk_method = DiskMethod::eck;                // kanai: Kanai's harmonic tile maps
   SphereMethod sphere_method = SphereMethod::automatic;    // sphere: first certified method
-  StepValidation validate = StepValidation::end;           // kanai
+  StepValidation validate = StepValidation::end;           // kanai: the partition's certificate
+  IsmMetric metric = IsmMetric::stretch;                   // ism: the energy optimized
+  IsmValidation ism_validate = IsmValidation::every_step;  // ism: certify every split and move
   std::size_t max_cells = 10'000'000;                      // kanai: refuse larger maps
   std::function<void(const std::string&)> progress;        // one line per event, may be empty
 };
@@ -50,7 +59,8 @@ struct MapPipelineOptions {
 // (what()) names the meshes as "A" and "B".
 class MapPipelineError : public PreconditionError {
  public:
-  enum class Stage { partition, partition_legality, tiles, sphere_topology, sphere_map, sphere_overlay };
+  enum class Stage { partition, partition_legality, simplification, optimization, tiles, sphere_topology, sphere_map,
+                     sphere_overlay };
   MapPipelineError(Stage stage, int mesh, std::string detail);
   Stage stage() const { return stage_; }
   int mesh() const { return mesh_; }
@@ -72,6 +82,14 @@ struct MapPipelineResult {
   std::size_t features = 0;    // given (0 for the sphere method)
   std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
   std::vector<std::pair<std::string, double>> seconds;  // per stage in order, "certify" last
+  // ism: the simplification's collapses per side and the coarse-to-fine statistics
+  // (charts cleared).
+  struct IsmReport {
+    std::array<std::size_t, 2> strict_collapses{}, relaxed_collapses{};
+    CoarseToFineResult optimization;
+    std::size_t tile_fallbacks = 0;  // tiles embedded by the disk method instead of the charts
+  };
+  std::optional<IsmReport> ism;
 };
 
 // \pre for kanai: `features` passed check_features and the meshes check_partitionable

@@ -24,8 +24,33 @@ struct MapArgs {
   FeatureFiles features;
   bool json = false, write_uncertified = false;
   std::size_t max_cells = 10'000'000;
-  std::string validate = "end";
+  std::string validate;  // empty: every-step for ism, end for kanai
+  std::string metric = "stretch";
 };
+
+nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
+  nlohmann::ordered_json j;
+  j["collapses_a"] = {{"strict", r.strict_collapses[0]}, {"relaxed", r.relaxed_collapses[0]}};
+  j["collapses_b"] = {{"strict", r.strict_collapses[1]}, {"relaxed", r.relaxed_collapses[1]}};
+  const CoarseToFineResult& o = r.optimization;
+  j["splits"] = o.splits;
+  j["moves_accepted"] = o.moves_accepted;
+  j["moves_rejected"] = o.moves_rejected;
+  j["steps_certified"] = o.steps_certified;
+  j["certification_failures"] = o.certification_failures;
+  j["repairs"] = o.repairs;
+  j["tile_fallbacks"] = r.tile_fallbacks;
+  j["stretch_unoptimized"] = o.stretch_unoptimized;
+  j["stretch_optimized"] = o.stretch_final;
+  nlohmann::ordered_json levels = nlohmann::ordered_json::array();
+  for (const CoarseToFineLevel& l : o.levels)
+    levels.push_back({{"vertices_a", l.vertices_a}, {"vertices_b", l.vertices_b}, {"splits", l.splits},
+                      {"moves_accepted", l.moves_accepted}, {"moves_rejected", l.moves_rejected},
+                      {"steps_certified", l.steps_certified}, {"repairs", l.repairs},
+                      {"stretch_before", l.stretch_before_sweep}, {"stretch_after", l.stretch_after_sweep}});
+  j["levels"] = levels;
+  return j;
+}
 
 int run_map(const MapArgs& args) {
   const Stopwatch total;
@@ -40,10 +65,14 @@ int run_map(const MapArgs& args) {
   options.disk_method = disk_method_from_string(args.disk_method);
   options.sphere_method = sphere_method_from_string(args.sphere_method);
   options.validate = args.validate == "every-step" ? StepValidation::every_step : StepValidation::end;
+  options.metric = args.metric == "conformal" ? IsmMetric::conformal : IsmMetric::stretch;
+  options.ism_validate = args.validate == "end"      ? IsmValidation::end
+                         : args.validate == "levels" ? IsmValidation::levels
+                                                     : IsmValidation::every_step;
   options.max_cells = args.max_cells;
   options.progress = [](const std::string& line) { std::cerr << "map: " << line << "\n"; };
   FeaturePairs features;
-  if (options.method == MapMethod::kanai)
+  if (options.method != MapMethod::sphere)
     features = read_feature_correspondence(args.features, mesh_a, args.a, mesh_b, args.b);
   MapPipelineResult build;
   try {
@@ -71,6 +100,7 @@ int run_map(const MapArgs& args) {
     j["centroid_splits"] = build.centroid_splits;
     j["certified"] = certificate.valid;
     j["certificate"] = certificate_summary(certificate);
+    if (build.ism) j["ism"] = ism_summary(*build.ism);
     nlohmann::ordered_json seconds;
     seconds["read"] = read_seconds;
     for (const auto& [name, value] : build.seconds) seconds[name] = value;
@@ -97,16 +127,22 @@ void add_map_command(CLI::App& app, Action& run) {
   CLI::App* cmd = app.add_subcommand("map", "compute and certify a bijective map between two meshes");
   cmd->add_option("A", args->a, "first mesh (OBJ, OFF, PLY, STL)")->required();
   cmd->add_option("B", args->b, "second mesh, same genus and boundary count")->required();
-  cmd->add_option("--method", args->method, "kanai (any genus, needs features) or sphere (closed genus 0)")
-      ->capture_default_str()->check(CLI::IsMember({"kanai", "sphere"}));
+  cmd->add_option("--method", args->method,
+                  "ism (Schreiner et al. 2004, any genus, needs features), kanai (tile maps, any genus, needs "
+                  "features) or sphere (closed genus 0)")
+      ->capture_default_str()->check(CLI::IsMember({"ism", "kanai", "sphere"}));
+  cmd->add_option("--metric", args->metric, "ism: the energy optimized, stretch (symmetric L2) or conformal")
+      ->capture_default_str()->check(CLI::IsMember({"stretch", "conformal"}));
   add_feature_options(*cmd, args->features);
   cmd->add_option("--disk-method", args->disk_method, "tile embedding: eck, tutte, floater, harmonic, meanvalue, area")
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));
   cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, simplify, tutte-lift")
       ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "simplify", "tutte-lift"}));
   cmd->add_option("--validate", args->validate,
-                  "kanai: certify the partition's legality at the end or after every accepted path")
-      ->capture_default_str()->check(CLI::IsMember({"end", "every-step"}));
+                  "ism: certify every split and move exactly (every-step, the default), each level (levels) or "
+                  "only the final map (end); kanai: the partition's legality at the end (default) or after every "
+                  "accepted path (every-step)")
+      ->check(CLI::IsMember({"end", "every-step", "levels"}));
   cmd->add_option("--max-cells", args->max_cells, "kanai: refuse a map with more cells than this")
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "the map file to write (.ismap, docs/map-format.md)")->required();

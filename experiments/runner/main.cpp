@@ -57,7 +57,7 @@ PairResult run_pair(const PairSpec& pair) {
     options.method = map_method_from_string(pair.method);
     options.progress = [&pair](const std::string& line) { std::cerr << "experiments: " << pair.name << ": " << line << "\n"; };
     FeaturePairs features;
-    if (options.method == MapMethod::kanai)
+    if (options.method != MapMethod::sphere)
       features = read_feature_correspondence({pair.features, pair.landmarks_a, pair.landmarks_b}, mesh_a, pair.mesh_a,
                                              mesh_b, pair.mesh_b);
     MapPipelineResult build;

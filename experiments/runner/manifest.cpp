@@ -39,8 +39,8 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     pair.name = f[0];
     pair.method = f[1];
     pair.line = line;
-    if (pair.method != "kanai" && pair.method != "sphere")
-      throw bad("method '" + pair.method + "' is neither kanai nor sphere");
+    if (pair.method != "ism" && pair.method != "kanai" && pair.method != "sphere")
+      throw bad("method '" + pair.method + "' is not ism, kanai or sphere");
     if (!names.insert(pair.name).second) throw bad("the name '" + pair.name + "' is used twice");
     pair.mesh_a = resolve(f[2]);
     pair.mesh_b = resolve(f[3]);
@@ -53,7 +53,8 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
       throw bad("after the meshes want 'features FILE' or 'landmarks LA LB'");
     }
     const bool has_features = f.size() > 4;
-    if (pair.method == "kanai" && !has_features) throw bad("kanai needs 'features FILE' or 'landmarks LA LB'");
+    if (pair.method != "sphere" && !has_features)
+      throw bad(pair.method + " needs 'features FILE' or 'landmarks LA LB'");
     if (pair.method == "sphere" && has_features) throw bad("sphere takes no features");
     pairs.push_back(std::move(pair));
   }

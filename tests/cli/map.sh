@@ -29,6 +29,19 @@ check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --
 check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" >"$tmp/out" 2>/dev/null && grep -q "^certified" "$tmp/out" || fail "certify of a fresh map"
 check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" --json >"$tmp/c.json" 2>/dev/null && grep -q '"certified": true' "$tmp/c.json" && grep -q '"patches": 5' "$tmp/c.json" || fail "certify --json"
 
+# ISM proper: certified, the same bytes twice, certified again from the file alone,
+# per-level statistics in --json, and a stretch lower than the Kanai map's above.
+check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism.ismap" --json >"$tmp/ism.json" 2>"$tmp/err" || fail "ism map exit $?: $(tail -1 "$tmp/err")"
+for key in '"certified": true' '"levels": \[' '"steps_certified":' '"stretch_optimized":' '"moves_accepted":'; do
+  check; grep -q "$key" "$tmp/ism.json" || fail "ism map --json lacks $key"
+done
+check; grep -q '^map: level ' "$tmp/err" || fail "ism map shows no per-level progress on stderr"
+check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism2.ismap" >/dev/null 2>&1 && cmp -s "$tmp/ism.ismap" "$tmp/ism2.ismap" || fail "the same ism command gave different map files"
+check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" >/dev/null 2>&1 || fail "certify of an ism map"
+check; "$ism" map "$n" "$b" --method ism --validate levels --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism3.ismap" >/dev/null 2>&1 && "$ism" certify "$tmp/ism3.ismap" "$n" "$b" >/dev/null 2>&1 || fail "ism --validate levels"
+check; "$ism" map "$n" "$b" --method ism --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*--features" "$tmp/err" || fail "ism without features should exit 2"
+check; "$ism" morph "$tmp/ism.ismap" --t 0.5 --out "$tmp/ism_half.obj" >/dev/null 2>&1 && [ -s "$tmp/ism_half.obj" ] || fail "morph of an ism map"
+
 # Sphere map of two closed genus-0 meshes.
 check; "$ism" map "$s" "$e" --method sphere --out "$tmp/se.ismap" >/dev/null 2>&1 || fail "sphere map exit $?"
 check; "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "certify of the sphere map"

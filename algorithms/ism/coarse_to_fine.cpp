@@ -1,0 +1,959 @@
+#include "algorithms/ism/coarse_to_fine.h"
+
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+#include <tuple>
+
+#include "kernel/error.h"
+#include "kernel/predicates.h"
+
+namespace ism {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double infinite = std::numeric_limits<double>::infinity();
+using Triangle_2 = std::array<Point_2, 3>;
+
+// ---------------------------------------------------------------------------------
+// Small planar geometry in doubles (energies only; decisions are exact elsewhere).
+
+double signed_area(const Point_2& a, const Point_2& b, const Point_2& c) {
+  return 0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x()));
+}
+
+// Area of the intersection of two counterclockwise triangles (Sutherland-Hodgman).
+double overlap_area(const Triangle_2& t, const Triangle_2& clip) {
+  std::array<Point_2, 12> buffer_a, buffer_b;
+  std::size_t n = 3;
+  for (int k = 0; k < 3; ++k) buffer_a[k] = t[k];
+  Point_2* in = buffer_a.data();
+  Point_2* out = buffer_b.data();
+  for (int e = 0; e < 3 && n > 0; ++e) {
+    const Point_2 &a = clip[e], &b = clip[(e + 1) % 3];
+    const double ex = b.x() - a.x(), ey = b.y() - a.y();
+    auto side = [&](const Point_2& p) { return ex * (p.y() - a.y()) - ey * (p.x() - a.x()); };
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point_2 &p = in[i], &q = in[(i + 1) % n];
+      const double sp = side(p), sq = side(q);
+      if (sp >= 0) out[m++] = p;
+      if ((sp >= 0) != (sq >= 0) && m < 12) {
+        const double s = sp / (sp - sq);
+        out[m++] = Point_2(p.x() + s * (q.x() - p.x()), p.y() + s * (q.y() - p.y()));
+      }
+    }
+    std::swap(in, out);
+    n = m;
+  }
+  double area = 0;
+  for (std::size_t i = 0; i + 2 < n + 0 && n >= 3; ++i) area += signed_area(in[0], in[i + 1], in[i + 2]);
+  return area;
+}
+
+// The first fundamental form, in chart coordinates, of the affine map from a chart
+// triangle to its 3D triangle: G = E^-T (P^T P) E^-1, E and P the edge matrices.
+struct Metric {
+  double g11 = 0, g12 = 0, g22 = 0;
+  double det() const { return g11 * g22 - g12 * g12; }
+};
+
+std::optional<Metric> metric(const Triangle_2& chart, const std::array<Point_3, 3>& space) {
+  const double e11 = chart[1].x() - chart[0].x(), e21 = chart[1].y() - chart[0].y();
+  const double e12 = chart[2].x() - chart[0].x(), e22 = chart[2].y() - chart[0].y();
+  const double det_e = e11 * e22 - e12 * e21;
+  if (!(det_e > 0)) return std::nullopt;
+  const Vector_3 a = space[1] - space[0], b = space[2] - space[0];
+  const double m11 = a * a, m12 = a * b, m22 = b * b;
+  // E^-1 = [e22 -e12; -e21 e11] / det_e.
+  const double i11 = e22 / det_e, i12 = -e12 / det_e, i21 = -e21 / det_e, i22 = e11 / det_e;
+  // G = I^T M I.
+  const double t11 = m11 * i11 + m12 * i21, t12 = m11 * i12 + m12 * i22;
+  const double t21 = m12 * i11 + m22 * i21, t22 = m12 * i12 + m22 * i22;
+  return Metric{i11 * t11 + i21 * t21, i11 * t12 + i21 * t22, i12 * t12 + i22 * t22};
+}
+
+// tr(G^-1 H).
+double trace_of_quotient(const Metric& g, const Metric& h) {
+  const double d = g.det();
+  return (g.g22 * h.g11 - 2 * g.g12 * h.g12 + g.g11 * h.g22) / d;
+}
+
+// ---------------------------------------------------------------------------------
+// A uniform grid of face ids over the chart square [-1.01, 1.01]^2, one per patch and
+// side, so that a triangle finds the other mesh's triangles it overlaps.
+
+class FaceGrid {
+ public:
+  explicit FaceGrid(int resolution = 1) : n_(resolution), cells_(static_cast<std::size_t>(n_) * n_) {}
+
+  std::array<int, 4> range(const Triangle_2& t) const {
+    double x0 = t[0].x(), x1 = x0, y0 = t[0].y(), y1 = y0;
+    for (int k = 1; k < 3; ++k) {
+      x0 = std::min(x0, t[k].x()), x1 = std::max(x1, t[k].x());
+      y0 = std::min(y0, t[k].y()), y1 = std::max(y1, t[k].y());
+    }
+    return {cell(x0), cell(x1), cell(y0), cell(y1)};
+  }
+  void insert(std::uint32_t face, const std::array<int, 4>& r) {
+    for (int i = r[0]; i <= r[1]; ++i)
+      for (int j = r[2]; j <= r[3]; ++j) cells_[static_cast<std::size_t>(i) * n_ + j].push_back(face);
+  }
+  void erase(std::uint32_t face, const std::array<int, 4>& r) {
+    for (int i = r[0]; i <= r[1]; ++i)
+      for (int j = r[2]; j <= r[3]; ++j) {
+        auto& list = cells_[static_cast<std::size_t>(i) * n_ + j];
+        const auto it = std::find(list.begin(), list.end(), face);
+        if (it != list.end()) {
+          *it = list.back();
+          list.pop_back();
+        }
+      }
+  }
+  template <class Visit>
+  void query(const std::array<int, 4>& r, Visit&& visit) const {
+    for (int i = r[0]; i <= r[1]; ++i)
+      for (int j = r[2]; j <= r[3]; ++j)
+        for (const std::uint32_t f : cells_[static_cast<std::size_t>(i) * n_ + j]) visit(f);
+  }
+
+ private:
+  int cell(double x) const {
+    const int c = static_cast<int>(std::floor((x + 1.01) / 2.02 * n_));
+    return std::clamp(c, 0, n_ - 1);
+  }
+  int n_;
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
+// ---------------------------------------------------------------------------------
+// One mesh's current level drawn in the patch charts.
+
+// A piece of a face as drawn: its chart triangle and the 3D triangle it maps to.
+struct Piece {
+  Triangle_2 chart;
+  std::array<Point_3, 3> space;
+};
+
+struct PatchFrame {
+  std::array<std::uint32_t, 3> corner{};  // feature ids, counterclockwise
+  std::array<std::uint32_t, 3> path{};    // side k runs from corner k to corner k + 1 along path[k]
+  std::array<bool, 3> reversed{};
+};
+
+class Drawing {
+ public:
+  Drawing(const MeshPartition& partition, int side, const ConstrainedSimplification& simplified,
+          const std::vector<PatchFrame>& frames)
+      : s_(simplified), frames_(&frames), level_(level_after(simplified.pm, simplified.pm.collapses.size())) {
+    const PartitionSide& part = partition.side[side];
+    const std::size_t n = s_.pm.points.size();
+    chart_.assign(n, Point_2(0, 0));
+    vertex_path_.assign(n, -1);
+    fraction_.assign(n, 0.0);
+    vertex_patch_.assign(n, -1);
+    for (std::size_t p = 0; p < part.path_vertices.size(); ++p) {
+      const std::vector<std::uint32_t>& chain = part.path_vertices[p];
+      // Arc-length fractions, as the tile layout computes them.
+      std::vector<double> s(chain.size(), 0.0);
+      for (std::size_t k = 1; k < chain.size(); ++k)
+        s[k] = s[k - 1] + std::sqrt(CGAL::to_double(CGAL::squared_distance(s_.pm.points[chain[k - 1]], s_.pm.points[chain[k]])));
+      const double total = s.back();
+      for (std::size_t k = 1; k + 1 < chain.size(); ++k) {
+        vertex_path_[chain[k]] = static_cast<int>(p);
+        fraction_[chain[k]] = s[k] / total;
+      }
+    }
+    alive_on_path_.resize(part.path_vertices.size());
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (vertex_path_[v] >= 0 && level_.vertex_alive(v))
+        alive_on_path_[static_cast<std::size_t>(vertex_path_[v])].insert({fraction_[v], v});
+    for (std::uint32_t f = 0; f < s_.pm.faces.size(); ++f)
+      for (const std::uint32_t v : s_.pm.faces[f])
+        if (is_patch_vertex(v)) vertex_patch_[v] = s_.face_patch[f];
+    std::vector<std::size_t> patch_faces(frames.size(), 0);
+    for (const int p : s_.face_patch) ++patch_faces[static_cast<std::size_t>(p)];
+    for (std::size_t p = 0; p < frames.size(); ++p)
+      grids_.emplace_back(std::clamp(static_cast<int>(std::sqrt(static_cast<double>(patch_faces[p])) / 2), 1, 64));
+    face_range_.assign(s_.pm.faces.size(), {0, -1, 0, -1});
+    for (const auto& [f, corners] : level_.live_face_list()) {
+      (void)corners;
+      register_face(f);
+      total_area_ += area_3(f);
+    }
+  }
+
+  // The other mesh's drawing: its path points cut this mesh's boundary faces.
+  void set_other(const Drawing* other) { other_ = other; }
+
+  const MeshLevel& level() const { return level_; }
+  const ConstrainedSimplification& simplified() const { return s_; }
+  bool is_patch_vertex(std::uint32_t v) const { return s_.vertex_feature[v] < 0 && vertex_path_[v] < 0; }
+  int patch_of_face(std::uint32_t f) const { return s_.face_patch[f]; }
+  int patch_of_vertex(std::uint32_t v) const { return vertex_patch_[v]; }
+  const Point_3& point(std::uint32_t v) const { return s_.pm.points[v]; }
+  double total_area() const { return total_area_; }
+  std::vector<Point_2>& charts() { return chart_; }
+  const FaceGrid& grid(int patch) const { return grids_[static_cast<std::size_t>(patch)]; }
+
+  // Where vertex v sits in patch p's chart.
+  Point_2 position(std::uint32_t v, int patch) const {
+    const PatchFrame& frame = (*frames_)[static_cast<std::size_t>(patch)];
+    if (s_.vertex_feature[v] >= 0) {
+      for (int k = 0; k < 3; ++k)
+        if (frame.corner[k] == static_cast<std::uint32_t>(s_.vertex_feature[v])) return on_circle(k, 0.0);
+      throw PreconditionError("ISM: a feature is not a corner of its face's patch");
+    }
+    if (vertex_path_[v] >= 0) {
+      for (int k = 0; k < 3; ++k)
+        if (frame.path[k] == static_cast<std::uint32_t>(vertex_path_[v]))
+          return on_circle(k, frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v]);
+      throw PreconditionError("ISM: a path vertex is not on a side of its face's patch");
+    }
+    return chart_[v];
+  }
+
+  Triangle_2 chart_triangle(std::uint32_t f) const {
+    const FaceCorners& c = level_.faces()[f];
+    const int p = patch_of_face(f);
+    return {position(c[0], p), position(c[1], p), position(c[2], p)};
+  }
+  std::array<Point_3, 3> space_triangle(std::uint32_t f) const {
+    const FaceCorners& c = level_.faces()[f];
+    return {point(c[0]), point(c[1]), point(c[2])};
+  }
+  double area_3(std::uint32_t f) const {
+    const auto t = space_triangle(f);
+    return 0.5 * std::sqrt(CGAL::cross_product(t[1] - t[0], t[2] - t[0]).squared_length());
+  }
+
+  // The chart point of a recorded place (a face of the current, coarser level).
+  Point_2 place_position(const SurfacePoint& place) const {
+    const auto& in_face = std::get<SurfacePoint::InFace>(place.where);
+    const std::uint32_t f = static_cast<std::uint32_t>(in_face.face.idx());
+    const Triangle_2 t = chart_triangle(f);
+    const double w0 = in_face.weights[0], w1 = in_face.weights[1], w2 = in_face.weights[2], sum = w0 + w1 + w2;
+    return {(w0 * t[0].x() + w1 * t[1].x() + w2 * t[2].x()) / sum, (w0 * t[0].y() + w1 * t[1].y() + w2 * t[2].y()) / sum};
+  }
+
+  void register_face(std::uint32_t f) {
+    face_range_[f] = grids_[static_cast<std::size_t>(patch_of_face(f))].range(drawn_bounds(f));
+    grids_[static_cast<std::size_t>(patch_of_face(f))].insert(f, face_range_[f]);
+  }
+  void unregister_face(std::uint32_t f) {
+    grids_[static_cast<std::size_t>(patch_of_face(f))].erase(f, face_range_[f]);
+    face_range_[f] = {0, -1, 0, -1};
+  }
+
+  // Applies the next vertex split; the new vertex, if a patch vertex, at its place.
+  std::uint32_t split(const VertexSplit& vs) {
+    const std::uint32_t u = vs.removed;
+    if (is_patch_vertex(u)) chart_[u] = place_position(vs.place);  // on the coarser level, before the split
+    if (vertex_path_[u] >= 0) alive_on_path_[static_cast<std::size_t>(vertex_path_[u])].insert({fraction_[u], u});
+    for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
+      unregister_face(c.face);
+      total_area_ -= area_3(c.face);
+    }
+    level_.split(vs);
+    for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
+      register_face(c.face);
+      total_area_ += area_3(c.face);
+    }
+    for (const VertexSplit::RemovedFace& r : vs.removed_faces) {
+      register_face(r.face);
+      total_area_ += area_3(r.face);
+    }
+    return u;
+  }
+
+  // Moves patch vertex u to x, keeping the grid current.
+  void move(std::uint32_t u, const Point_2& x) {
+    for (const std::uint32_t f : level_.incident_faces(u)) unregister_face(f);
+    chart_[u] = x;
+    for (const std::uint32_t f : level_.incident_faces(u)) register_face(f);
+  }
+
+  // The face as the tile layout will draw it: its triangle, and where an edge lies on
+  // the patch boundary, the other mesh's path points on the arc between its ends
+  // (tile_map inserts them the same way: a fan from the opposite corner when one edge
+  // has points, from the face's centre when several do).
+  std::vector<Piece> pieces(std::uint32_t f) const {
+    const FaceCorners& c = level_.faces()[f];
+    const int patch = patch_of_face(f);
+    std::array<std::vector<std::pair<Point_2, Point_3>>, 3> inserted;
+    int sides_with_points = 0, the_side = -1;
+    for (int k = 0; k < 3; ++k) {
+      inserted[k] = boundary_points(c[k], c[(k + 1) % 3], f, patch);
+      if (!inserted[k].empty()) ++sides_with_points, the_side = k;
+    }
+    const Triangle_2 t = chart_triangle(f);
+    const std::array<Point_3, 3> x = space_triangle(f);
+    if (sides_with_points == 0) return {Piece{t, x}};
+    std::vector<std::pair<Point_2, Point_3>> polygon;
+    for (int k = 0; k < 3; ++k) {
+      polygon.emplace_back(t[k], x[k]);
+      polygon.insert(polygon.end(), inserted[k].begin(), inserted[k].end());
+    }
+    std::vector<Piece> out;
+    if (sides_with_points == 1) {
+      // Fan from the corner opposite the side with points.
+      const int apex = (the_side + 2) % 3;
+      const std::size_t a = static_cast<std::size_t>(
+          std::find_if(polygon.begin(), polygon.end(), [&](const auto& q) { return q.first == t[apex]; }) - polygon.begin());
+      for (std::size_t j = 1; j + 1 < polygon.size(); ++j) {
+        const auto& p = polygon[(a + j) % polygon.size()];
+        const auto& q = polygon[(a + j + 1) % polygon.size()];
+        out.push_back({{t[apex], p.first, q.first}, {x[apex], p.second, q.second}});
+      }
+      return out;
+    }
+    double cx = 0, cy = 0;
+    for (const auto& q : polygon) cx += q.first.x(), cy += q.first.y();
+    const Point_2 centre(cx / static_cast<double>(polygon.size()), cy / static_cast<double>(polygon.size()));
+    const Point_3 middle = CGAL::centroid(x[0], x[1], x[2]);
+    for (std::size_t j = 0; j < polygon.size(); ++j) {
+      const auto& p = polygon[j];
+      const auto& q = polygon[(j + 1) % polygon.size()];
+      out.push_back({{centre, p.first, q.first}, {middle, p.second, q.second}});
+    }
+    return out;
+  }
+
+  // A box that holds the face as drawn, whatever points the other mesh inserts: the
+  // triangle and, for a boundary edge, the arc between its ends.
+  Triangle_2 drawn_bounds(std::uint32_t f) const {
+    const Triangle_2 t = chart_triangle(f);
+    double x0 = t[0].x(), x1 = x0, y0 = t[0].y(), y1 = y0;
+    auto grow = [&](const Point_2& p) {
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    };
+    for (const Point_2& p : t) grow(p);
+    const FaceCorners& c = level_.faces()[f];
+    for (int k = 0; k < 3; ++k) {
+      const auto ends = boundary_edge_fractions(c[k], c[(k + 1) % 3], f, patch_of_face(f));
+      if (!ends) continue;
+      const auto& [side, a, b] = *ends;
+      for (int j = 1; j < 8; ++j) {
+        const double q = a + (b - a) * j / 8.0;
+        // Chords of an eighth of the arc and the arc's bulge: 1 / cos(pi / 24) < 1.01.
+        const Point_2 p = on_circle(side, q);
+        grow(Point_2(p.x() * 1.01, p.y() * 1.01));
+      }
+    }
+    return {Point_2(x0, y0), Point_2(x1, y0), Point_2(x1, y1)};
+  }
+
+ private:
+  // When edge (a, b) of face f lies on patch `patch`'s boundary (a path edge): the side
+  // of the patch and the fractions along that side of a and b.
+  std::optional<std::tuple<int, double, double>> boundary_edge_fractions(std::uint32_t a, std::uint32_t b,
+                                                                         std::uint32_t f, int patch) const {
+    if (is_patch_vertex(a) || is_patch_vertex(b)) return std::nullopt;
+    // A boundary edge of the patch has no other face of this patch.
+    for (const std::uint32_t g : level_.incident_faces(a)) {
+      if (g == f || patch_of_face(g) != patch) continue;
+      const FaceCorners& c = level_.faces()[g];
+      if (c[0] == b || c[1] == b || c[2] == b) return std::nullopt;
+    }
+    const int path = vertex_path_[a] >= 0 ? vertex_path_[a] : vertex_path_[b];
+    const PatchFrame& frame = (*frames_)[static_cast<std::size_t>(patch)];
+    for (int k = 0; k < 3; ++k) {
+      if (path >= 0 && frame.path[k] != static_cast<std::uint32_t>(path)) continue;
+      // Both ends on side k: fractions along the side (corner k at 0, corner k + 1 at 1).
+      const auto fa = fraction_on_side(a, b, k, frame), fb = fraction_on_side(b, a, k, frame);
+      if (fa && fb) return std::make_tuple(k, *fa, *fb);
+    }
+    return std::nullopt;
+  }
+
+  // The fraction along side k of patch frame of vertex v, an end of a boundary edge
+  // whose other end is w; nothing when v is not on that side.
+  std::optional<double> fraction_on_side(std::uint32_t v, std::uint32_t w, int k, const PatchFrame& frame) const {
+    if (vertex_path_[v] >= 0) {
+      if (frame.path[k] != static_cast<std::uint32_t>(vertex_path_[v])) return std::nullopt;
+      return frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v];
+    }
+    const int feature = s_.vertex_feature[v];
+    if (feature < 0) return std::nullopt;
+    const bool at_start = frame.corner[k] == static_cast<std::uint32_t>(feature);
+    const bool at_end = frame.corner[(k + 1) % 3] == static_cast<std::uint32_t>(feature);
+    if (at_start && !at_end) return 0.0;
+    if (at_end && !at_start) return 1.0;
+    if (!at_start && !at_end) return std::nullopt;
+    // A loop side (both corners this feature): decided by the other end.
+    const std::optional<double> other = vertex_path_[w] >= 0 ? fraction_on_side(w, v, k, frame) : std::nullopt;
+    return other && *other > 0.5 ? 1.0 : 0.0;
+  }
+
+  // The other mesh's alive path points strictly between the ends of boundary edge
+  // (a, b) of face f, in order from a to b, with their chart point and their 3D point
+  // on this mesh's edge at the same fraction of the path.
+  std::vector<std::pair<Point_2, Point_3>> boundary_points(std::uint32_t a, std::uint32_t b, std::uint32_t f,
+                                                           int patch) const {
+    std::vector<std::pair<Point_2, Point_3>> out;
+    if (!other_) return out;
+    const auto ends = boundary_edge_fractions(a, b, f, patch);
+    if (!ends) return out;
+    const auto& [k, fa, fb] = *ends;
+    const PatchFrame& frame = (*frames_)[static_cast<std::size_t>(patch)];
+    // Fractions along the path (from `from`), where the other mesh keeps its points.
+    const double pa = frame.reversed[k] ? 1.0 - fa : fa, pb = frame.reversed[k] ? 1.0 - fb : fb;
+    const double lo = std::min(pa, pb), hi = std::max(pa, pb);
+    const auto& points = other_->alive_on_path_[frame.path[k]];
+    for (auto it = points.upper_bound({lo, 0xffffffffu}); it != points.end() && it->first < hi; ++it) {
+      const double q = it->first;
+      const double lambda = (q - pa) / (pb - pa);
+      const Point_3 &x = point(a), &y = point(b);
+      out.emplace_back(on_circle(k, frame.reversed[k] ? 1.0 - q : q),
+                       Point_3(x.x() + lambda * (y.x() - x.x()), x.y() + lambda * (y.y() - x.y()),
+                               x.z() + lambda * (y.z() - x.z())));
+    }
+    if (pa > pb) std::reverse(out.begin(), out.end());
+    return out;
+  }
+
+  static Point_2 on_circle(int k, double fraction) {
+    // The tile layout's expression, so that both agree bit for bit.
+    const double angle = 2 * pi * (static_cast<double>(k) + fraction) / 3.0;
+    return {std::cos(angle), std::sin(angle)};
+  }
+
+  const ConstrainedSimplification& s_;
+  const std::vector<PatchFrame>* frames_;
+  MeshLevel level_;
+  std::vector<Point_2> chart_;
+  std::vector<int> vertex_path_;
+  std::vector<double> fraction_;
+  std::vector<int> vertex_patch_;
+  std::vector<FaceGrid> grids_;
+  std::vector<std::array<int, 4>> face_range_;
+  std::vector<std::set<std::pair<double, std::uint32_t>>> alive_on_path_;  // by path: (fraction, vertex)
+  const Drawing* other_ = nullptr;
+  double total_area_ = 0;
+};
+
+// ---------------------------------------------------------------------------------
+
+class CoarseToFine {
+ public:
+  CoarseToFine(const MeshPartition& partition, const std::array<ConstrainedSimplification, 2>& simplified,
+               const CoarseToFineOptions& options, bool optimize)
+      : partition_(partition), simplified_(simplified), options_(options), optimize_(optimize) {
+    for (const PartitionPatch& patch : partition.patches) {
+      if (patch.sides.size() != 3 || patch.corners.size() != 3)
+        throw PreconditionError("ISM: every patch must be a triangle (" + std::to_string(patch.sides.size()) + " sides)");
+      PatchFrame frame;
+      for (int k = 0; k < 3; ++k) {
+        frame.corner[k] = patch.corners[k];
+        frame.path[k] = patch.sides[k].path;
+        frame.reversed[k] = patch.sides[k].reversed;
+      }
+      if (frame.corner[0] == frame.corner[1] || frame.corner[1] == frame.corner[2] || frame.corner[0] == frame.corner[2])
+        throw PreconditionError("ISM: a patch touches one feature twice; give more features");
+      frames_.push_back(frame);
+    }
+    for (int s = 0; s < 2; ++s) {
+      if (!simplified[s].reached_base) throw PreconditionError("ISM: the simplification did not reach the base mesh");
+      drawing_[s].emplace(partition, s, simplified[s], frames_);
+    }
+    drawing_[0]->set_other(&*drawing_[1]);
+    drawing_[1]->set_other(&*drawing_[0]);
+    stamp_.assign(2, {});
+    for (int s = 0; s < 2; ++s) stamp_[s].assign(simplified[s].pm.faces.size(), 0);
+  }
+
+  CoarseToFineResult run() {
+    std::array<std::size_t, 2> next{simplified_[0].pm.collapses.size(), simplified_[1].pm.collapses.size()};
+    const std::array<std::size_t, 2> total = next;
+    std::size_t milestone = live_vertices();
+    CoarseToFineLevel level;
+    while (next[0] > 0 || next[1] > 0) {
+      // Interleave by progress: the side with the smaller fraction done splits next
+      // (ties to A), compared exactly in integers.
+      const std::size_t done0 = total[0] - next[0], done1 = total[1] - next[1];
+      const int side = next[1] == 0 || (next[0] > 0 && done0 * std::max<std::size_t>(total[1], 1) <=
+                                                          done1 * std::max<std::size_t>(total[0], 1))
+                           ? 0
+                           : 1;
+      split(side, simplified_[side].pm.collapses[--next[side]], level);
+      if (live_vertices() >= 2 * milestone && (next[0] > 0 || next[1] > 0)) {
+        finish_level(level, 1);
+        milestone = live_vertices();
+      }
+    }
+    finish_level(level, options_.final_sweeps);
+    CoarseToFineResult& out = result_;
+    for (int s = 0; s < 2; ++s) out.chart[s] = drawing_[s]->charts();
+    out.stretch_final = stretch();
+    return std::move(out);
+  }
+
+ private:
+  std::size_t live_vertices() const { return drawing_[0]->level().live_vertices() + drawing_[1]->level().live_vertices(); }
+
+  void report(const std::string& line) const {
+    if (options_.progress) options_.progress(line);
+  }
+
+  // Exact certification of triangles through the validation layer.
+  bool certify(const std::vector<Triangle_2>& triangles, CoarseToFineLevel& level) {
+    if (!options_.certify_region) return true;
+    ++level.steps_certified;
+    ++result_.steps_certified;
+    if (options_.certify_region(triangles)) return true;
+    ++result_.certification_failures;
+    return false;
+  }
+
+  std::vector<Triangle_2> star_triangles(int side, std::uint32_t u) const {
+    std::vector<Triangle_2> out;
+    for (const std::uint32_t f : drawing_[side]->level().incident_faces(u)) out.push_back(drawing_[side]->chart_triangle(f));
+    return out;
+  }
+
+  static bool positive_in_doubles(const std::vector<Triangle_2>& triangles) {
+    for (const Triangle_2& t : triangles)
+      if (!(signed_area(t[0], t[1], t[2]) > 0)) return false;
+    return true;
+  }
+
+  static bool positive_exactly(const std::vector<Triangle_2>& triangles) {
+    for (const Triangle_2& t : triangles)
+      if (orientation_2(t[0], t[1], t[2]) != Orientation::positive) return false;
+    return true;
+  }
+
+  // A split is always made valid: placement, then kernel search, then re-embedding.
+  void split(int side, const VertexSplit& vs, CoarseToFineLevel& level) {
+    Drawing& d = *drawing_[side];
+    const std::uint32_t u = d.split(vs);
+    ++level.splits;
+    ++result_.splits;
+    if (!valid_star(side, u, level)) {
+      ++level.repairs;
+      ++result_.repairs;
+      bool repaired = false;
+      if (d.is_patch_vertex(u)) {
+        if (const std::optional<Point_2> x = kernel_point(side, u)) {
+          const Point_2 before = d.charts()[u];
+          d.move(u, *x);
+          repaired = valid_star(side, u, level);
+          if (!repaired) d.move(u, before);
+        }
+      }
+      if (!repaired) {
+        std::vector<int> patches;
+        for (const std::uint32_t f : d.level().incident_faces(u)) patches.push_back(d.patch_of_face(f));
+        std::sort(patches.begin(), patches.end());
+        patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
+        for (const int p : patches) reembed_patch(side, p, level);
+      }
+    }
+    if (!optimize_) return;
+    if (d.is_patch_vertex(u)) optimize_vertex(side, u, level);
+    std::vector<std::uint32_t> ring;
+    for (const std::uint32_t f : d.level().incident_faces(u))
+      for (const std::uint32_t w : d.level().faces()[f])
+        if (w != u && d.is_patch_vertex(w)) ring.push_back(w);
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    for (const std::uint32_t w : ring) optimize_vertex(side, w, level);
+  }
+
+  bool valid_star(int side, std::uint32_t u, CoarseToFineLevel& level) {
+    const std::vector<Triangle_2> star = star_triangles(side, u);
+    // The placement of a split is always decided exactly; through the validation
+    // layer when every step is certified.
+    if (options_.validate == IsmValidation::every_step && options_.certify_region) return certify(star, level);
+    return positive_exactly(star);
+  }
+
+  // The one-ring of patch vertex u, counterclockwise, as chart points.
+  std::vector<Point_2> ring_polygon(int side, std::uint32_t u) const {
+    const Drawing& d = *drawing_[side];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+    for (const std::uint32_t f : d.level().incident_faces(u)) {
+      const FaceCorners& c = d.level().faces()[f];
+      for (int k = 0; k < 3; ++k)
+        if (c[k] == u) arcs.emplace_back(c[(k + 1) % 3], c[(k + 2) % 3]);
+    }
+    std::sort(arcs.begin(), arcs.end());
+    std::vector<Point_2> out;
+    if (arcs.empty()) return out;
+    const int patch = d.patch_of_vertex(u);
+    std::uint32_t at = arcs.front().first;
+    for (std::size_t guard = 0; guard < arcs.size(); ++guard) {
+      out.push_back(d.position(at, patch));
+      const auto it = std::lower_bound(arcs.begin(), arcs.end(), std::make_pair(at, 0u));
+      if (it == arcs.end() || it->first != at) return {};
+      at = it->second;
+    }
+    return out;
+  }
+
+  // A point of the kernel of u's one-ring (the mean of the kernel polygon's corners),
+  // computed in doubles; the caller certifies it.
+  std::optional<Point_2> kernel_point(int side, std::uint32_t u) const {
+    const std::vector<Point_2> ring = ring_polygon(side, u);
+    if (ring.size() < 3) return std::nullopt;
+    std::vector<Point_2> poly{{-2, -2}, {2, -2}, {2, 2}, {-2, 2}};
+    for (std::size_t i = 0; i < ring.size() && !poly.empty(); ++i) {
+      const Point_2 &a = ring[i], &b = ring[(i + 1) % ring.size()];
+      std::vector<Point_2> next;
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const Point_2 &p = poly[k], &q = poly[(k + 1) % poly.size()];
+        const double sp = signed_area(a, b, p), sq = signed_area(a, b, q);
+        if (sp > 0) next.push_back(p);
+        if ((sp > 0) != (sq > 0)) {
+          const double t = sp / (sp - sq);
+          next.emplace_back(p.x() + t * (q.x() - p.x()), p.y() + t * (q.y() - p.y()));
+        }
+      }
+      poly = std::move(next);
+    }
+    if (poly.size() < 3) return std::nullopt;
+    double x = 0, y = 0;
+    for (const Point_2& p : poly) x += p.x(), y += p.y();
+    return Point_2(x / static_cast<double>(poly.size()), y / static_cast<double>(poly.size()));
+  }
+
+  // Tutte's embedding of patch p's current level with the boundary fixed on the convex
+  // chart polygon and convex-combination weights: uniform, or Floater's mean-value
+  // weights of the 3D one-rings (positive, so still a valid embedding in exact
+  // arithmetic, and shape-preserving). Certified after rounding; on failure the old
+  // positions are restored and false returned.
+  enum class Weights { uniform, mean_value };
+  bool tutte_patch(int side, int patch, Weights weights, CoarseToFineLevel& level) {
+    Drawing& d = *drawing_[side];
+    std::vector<std::uint32_t> faces, inner;
+    for (const auto& [f, corners] : d.level().live_face_list()) {
+      if (d.patch_of_face(f) != patch) continue;
+      faces.push_back(f);
+      for (const std::uint32_t v : corners)
+        if (d.is_patch_vertex(v)) inner.push_back(v);
+    }
+    std::sort(inner.begin(), inner.end());
+    inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
+    if (inner.empty()) return true;
+    std::vector<long> index(d.charts().size(), -1);
+    for (std::size_t i = 0; i < inner.size(); ++i) index[inner[i]] = static_cast<long>(i);
+    const long n = static_cast<long>(inner.size());
+    // Weight of each directed edge i -> j: summed over the faces holding both.
+    std::vector<std::vector<std::pair<std::uint32_t, double>>> row(inner.size());
+    for (const std::uint32_t f : faces) {
+      const FaceCorners& c = d.level().faces()[f];
+      for (int k = 0; k < 3; ++k) {
+        if (index[c[k]] < 0) continue;
+        const std::uint32_t i = c[k], j = c[(k + 1) % 3], l = c[(k + 2) % 3];
+        if (weights == Weights::uniform) {
+          // Each neighbour is met in two faces: half a unit each.
+          row[static_cast<std::size_t>(index[i])].emplace_back(j, 0.5);
+          row[static_cast<std::size_t>(index[i])].emplace_back(l, 0.5);
+          continue;
+        }
+        // Mean value: the angle at i in this face contributes tan(angle / 2) / |x_i x_w|
+        // to both of its edges (i, j) and (i, l).
+        const Vector_3 e1 = d.point(j) - d.point(i), e2 = d.point(l) - d.point(i);
+        const double l1 = std::sqrt(e1.squared_length()), l2 = std::sqrt(e2.squared_length());
+        const double angle = std::atan2(std::sqrt(CGAL::cross_product(e1, e2).squared_length()), e1 * e2);
+        const double t = std::tan(angle / 2);
+        if (l1 > 0) row[static_cast<std::size_t>(index[i])].emplace_back(j, t / l1);
+        if (l2 > 0) row[static_cast<std::size_t>(index[i])].emplace_back(l, t / l2);
+      }
+    }
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd bx = Eigen::VectorXd::Zero(n), by = Eigen::VectorXd::Zero(n);
+    for (long i = 0; i < n; ++i) {
+      double total = 0;
+      for (const auto& [w, weight] : row[static_cast<std::size_t>(i)]) {
+        if (!(weight > 0) || !std::isfinite(weight)) continue;
+        total += weight;
+        if (index[w] >= 0) {
+          entries.emplace_back(i, index[w], -weight);
+        } else {
+          const Point_2 p = d.position(w, patch);
+          bx[i] += weight * p.x();
+          by[i] += weight * p.y();
+        }
+      }
+      entries.emplace_back(i, i, total > 0 ? total : 1.0);
+    }
+    Eigen::SparseMatrix<double> matrix(n, n);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+    solver.compute(matrix);
+    if (solver.info() != Eigen::Success) return false;
+    const Eigen::VectorXd x = solver.solve(bx), y = solver.solve(by);
+    if (solver.info() != Eigen::Success) return false;
+    std::vector<Point_2> before;
+    for (const std::uint32_t v : inner) before.push_back(d.charts()[v]);
+    for (const std::uint32_t f : faces) d.unregister_face(f);
+    for (long i = 0; i < n; ++i) d.charts()[inner[static_cast<std::size_t>(i)]] = Point_2(x[i], y[i]);
+    for (const std::uint32_t f : faces) d.register_face(f);
+    std::vector<Triangle_2> triangles;
+    for (const std::uint32_t f : faces) triangles.push_back(d.chart_triangle(f));
+    const bool ok = options_.certify_region ? certify(triangles, level) : positive_exactly(triangles);
+    if (ok) return true;
+    for (const std::uint32_t f : faces) d.unregister_face(f);
+    for (std::size_t i = 0; i < inner.size(); ++i) d.charts()[inner[i]] = before[i];
+    for (const std::uint32_t f : faces) d.register_face(f);
+    return false;
+  }
+
+  void reembed_patch(int side, int patch, CoarseToFineLevel& level) {
+    if (tutte_patch(side, patch, Weights::mean_value, level)) return;
+    if (tutte_patch(side, patch, Weights::uniform, level)) return;
+    throw PreconditionError("ISM: patch " + std::to_string(patch) + " of mesh " + (side == 0 ? "A" : "B") +
+                            " cannot be embedded in its chart at " +
+                            std::to_string(drawing_[side]->level().live_vertices()) + " vertices");
+  }
+
+  // Energy of one patch (all cells between the two meshes' faces in it).
+  double patch_energy(int patch) {
+    std::vector<std::uint32_t> faces;
+    for (const auto& [f, corners] : drawing_[0]->level().live_face_list())
+      if (drawing_[0]->patch_of_face(f) == patch) faces.push_back(f);
+    return cell_energy(0, faces, options_.metric);
+  }
+
+  // A global step of each level: each mesh's patch re-embedded by mean-value weights,
+  // kept only where it lowers the energy (the coarse-to-fine local moves then refine).
+  void try_reembedding(CoarseToFineLevel& level) {
+    for (int patch = 0; patch < static_cast<int>(frames_.size()); ++patch) {
+      std::array<std::vector<std::uint32_t>, 2> inner;
+      std::array<std::vector<Point_2>, 2> before;
+      for (int side = 0; side < 2; ++side) {
+        Drawing& d = *drawing_[side];
+        for (std::uint32_t v = 0; v < d.charts().size(); ++v)
+          if (d.level().vertex_alive(v) && d.is_patch_vertex(v) && d.patch_of_vertex(v) == patch) {
+            inner[side].push_back(v);
+            before[side].push_back(d.charts()[v]);
+          }
+      }
+      if (inner[0].empty() && inner[1].empty()) continue;
+      const double old_energy = patch_energy(patch);
+      const bool ok = tutte_patch(0, patch, Weights::mean_value, level) && tutte_patch(1, patch, Weights::mean_value, level);
+      const double new_energy = ok ? patch_energy(patch) : -1;
+      if (ok && new_energy < old_energy) {
+        ++level.reembeddings;
+        continue;
+      }
+      for (int side = 0; side < 2; ++side)
+        for (std::size_t i = 0; i < inner[side].size(); ++i) drawing_[side]->move(inner[side][i], before[side][i]);
+    }
+  }
+
+  // The energy of the cells between `faces` of `side` and the other side's faces, both
+  // as drawn (pieces), so that the parts of boundary faces beyond their chords count.
+  double cell_energy(int side, const std::vector<std::uint32_t>& faces, IsmMetric metric) {
+    const Drawing& d = *drawing_[side];
+    const Drawing& o = *drawing_[1 - side];
+    const double ta = drawing_[0]->total_area(), tb = drawing_[1]->total_area(), scale = ta / tb;
+    double energy = 0;
+    for (const std::uint32_t f : faces) {
+      if (!metric_of(d.chart_triangle(f), d.space_triangle(f))) return infinite;
+      const std::vector<Piece> ours = d.pieces(f);
+      const FaceGrid& grid = o.grid(d.patch_of_face(f));
+      ++query_;  // a face of the other side may meet several of ours: each pair once
+      grid.query(grid.range(d.drawn_bounds(f)), [&](std::uint32_t g) {
+        if (stamp_[1 - side][g] == query_) return;
+        stamp_[1 - side][g] = query_;
+        const std::vector<Piece> theirs = o.pieces(g);
+        for (const Piece& p : ours) {
+          const std::optional<Metric> gp = metric_of(p.chart, p.space);
+          if (!gp) continue;
+          for (const Piece& q : theirs) {
+            const double area = overlap_area(p.chart, q.chart);
+            if (!(area > 0)) continue;
+            const std::optional<Metric> gq = metric_of(q.chart, q.space);
+            if (!gq) continue;
+            energy += area * (side == 0 ? cell_term(*gp, *gq, ta, tb, scale, metric)
+                                        : cell_term(*gq, *gp, ta, tb, scale, metric));
+          }
+        }
+      });
+    }
+    return energy;
+  }
+
+  static std::optional<Metric> metric_of(const Triangle_2& chart, const std::array<Point_3, 3>& space) {
+    const std::optional<Metric> g = metric(chart, space);
+    if (!g || !(g->det() > 0)) return std::nullopt;
+    return g;
+  }
+
+  // Per unit chart area of a cell: the symmetric stretch density (each direction
+  // weighted by its image's area, both surfaces at unit area) or the conformal one.
+  static double cell_term(const Metric& g0, const Metric& g1, double ta, double tb, double scale, IsmMetric metric) {
+    const double j0 = std::sqrt(g0.det()), j1 = std::sqrt(g1.det());
+    if (metric == IsmMetric::conformal) return j0 / ta * trace_of_quotient(g0, g1) / (2 * j1 / j0);
+    return j1 / tb * scale * trace_of_quotient(g0, g1) / 2 + j0 / ta * trace_of_quotient(g1, g0) / scale / 2;
+  }
+
+  // Symmetric stretch of the current levels: sqrt((E_ab + E_ba) / 2).
+  double stretch() {
+    const Drawing& d = *drawing_[0];
+    std::vector<std::uint32_t> all;
+    for (const auto& [f, corners] : d.level().live_face_list()) all.push_back(f);
+    double energy = 0;
+    for (const std::uint32_t f : all) energy += cell_energy(0, {f}, IsmMetric::stretch);
+    return std::sqrt(energy / 2);
+  }
+
+  double local_energy(int side, std::uint32_t u) {
+    const std::vector<std::uint32_t>& faces = drawing_[side]->level().incident_faces(u);
+    return cell_energy(side, faces, options_.metric);
+  }
+
+  // Line searches inside the kernel of u's one-ring (slide 19).
+  void optimize_vertex(int side, std::uint32_t u, CoarseToFineLevel& level) {
+    Drawing& d = *drawing_[side];
+    const std::vector<Point_2> ring = ring_polygon(side, u);
+    if (ring.size() < 3) return;
+    const Point_2 start = d.charts()[u];
+    double best_energy = local_energy(side, u);
+    if (!std::isfinite(best_energy)) return;
+    Point_2 best = start;
+    // Directions: steepest descent (central differences at a tenth of the nearest ring
+    // edge's distance... of the ring's size), then fixed ones k pi / n.
+    double size = 0;
+    for (const Point_2& p : ring) size = std::max(size, std::abs(p.x() - start.x()) + std::abs(p.y() - start.y()));
+    std::vector<std::pair<double, double>> lines;
+    {
+      const double h = 1e-4 * size;
+      auto at = [&](double x, double y) {
+        d.move(u, Point_2(x, y));
+        return local_energy(side, u);
+      };
+      const double gx = at(start.x() + h, start.y()) - at(start.x() - h, start.y());
+      const double gy = at(start.x(), start.y() + h) - at(start.x(), start.y() - h);
+      d.move(u, start);
+      const double norm = std::hypot(gx, gy);
+      if (std::isfinite(norm) && norm > 0) lines.emplace_back(-gx / norm, -gy / norm);
+    }
+    const int directions = std::max(0, options_.line_directions);
+    for (int k = 0; k < directions; ++k) lines.emplace_back(std::cos(pi * k / directions), std::sin(pi * k / directions));
+    for (const auto& [dx, dy] : lines) {
+      // The chord of the kernel through `best` along (dx, dy): every ring edge a -> b
+      // keeps the point on its left.
+      double lo = -infinite, hi = infinite;
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Point_2 &a = ring[i], &b = ring[(i + 1) % ring.size()];
+        const double ex = b.x() - a.x(), ey = b.y() - a.y();
+        const double c0 = ex * (best.y() - a.y()) - ey * (best.x() - a.x());
+        const double c1 = ex * dy - ey * dx;
+        if (c1 > 0) lo = std::max(lo, -c0 / c1);
+        else if (c1 < 0) hi = std::min(hi, -c0 / c1);
+        else if (c0 <= 0) lo = hi = 0;
+      }
+      if (!(lo < 0 && hi > 0)) continue;
+      lo *= 0.95;
+      hi *= 0.95;
+      const Point_2 origin = best;
+      auto energy_at = [&](double t) {
+        d.move(u, Point_2(origin.x() + t * dx, origin.y() + t * dy));
+        return local_energy(side, u);
+      };
+      // Golden-section search on [lo, hi].
+      const double ratio = 0.6180339887498949;
+      double a = lo, b = hi, x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
+      double f1 = energy_at(x1), f2 = energy_at(x2);
+      for (int e = 2; e < options_.line_evaluations; ++e) {
+        if (f1 < f2) {
+          b = x2, x2 = x1, f2 = f1, x1 = b - ratio * (b - a), f1 = energy_at(x1);
+        } else {
+          a = x1, x1 = x2, f1 = f2, x2 = a + ratio * (b - a), f2 = energy_at(x2);
+        }
+      }
+      const double t = f1 < f2 ? x1 : x2, f = std::min(f1, f2);
+      if (f < best_energy) {
+        best_energy = f;
+        best = Point_2(origin.x() + t * dx, origin.y() + t * dy);
+      }
+      d.move(u, origin);
+    }
+    if (best == start) return;
+    d.move(u, best);
+    const std::vector<Triangle_2> star = star_triangles(side, u);
+    bool ok;
+    if (options_.validate == IsmValidation::every_step && options_.certify_region)
+      ok = certify(star, level);
+    else
+      ok = positive_in_doubles(star);
+    if (ok) {
+      ++level.moves_accepted;
+      ++result_.moves_accepted;
+    } else {
+      d.move(u, start);  // undone, counted
+      ++level.moves_rejected;
+      ++result_.moves_rejected;
+    }
+  }
+
+  void sweep(CoarseToFineLevel& level) {
+    for (int side = 0; side < 2; ++side) {
+      Drawing& d = *drawing_[side];
+      for (std::uint32_t v = 0; v < d.charts().size(); ++v)
+        if (d.level().vertex_alive(v) && d.is_patch_vertex(v)) optimize_vertex(side, v, level);
+    }
+  }
+
+  // A global pass (slide 15's "occasional global passes"), the level's statistics,
+  // and with validate == levels the whole drawing certified exactly.
+  void finish_level(CoarseToFineLevel& level, int sweeps) {
+    level.vertices_a = drawing_[0]->level().live_vertices();
+    level.vertices_b = drawing_[1]->level().live_vertices();
+    if (!optimize_) {
+      result_.stretch_unoptimized = stretch();
+      return;
+    }
+    level.stretch_before_sweep = stretch();
+    try_reembedding(level);
+    for (int k = 0; k < sweeps; ++k) sweep(level);
+    level.stretch_after_sweep = stretch();
+    if (options_.validate == IsmValidation::levels) {
+      for (int side = 0; side < 2; ++side) {
+        std::vector<Triangle_2> all;
+        for (const auto& [f, corners] : drawing_[side]->level().live_face_list()) all.push_back(drawing_[side]->chart_triangle(f));
+        if (!certify(all, level))
+          throw PreconditionError("ISM: the drawing of mesh " + std::string(side == 0 ? "A" : "B") +
+                                  " does not certify at " + std::to_string(level.vertices_a + level.vertices_b) +
+                                  " vertices");
+      }
+    }
+    report("level " + std::to_string(result_.levels.size()) + ": " + std::to_string(level.vertices_a) + " + " +
+           std::to_string(level.vertices_b) + " vertices, stretch " + std::to_string(level.stretch_before_sweep) +
+           " -> " + std::to_string(level.stretch_after_sweep) + ", " + std::to_string(level.moves_accepted) +
+           " moves (" + std::to_string(level.moves_rejected) + " undone), " + std::to_string(level.repairs) +
+           " repairs, " + std::to_string(level.reembeddings) + " patch re-embeddings kept");
+    result_.levels.push_back(level);
+    level = CoarseToFineLevel{};
+  }
+
+  const MeshPartition& partition_;
+  const std::array<ConstrainedSimplification, 2>& simplified_;
+  CoarseToFineOptions options_;
+  bool optimize_;
+  std::vector<PatchFrame> frames_;
+  std::array<std::optional<Drawing>, 2> drawing_;
+  std::vector<std::vector<std::uint32_t>> stamp_;
+  std::uint32_t query_ = 0;
+  CoarseToFineResult result_;
+};
+
+}  // namespace
+
+CoarseToFineResult optimize_coarse_to_fine(const MeshPartition& partition,
+                                           const std::array<ConstrainedSimplification, 2>& simplified,
+                                           const CoarseToFineOptions& options) {
+  // The unoptimized map (every vertex at its recorded place) first, for comparison.
+  const double unoptimized = CoarseToFine(partition, simplified, options, false).run().stretch_unoptimized;
+  CoarseToFineResult result = CoarseToFine(partition, simplified, options, true).run();
+  result.stretch_unoptimized = unoptimized;
+  return result;
+}
+
+}  // namespace ism

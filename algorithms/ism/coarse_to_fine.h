@@ -1,0 +1,91 @@
+// ISM's coarse-to-fine optimization of an inter-surface map (Schreiner et al. 2004,
+// slides 15-21): from the two base meshes of identical connectivity (the trivial map,
+// base triangle to base triangle), vertex splits of A and of B interleaved until both
+// are at full resolution; each new vertex is placed from its recorded place, then it
+// and its neighbours are moved by line searches inside the kernel of their one-ring to
+// lower the symmetric stretch of the map, with occasional global passes.
+//
+// How the map between the current levels is held. The seed keeps each vertex's place
+// on the other mesh and lays out a temporary 2D chart of a vertex's one-ring image to
+// move it (slides 17-18). We keep, per patch of the consistent partition, one planar
+// chart that both meshes' current levels are drawn in with straight edges: the disk
+// whose corners are the patch's features at angles 2 pi k / 3 and whose sides are the
+// paths, by arc-length fraction on the arcs between them (the layout of
+// algorithms/map/tile_map.h). A vertex's place on the other mesh is where it falls
+// among the other mesh's triangles in the chart; the mutual tessellation of the
+// current levels is the overlay of the two drawings; moving a vertex of A in the chart
+// moves its image on B, which is the seed's vertex optimization in a chart that
+// persists instead of one laid out per move. The energy is the symmetric stretch of
+// the map A <-> B itself (algorithms/map/stretch.h: each direction weighted by its
+// image's area), evaluated on the cells of the local overlay, never a distortion of
+// the chart (the seed's critique of intermediate domains is about optimizing the two
+// charts separately).
+//
+// WARNING (a deviation, on purpose for now): features are hard and paths stay where the
+// partition put them (their vertices keep their arc-length fraction), so a vertex moves
+// inside its patch only; the seed lets vertices cross paths and can treat features as
+// soft (slide 13). Energies and line searches run in doubles; every split and accepted
+// move is certified exactly through `certify_region` (the validation layer, wired by
+// the pipeline): the changed triangles strictly counterclockwise in the chart, hence
+// no foldover and the moved vertex strictly inside its kernel. A step that fails is
+// repaired (split) or undone (move) and counted, never kept.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "algorithms/ism/constrained_simplification.h"
+#include "kernel/kernels.h"
+#include "kernel/mesh_partition.h"
+
+namespace ism {
+
+enum class IsmMetric { stretch, conformal };  // slide 21: the stretch aligns features, conformal does not
+enum class IsmValidation { every_step, levels, end };
+
+struct CoarseToFineOptions {
+  IsmMetric metric = IsmMetric::stretch;
+  // every_step: each split and move certified exactly through certify_region;
+  // levels: moves checked in doubles, every level's whole drawing certified exactly;
+  // end: doubles only until the final map's certificate.
+  IsmValidation validate = IsmValidation::every_step;
+  int line_directions = 4;   // line searches per vertex optimization (directions k pi / n)
+  int line_evaluations = 9;  // golden-section evaluations per line search
+  int final_sweeps = 4;      // global passes at full resolution
+  // The validation layer: true when every triangle is strictly counterclockwise
+  // (validation/chart_certificate.h). Unset: nothing is certified (steps_certified = 0).
+  std::function<bool(const std::vector<std::array<Point_2, 3>>&)> certify_region;
+  std::function<void(const std::string&)> progress;  // one line per level, may be empty
+};
+
+struct CoarseToFineLevel {
+  std::size_t vertices_a = 0, vertices_b = 0;
+  std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, repairs = 0;
+  std::size_t reembeddings = 0;  // patches whose mean-value re-embedding lowered the energy
+  double stretch_before_sweep = 0, stretch_after_sweep = 0;  // symmetric stretch of the current levels
+};
+
+struct CoarseToFineResult {
+  // By side and refined vertex: the position in its patch's chart (patch vertices;
+  // network vertices sit on the chart's boundary, computed by the tile layout).
+  std::array<std::vector<Point_2>, 2> chart;
+  std::vector<CoarseToFineLevel> levels;  // one per global pass, the last at full resolution
+  std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0;
+  std::size_t certification_failures = 0;  // steps the certificate refused (undone or repaired)
+  std::size_t repairs = 0;                 // splits placed by kernel search or a patch re-embedding
+  double stretch_unoptimized = 0;          // full resolution with the recorded places, no moves
+  double stretch_final = 0;
+};
+
+// \pre partition is legal with triangular patches; simplified[s] = simplify_to_base(
+//      partition, s) reached the base mesh on both sides.
+// \throw PreconditionError when a patch has a repeated corner, or a level cannot be
+//        embedded in its chart even after re-embedding the patch.
+CoarseToFineResult optimize_coarse_to_fine(const MeshPartition& partition,
+                                           const std::array<ConstrainedSimplification, 2>& simplified,
+                                           const CoarseToFineOptions& options = {});
+
+}  // namespace ism

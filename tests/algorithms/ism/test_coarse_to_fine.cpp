@@ -1,0 +1,117 @@
+// ISM proper end to end (algorithms/pipeline with --method ism): the coarse-to-fine
+// optimization certifies every step, the written map certifies, its symmetric stretch
+// is lower than Kanai's tile maps from the same features, and the result is
+// deterministic. Every validation schedule gives a certified map.
+#include <catch2/catch.hpp>
+
+#include "algorithms/map/stretch.h"
+#include "algorithms/morph/morph.h"
+#include "algorithms/partition/feature_input.h"
+#include "algorithms/pipeline/map_pipeline.h"
+#include "tests/test_paths.h"
+
+namespace ism {
+namespace {
+
+struct Pair {
+  Mesh a, b;
+  FeaturePairs features;
+};
+
+Pair sphere_ellipsoid() {
+  Pair p{read_mesh(test::shared_mesh("cgal/sphere.off")), read_mesh(test::shared_mesh("cgal/ellipsoid.off")), {}};
+  for (std::uint32_t i = 0; i < 8; ++i) p.features.push_back({i * 19 % 162, i * 19 % 162});
+  return p;
+}
+
+Pair nefertiti_blob() {
+  return {read_mesh(test::shared_mesh("cgal/nefertiti.off")), read_mesh(test::shared_mesh("cgal/blob.off")),
+          read_feature_pairs(test::fixture("partition/nefertiti_blob.pairs"))};
+}
+
+double stretch_of(const InterSurfaceMap& map) {
+  const MorphMesh m = morph_mesh(map);
+  return map_stretch(m.on_a, m.on_b, m.triangles).symmetric;
+}
+
+MapPipelineResult run(const Pair& p, MapMethod method, IsmValidation validate = IsmValidation::every_step,
+                      IsmMetric metric = IsmMetric::stretch) {
+  MapPipelineOptions options;
+  options.method = method;
+  options.ism_validate = validate;
+  options.metric = metric;
+  return compute_map(p.a, p.b, p.features, options);
+}
+
+void check_against_kanai(const Pair& p) {
+  const MapPipelineResult ism = run(p, MapMethod::ism);
+  REQUIRE(ism.certificate.valid);
+  REQUIRE(ism.ism);
+  const CoarseToFineResult& o = ism.ism->optimization;
+  // Every split and accepted move went through the validation layer.
+  CHECK(o.steps_certified >= o.splits + o.moves_accepted);
+  CHECK(o.moves_accepted > 0);
+  CHECK(ism.ism->tile_fallbacks == 0);
+  // The optimization lowers the energy it reports, and that energy is the map's.
+  CHECK(o.stretch_final < o.stretch_unoptimized);
+  const double ism_stretch = stretch_of(ism.map);
+  CHECK(ism_stretch == Approx(o.stretch_final).epsilon(1e-6));
+  const MapPipelineResult kanai = run(p, MapMethod::kanai);
+  REQUIRE(kanai.certificate.valid);
+  const double kanai_stretch = stretch_of(kanai.map);
+  INFO("ism " << ism_stretch << " (" << ism.map.cell_count() << " cells), kanai " << kanai_stretch << " ("
+              << kanai.map.cell_count() << " cells)");
+  CHECK(ism_stretch < kanai_stretch);
+  // Size: the mutual tessellation stays linear in the inputs.
+  CHECK(ism.map.cell_count() <= 10 * (p.a.number_of_faces() + p.b.number_of_faces()));
+  // Hard features: each feature's node is its vertex on both meshes.
+  REQUIRE(ism.map.has_partition);
+  for (std::size_t f = 0; f < p.features.size(); ++f) {
+    const MapNode& node = ism.map.nodes[ism.map.partition.feature_nodes[f]];
+    CHECK(node.on_a.kind == MapPlace::Kind::vertex);
+    CHECK(node.on_a.ids[0] == p.features[f].first);
+    CHECK(node.on_b.kind == MapPlace::Kind::vertex);
+    CHECK(node.on_b.ids[0] == p.features[f].second);
+  }
+}
+
+bool same_map(const InterSurfaceMap& x, const InterSurfaceMap& y) {
+  if (x.nodes.size() != y.nodes.size() || x.cell_nodes != y.cell_nodes || x.cell_face_a != y.cell_face_a ||
+      x.cell_face_b != y.cell_face_b)
+    return false;
+  for (std::size_t i = 0; i < x.nodes.size(); ++i) {
+    const MapNode &p = x.nodes[i], &q = y.nodes[i];
+    if (p.on_a.kind != q.on_a.kind || p.on_a.ids != q.on_a.ids || p.on_a.weights != q.on_a.weights ||
+        p.on_b.kind != q.on_b.kind || p.on_b.ids != q.on_b.ids || p.on_b.weights != q.on_b.weights)
+      return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("ISM on sphere and ellipsoid: certified every step, lower stretch than Kanai", "[algorithms][ism]") {
+  check_against_kanai(sphere_ellipsoid());
+}
+
+TEST_CASE("ISM on a pair with boundary: certified every step, lower stretch than Kanai", "[algorithms][ism]") {
+  check_against_kanai(nefertiti_blob());
+}
+
+TEST_CASE("ISM maps are deterministic and every validation schedule certifies", "[algorithms][ism]") {
+  const Pair p = sphere_ellipsoid();
+  const MapPipelineResult first = run(p, MapMethod::ism);
+  const MapPipelineResult again = run(p, MapMethod::ism);
+  CHECK(same_map(first.map, again.map));
+  for (const IsmValidation v : {IsmValidation::levels, IsmValidation::end}) {
+    const MapPipelineResult r = run(p, MapMethod::ism, v);
+    CHECK(r.certificate.valid);
+    // Schedules decide what is certified when, not where vertices go.
+    CHECK(same_map(r.map, first.map));
+    if (v == IsmValidation::end) CHECK(r.ism->optimization.steps_certified < first.ism->optimization.steps_certified);
+  }
+  const MapPipelineResult conformal = run(p, MapMethod::ism, IsmValidation::every_step, IsmMetric::conformal);
+  CHECK(conformal.certificate.valid);
+}
+
+}  // namespace ism
