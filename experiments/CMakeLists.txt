@@ -24,6 +24,7 @@ set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR
 add_executable(ism_experiments
   runner/main.cpp
   runner/manifest.cpp
+  runner/landmark_error.cpp
   runner/results.cpp
 )
 target_link_libraries(ism_experiments PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)

@@ -13,6 +13,7 @@
 #include "algorithms/map/stretch.h"
 #include "algorithms/morph/morph.h"
 #include "algorithms/pipeline/map_pipeline.h"
+#include "experiments/runner/landmark_error.h"
 #include "experiments/runner/manifest.h"
 #include "experiments/runner/results.h"
 #include "kernel/error.h"
@@ -29,8 +30,9 @@ using Json = nlohmann::ordered_json;
 const std::vector<std::string> columns = {
     "name",      "method",        "genus",     "faces_a",           "faces_b",        "features",
     "inserted_features", "patches", "nodes",   "cells",             "crossings",      "certified",
-    "failed_check", "stretch_symmetric", "stretch_a_to_b", "stretch_b_to_a", "hash_a",  "hash_b",
-    "status"};
+    "failed_check", "stretch_symmetric", "stretch_a_to_b", "stretch_b_to_a", "landmarks_given",
+    "heldout_mean_ab", "heldout_max_ab", "heldout_mean_ba", "heldout_max_ba", "nearest_mean", "nearest_max",
+    "hash_a",  "hash_b", "status"};
 
 struct PairResult {
   Json row;
@@ -60,6 +62,13 @@ PairResult run_pair(const PairSpec& pair) {
     if (options.method != MapMethod::sphere)
       features = read_feature_correspondence({pair.features, pair.landmarks_a, pair.landmarks_b}, mesh_a, pair.mesh_a,
                                              mesh_b, pair.mesh_b);
+    FeaturePairs held_out;
+    if (pair.given_landmarks > 0) {
+      GivenAndHeldOut split = split_landmarks(features, mesh_a, pair.given_landmarks);
+      features = std::move(split.given);
+      held_out = std::move(split.held_out);
+      row["landmarks_given"] = features.size();
+    }
     MapPipelineResult build;
     try {
       build = compute_map(mesh_a, mesh_b, features, options);
@@ -88,6 +97,16 @@ PairResult run_pair(const PairSpec& pair) {
       row["stretch_symmetric"] = stretch.symmetric;
       row["stretch_a_to_b"] = stretch.a_to_b;
       row["stretch_b_to_a"] = stretch.b_to_a;
+      if (!held_out.empty()) {
+        const LandmarkError through_map = map_landmark_error(map, held_out);
+        const LandmarkError nearest = nearest_point_error(mesh_a, mesh_b, held_out);
+        row["heldout_mean_ab"] = through_map.mean_ab;
+        row["heldout_max_ab"] = through_map.max_ab;
+        row["heldout_mean_ba"] = through_map.mean_ba;
+        row["heldout_max_ba"] = through_map.max_ba;
+        row["nearest_mean"] = (nearest.mean_ab + nearest.mean_ba) / 2;
+        row["nearest_max"] = std::max(nearest.max_ab, nearest.max_ba);
+      }
       row["status"] = "ok";
     } else {
       row["failed_check"] = to_string(certificate.check);

@@ -46,11 +46,23 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     pair.mesh_b = resolve(f[3]);
     if (f.size() == 6 && f[4] == "features") {
       pair.features = resolve(f[5]);
-    } else if (f.size() == 7 && f[4] == "landmarks") {
+    } else if ((f.size() == 7 || f.size() == 9) && f[4] == "landmarks") {
       pair.landmarks_a = resolve(f[5]);
       pair.landmarks_b = resolve(f[6]);
+      if (f.size() == 9) {
+        if (f[7] != "heldout") throw bad("after the landmarks want 'heldout K'");
+        std::size_t used = 0;
+        unsigned long k = 0;
+        try {
+          k = std::stoul(f[8], &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != f[8].size() || k < 3 || k > 1000) throw bad("heldout wants a count of given landmarks from 3 to 1000");
+        pair.given_landmarks = k;
+      }
     } else if (f.size() != 4) {
-      throw bad("after the meshes want 'features FILE' or 'landmarks LA LB'");
+      throw bad("after the meshes want 'features FILE' or 'landmarks LA LB [heldout K]'");
     }
     const bool has_features = f.size() > 4;
     if (pair.method != "sphere" && !has_features)

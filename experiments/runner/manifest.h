@@ -1,9 +1,11 @@
 // The experiments manifest: one mesh pair per line (docs/experiments.md).
 //
 //   # comment
-//   name method mesh_a mesh_b [features FILE | landmarks LA LB]
+//   name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]]
 //
-// method is `kanai` (needs features or landmarks) or `sphere` (takes neither). Paths
+// method is `ism` or `kanai` (need features or landmarks) or `sphere` (takes neither).
+// `heldout K` maps from K of the landmarks (farthest-point order on A from the first)
+// and measures where the others land (experiments/runner/landmark_error.h). Paths
 // are relative to the manifest's folder; `shared:REST` is REST inside the shared data
 // folder.
 #pragma once
@@ -18,6 +20,7 @@ struct PairSpec {
   std::string mesh_a, mesh_b;                 // resolved paths
   std::string features;                       // kanai: a pairs file, or
   std::string landmarks_a, landmarks_b;       // kanai: two landmark lists
+  std::size_t given_landmarks = 0;            // heldout K: map from K, measure the rest (0: all given)
   int line = 0;                               // in the manifest, 1-based
 };
 

@@ -9,11 +9,13 @@ data=$3    # tests/data
 meshes=$4  # the repository's data/meshes
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 printf '# sphere.off with itself\n0 0\n40 40\n80 80\n120 120\n' >"$tmp/self.pairs"
+printf '0\n40\n80\n120\n20\n60\n100\n140\n10\n' >"$tmp/self.lm"
 cat >"$tmp/tiny.manifest" <<END
 # name method mesh_a mesh_b [features FILE | landmarks LA LB]
 sphere_ellipsoid sphere shared:data/meshes/cgal/sphere.off shared:data/meshes/cgal/ellipsoid.off
 nefertiti_blob   kanai  shared:data/meshes/cgal/nefertiti.off shared:data/meshes/cgal/blob.off features $data/partition/nefertiti_blob.pairs
 sphere_self      kanai  $meshes/sphere.off $meshes/sphere.off features self.pairs  # relative to the manifest
+sphere_self_ism  ism    $meshes/sphere.off $meshes/sphere.off landmarks self.lm self.lm heldout 5
 END
 
 check; "$experiments" --help >/dev/null || fail "--help"
@@ -26,9 +28,9 @@ for file in results.csv results.md; do
   check; cmp -s "$tmp/one/$file" "$tmp/two/$file" || fail "$file differs between two runs"
 done
 check; grep -q '"rows": \[' "$tmp/two.json" || fail "--json lacks rows"
-header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,hash_a,hash_b,status
+header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,landmarks_given,heldout_mean_ab,heldout_max_ab,heldout_mean_ba,heldout_max_ba,nearest_mean,nearest_max,hash_a,hash_b,status
 check; [ "$(head -1 "$tmp/one/results.csv")" = "$header" ] || fail "header: $(head -1 "$tmp/one/results.csv")"
-check; [ "$(wc -l <"$tmp/one/results.csv")" -eq 4 ] || fail "want 3 rows"
+check; [ "$(wc -l <"$tmp/one/results.csv")" -eq 5 ] || fail "want 4 rows"
 # By column name: certified true and status ok on every row.
 column() { awk -F, -v want="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == want) c = i; next } { print $1, $c }' "$tmp/one/results.csv"; }
 check; [ "$(column certified | grep -vc ' true$')" -eq 0 ] || fail "not all certified: $(column status)"
@@ -36,6 +38,12 @@ check; [ "$(column status | grep -vc ' ok$')" -eq 0 ] || fail "status: $(column 
 check; column stretch_symmetric | awk '$1 == "sphere_self" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) exit 1 } END { exit !found }' ||
   fail "identity map stretch $(column stretch_symmetric | grep sphere_self) is not 1 within 1e-9"
 check; column stretch_symmetric | awk '$1 == "sphere_ellipsoid" { exit !($2 > 1) }' || fail "sphere -> ellipsoid stretch should exceed 1"
+# ISM maps a mesh to itself by the identity: stretch 1, held-out landmarks exactly home.
+check; column stretch_symmetric | awk '$1 == "sphere_self_ism" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) exit 1 } END { exit !found }' ||
+  fail "ism identity map stretch $(column stretch_symmetric | grep sphere_self_ism) is not 1 within 1e-9"
+check; [ "$(column landmarks_given | grep sphere_self_ism)" = "sphere_self_ism 5" ] || fail "landmarks_given: $(column landmarks_given | grep sphere_self_ism)"
+check; [ "$(column heldout_max_ab | grep sphere_self_ism)" = "sphere_self_ism 0" ] && [ "$(column heldout_max_ba | grep sphere_self_ism)" = "sphere_self_ism 0" ] ||
+  fail "held-out landmarks of the identity map moved: $(column heldout_max_ab | grep sphere_self_ism)"
 check; grep -q '^sphere_self,certify,' "$tmp/one/timings.csv" || fail "timings.csv lacks sphere_self,certify"
 check; ! grep -qi seconds "$tmp/one/results.csv" || fail "results.csv holds timings"
 
@@ -50,6 +58,7 @@ expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exi
 { head -2 "$tmp/tiny.manifest"; echo "oops morph a.off b.off"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x kanai shared:no/such.off shared:no/such.off features self.pairs"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; echo "x ism $meshes/sphere.off $meshes/sphere.off landmarks self.lm self.lm heldout 2"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; head -2 "$tmp/tiny.manifest" | tail -1; } >"$tmp/bad.manifest"; expect_error 3
 check; "$experiments" "$tmp/none.manifest" --out "$tmp/bad" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/none.manifest: " "$tmp/err" || fail "missing manifest"
 # A pair whose map fails is a row, the run goes on and exits 1.
