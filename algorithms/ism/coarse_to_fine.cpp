@@ -704,7 +704,9 @@ class CoarseToFine {
   }
 
   void reembed_patch(int side, int patch, CoarseToFineLevel& level) {
+    ++level.patch_repairs;
     if (tutte_patch(side, patch, Weights::mean_value, level)) return;
+    ++level.uniform_repairs;
     if (tutte_patch(side, patch, Weights::uniform, level)) return;
     throw PreconditionError("ISM: patch " + std::to_string(patch) + " of mesh " + (side == 0 ? "A" : "B") +
                             " cannot be embedded in its chart at " +
@@ -928,7 +930,9 @@ class CoarseToFine {
            std::to_string(level.vertices_b) + " vertices, stretch " + std::to_string(level.stretch_before_sweep) +
            " -> " + std::to_string(level.stretch_after_sweep) + ", " + std::to_string(level.moves_accepted) +
            " moves (" + std::to_string(level.moves_rejected) + " undone), " + std::to_string(level.repairs) +
-           " repairs, " + std::to_string(level.reembeddings) + " patch re-embeddings kept");
+           " repairs (" + std::to_string(level.patch_repairs) + " by re-embedding a patch, " +
+           std::to_string(level.uniform_repairs) + " with uniform weights), " + std::to_string(level.reembeddings) +
+           " patch re-embeddings kept");
     result_.levels.push_back(level);
     level = CoarseToFineLevel{};
   }

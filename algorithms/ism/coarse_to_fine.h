@@ -64,7 +64,9 @@ struct CoarseToFineOptions {
 struct CoarseToFineLevel {
   std::size_t vertices_a = 0, vertices_b = 0;
   std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, repairs = 0;
-  std::size_t reembeddings = 0;  // patches whose mean-value re-embedding lowered the energy
+  std::size_t reembeddings = 0;     // patches whose mean-value re-embedding lowered the energy
+  std::size_t patch_repairs = 0;    // splits repaired by re-embedding their patch (mean-value weights)
+  std::size_t uniform_repairs = 0;  // ... of which needed uniform weights
   double stretch_before_sweep = 0, stretch_after_sweep = 0;  // symmetric stretch of the current levels
 };
 

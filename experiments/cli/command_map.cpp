@@ -56,6 +56,7 @@ int run_map(const MapArgs& args) {
   const Stopwatch total;
   refuse_overwriting(args.out, {args.a, args.b, args.features.pairs, args.features.landmarks_a,
                                 args.features.landmarks_b});
+  require_writable_file(args.out);
   Stopwatch stage;
   const Mesh mesh_a = read_mesh(args.a);
   const Mesh mesh_b = read_mesh(args.b);

@@ -90,6 +90,7 @@ nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphe
 int run_param(const ParamArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   refuse_overwriting(args.out, {args.mesh});
+  require_writable_file(args.out);
   if (!args.corners.empty() && (args.sphere || args.boundary == "circle")) {
     throw InputError(args.mesh, "--corners needs --boundary square, ngon or polygon");
   }

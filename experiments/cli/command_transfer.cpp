@@ -60,6 +60,7 @@ std::vector<double> read_values(const std::string& path, std::size_t rows, std::
 
 int run_transfer(const TransferArgs& args) {
   refuse_overwriting(args.out, {args.map, args.values});
+  require_writable_file(args.out);
   const InterSurfaceMap map = read_map(args.map);
   if (!certified_for_use(map, args.map)) return 1;
   const MapSide from = args.from == "a" ? MapSide::a : MapSide::b;

@@ -16,4 +16,14 @@ void refuse_overwriting(const std::string& out, const std::vector<std::string>& 
   }
 }
 
+void require_writable_file(const std::string& out) {
+  if (out.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(out, error)) throw InputError(out, "is a folder, not a file to write");
+  const fs::path folder = fs::path(out).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, error))
+    throw InputError(out, "cannot be written: the folder " + folder.string() + " does not exist");
+}
+
 }  // namespace ism::cli

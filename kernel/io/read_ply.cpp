@@ -273,6 +273,10 @@ TriangleSoup read_ply(std::string_view bytes, const std::string& file) {
   const std::string_view body = bytes.substr(header.body_offset);
   if (header.encoding == Encoding::ascii) reject_binary_bytes(body, file);
   for (const Element& element : header.elements) {
+    // Records of no bytes carry nothing: a count of them only spins the reader.
+    if (element.properties.empty() && element.count > 0)
+      throw InputError(file, "element '" + element.name + "' declares " + std::to_string(element.count) +
+                                 " records but has no properties");
     const std::size_t min_bytes = min_record_bytes(element, header.encoding);
     // Ascii's last value needs no separator: allow one byte less in all.
     if (min_bytes > 0 && element.count > (body.size() + 1) / min_bytes) {

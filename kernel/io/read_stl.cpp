@@ -4,6 +4,7 @@
 // are merged into one vertex, numbered in order of first appearance, so the result is
 // deterministic and the file's order is kept as far as the format has one.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -27,6 +28,10 @@ class CornerMerger {
   explicit CornerMerger(SoupBuilder& builder) : builder_(builder) {}
 
   long long index_of(const std::array<double, 3>& p, const std::string& where) {
+    // NaN compares false both ways, so the map would merge it with any corner: refuse
+    // it before looking it up.
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      builder_.add_point(p[0], p[1], p[2], where);  // throws the reader's non-finite error
     const auto [it, inserted] = index_.try_emplace(p, static_cast<long long>(builder_.point_count()));
     if (inserted) builder_.add_point(p[0], p[1], p[2], where);
     return it->second;

@@ -61,6 +61,11 @@ check; "$ism" certify "$tmp/missing.ismap" "$s" "$e" >/dev/null 2>"$tmp/err"; [ 
 check; "$ism" map "$n" "$b" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*--features" "$tmp/err" || fail "kanai without features should exit 2"
 check; "$ism" map "$n" "$b" --features "$tmp/missing.pairs" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/missing.pairs" "$tmp/err" || fail "a missing feature file should exit 2 naming it"
 check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$n" >/dev/null 2>&1; [ $? -eq 2 ] || fail "--out onto an input should exit 2"
+# An output folder that does not exist is refused before any work (in well under a second).
+start=$(date +%s%N)
+check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/no/such/dir/m.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*m.ismap: cannot be written: the folder .* does not exist" "$tmp/err" || fail "a missing output folder should exit 2: $(cat "$tmp/err")"
+check; [ $(( ($(date +%s%N) - start) / 1000000 )) -lt 1000 ] || fail "the missing output folder was noticed only after work"
+check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$tmp" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "is a folder" "$tmp/err" || fail "--out naming a folder should exit 2"
 
 # Morph: t = 0 is A exactly (every vertex line of A appears), t = 1 is B.
 check; "$ism" morph "$tmp/nb.ismap" --frames 3 --out-dir "$tmp/frames" >/dev/null 2>&1 && [ -s "$tmp/frames/frame_00.obj" ] && [ -s "$tmp/frames/frame_02.obj" ] || fail "morph --frames"
