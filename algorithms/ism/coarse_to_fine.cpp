@@ -544,23 +544,57 @@ class CoarseToFine {
           if (!repaired) d.move(u, before);
         }
       }
+      // Then a growing neighbourhood re-embedded with the rest of its patch fixed.
+      std::vector<std::uint32_t> region = patch_neighbours(side, {u});
+      for (int rings = 1; !repaired && rings <= 8 && !region.empty(); ++rings) {
+        if (d.is_patch_vertex(u)) region.push_back(u);
+        std::sort(region.begin(), region.end());
+        region.erase(std::unique(region.begin(), region.end()), region.end());
+        // Only vertices of one patch move together.
+        std::vector<std::uint32_t> same;
+        const int patch = d.patch_of_vertex(region.front());
+        for (const std::uint32_t v : region)
+          if (d.patch_of_vertex(v) == patch) same.push_back(v);
+        repaired = tutte_patch(side, patch, Weights::mean_value, level, &same) && valid_star(side, u, level);
+        region = patch_neighbours(side, region, region);
+      }
       if (!repaired) {
         std::vector<int> patches;
         for (const std::uint32_t f : d.level().incident_faces(u)) patches.push_back(d.patch_of_face(f));
         std::sort(patches.begin(), patches.end());
         patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
-        for (const int p : patches) reembed_patch(side, p, level);
+        for (const int p : patches) {
+          reembed_patch(side, p, level);
+          // A whole patch moved: relax it on both meshes before going on.
+          if (optimize_)
+            for (int pass = 0; pass < 3; ++pass) sweep_patch(p, level);
+        }
       }
     }
     if (!optimize_) return;
     if (d.is_patch_vertex(u)) optimize_vertex(side, u, level);
-    std::vector<std::uint32_t> ring;
-    for (const std::uint32_t f : d.level().incident_faces(u))
-      for (const std::uint32_t w : d.level().faces()[f])
-        if (w != u && d.is_patch_vertex(w)) ring.push_back(w);
-    std::sort(ring.begin(), ring.end());
-    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-    for (const std::uint32_t w : ring) optimize_vertex(side, w, level);
+    // Then its neighbours. A path vertex appears at its final place on the chart's
+    // boundary, possibly far from the vertex it was collapsed into: its faces can be
+    // badly shaped, so its two-ring is relaxed twice.
+    const bool on_path = !d.is_patch_vertex(u);
+    std::vector<std::uint32_t> ring = patch_neighbours(side, {u});
+    if (on_path) ring = patch_neighbours(side, ring, ring);
+    for (int pass = 0; pass < (on_path ? 2 : 1); ++pass)
+      for (const std::uint32_t w : ring) optimize_vertex(side, w, level);
+  }
+
+  // The patch vertices adjacent to `from`, with `also` (sorted, unique).
+  std::vector<std::uint32_t> patch_neighbours(int side, const std::vector<std::uint32_t>& from,
+                                              const std::vector<std::uint32_t>& also = {}) const {
+    const Drawing& d = *drawing_[side];
+    std::vector<std::uint32_t> out = also;
+    for (const std::uint32_t v : from)
+      for (const std::uint32_t f : d.level().incident_faces(v))
+        for (const std::uint32_t w : d.level().faces()[f])
+          if (w != v && d.is_patch_vertex(w)) out.push_back(w);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
   bool valid_star(int side, std::uint32_t u, CoarseToFineLevel& level) {
@@ -626,14 +660,25 @@ class CoarseToFine {
   // arithmetic, and shape-preserving). Certified after rounding; on failure the old
   // positions are restored and false returned.
   enum class Weights { uniform, mean_value };
-  bool tutte_patch(int side, int patch, Weights weights, CoarseToFineLevel& level) {
+  // With `region` set, only those patch vertices move (the rest of the patch stays
+  // fixed around them: not guaranteed valid, so it is tried first and certified).
+  bool tutte_patch(int side, int patch, Weights weights, CoarseToFineLevel& level,
+                   const std::vector<std::uint32_t>* region = nullptr) {
     Drawing& d = *drawing_[side];
     std::vector<std::uint32_t> faces, inner;
-    for (const auto& [f, corners] : d.level().live_face_list()) {
-      if (d.patch_of_face(f) != patch) continue;
-      faces.push_back(f);
-      for (const std::uint32_t v : corners)
-        if (d.is_patch_vertex(v)) inner.push_back(v);
+    if (region) {
+      inner = *region;
+      for (const std::uint32_t v : inner)
+        for (const std::uint32_t f : d.level().incident_faces(v)) faces.push_back(f);
+      std::sort(faces.begin(), faces.end());
+      faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    } else {
+      for (const auto& [f, corners] : d.level().live_face_list()) {
+        if (d.patch_of_face(f) != patch) continue;
+        faces.push_back(f);
+        for (const std::uint32_t v : corners)
+          if (d.is_patch_vertex(v)) inner.push_back(v);
+      }
     }
     std::sort(inner.begin(), inner.end());
     inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
@@ -892,6 +937,15 @@ class CoarseToFine {
       d.move(u, start);  // undone, counted
       ++level.moves_rejected;
       ++result_.moves_rejected;
+    }
+  }
+
+  void sweep_patch(int patch, CoarseToFineLevel& level) {
+    for (int side = 0; side < 2; ++side) {
+      Drawing& d = *drawing_[side];
+      for (std::uint32_t v = 0; v < d.charts().size(); ++v)
+        if (d.level().vertex_alive(v) && d.is_patch_vertex(v) && d.patch_of_vertex(v) == patch)
+          optimize_vertex(side, v, level);
     }
   }
 
