@@ -189,26 +189,17 @@ class Simplifier {
     // would pinch the surface (u is on the boundary only inside a boundary path, whose
     // edges are boundary edges, so this guards v's side).
     if (s.removed_faces.size() == 2 && is_boundary_vertex(u) && is_boundary_vertex(v)) return reject(r.boundary_pinch);
-    if (strict_) {
-      for (const VertexSplit::ChangedCorner& c : s.changed_corners) {
-        FaceCorners after = level_.faces()[c.face];
-        const FaceCorners& before = level_.faces()[c.face];
-        after[c.slot] = v;
-        if (normal_agreement_3(point(before[0]), point(before[1]), point(before[2]), point(after[0]),
-                               point(after[1]), point(after[2])) != Orientation::positive)
-          return reject(r.normal_flip);
-      }
-    } else {
-      // Relaxed: a coarse face may flip or become flat; the levels are charts'
-      // bookkeeping and the final map is certified in its own right.
-      for (const VertexSplit::ChangedCorner& c : s.changed_corners) {
-        FaceCorners after = level_.faces()[c.face];
-        const FaceCorners& before = level_.faces()[c.face];
-        after[c.slot] = v;
-        if (normal_agreement_3(point(before[0]), point(before[1]), point(before[2]), point(after[0]),
-                               point(after[1]), point(after[2])) != Orientation::positive)
-          s.flips_normal = true;
-      }
+    // No face may flip; in the relaxed phase a coarse face may flip or become flat (the
+    // levels are the charts' bookkeeping, the final map is certified in its own right).
+    for (const VertexSplit::ChangedCorner& c : s.changed_corners) {
+      const FaceCorners& before = level_.faces()[c.face];
+      FaceCorners after = before;
+      after[c.slot] = v;
+      if (normal_agreement_3(point(before[0]), point(before[1]), point(before[2]), point(after[0]), point(after[1]),
+                             point(after[2])) == Orientation::positive)
+        continue;
+      if (strict_) return reject(r.normal_flip);
+      s.flips_normal = true;
     }
     s.place = place_of(s);
     return s;

@@ -44,6 +44,14 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
   return partition;
 }
 
+TileMapOptions tile_options_of(const MapPipelineOptions& options) {
+  TileMapOptions tile_options;
+  tile_options.method = options.disk_method;
+  tile_options.max_cells = options.max_cells;
+  tile_options.progress = options.progress;
+  return tile_options;
+}
+
 void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
                  MapPipelineResult& out) {
   const MeshPartition partition = partition_stage(a, b, pairs, options, out);
@@ -54,10 +62,7 @@ void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const 
   recorded["disk_method"] = to_string(options.disk_method);
   recorded["features"] = pairs.size();
   recorded["inserted_features"] = partition.inserted_features;
-  TileMapOptions tile_options;
-  tile_options.method = options.disk_method;
-  tile_options.max_cells = options.max_cells;
-  tile_options.progress = options.progress;
+  const TileMapOptions tile_options = tile_options_of(options);
   report(options, std::to_string(partition.patches.size()) + " patches; embedding and overlaying the tiles");
   try {
     TileMapResult tiles = map_tiles(partition, a, b, recorded.dump(), tile_options);
@@ -144,10 +149,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   recorded["metric"] = options.metric == IsmMetric::stretch ? "stretch" : "conformal";
   recorded["features"] = pairs.size();
   recorded["inserted_features"] = partition.inserted_features;
-  TileMapOptions tile_options;
-  tile_options.method = options.disk_method;
-  tile_options.max_cells = options.max_cells;
-  tile_options.progress = options.progress;
+  TileMapOptions tile_options = tile_options_of(options);
   tile_options.embed = [&optimized](const TileEmbeddingInput& in) {
     return chart_embedding(in, optimized.chart[static_cast<std::size_t>(in.side)]);
   };
