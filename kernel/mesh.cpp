@@ -58,15 +58,36 @@ std::vector<Point_3> mesh_points(const Mesh& mesh) {
   return points;
 }
 
-Mesh read_mesh(const std::string& path) {
-  const TriangleSoup soup = read_triangle_soup(path);
-  const TopologyReport topology = analyze_topology(soup);
+namespace {
+
+Mesh checked_mesh(const TriangleSoup& soup, const TopologyReport& topology, const std::string& path) {
   if (!topology.manifold() || !topology.consistently_oriented() || !topology.duplicate_faces.empty()) {
     std::string problems;
     for (const std::string& p : topology.mapping_problems()) problems += (problems.empty() ? "" : ", ") + p;
     throw InputError(path, "not a consistently oriented manifold mesh: " + problems);
   }
   return build_mesh(soup);
+}
+
+}  // namespace
+
+Mesh read_mesh(const std::string& path) {
+  const TriangleSoup soup = read_triangle_soup(path);
+  return checked_mesh(soup, analyze_topology(soup), path);
+}
+
+void require_nondegenerate_faces(const TopologyReport& topology, const std::string& path) {
+  if (topology.degenerate_faces.empty()) return;
+  throw InputError(path, "face " + std::to_string(topology.degenerate_faces.front()) +
+                             " has exactly collinear corners (" + std::to_string(topology.degenerate_faces.size()) +
+                             " degenerate faces): no map onto or from it is bijective in space");
+}
+
+Mesh read_mesh_to_map(const std::string& path) {
+  const TriangleSoup soup = read_triangle_soup(path);
+  const TopologyReport topology = analyze_topology(soup);
+  require_nondegenerate_faces(topology, path);
+  return checked_mesh(soup, topology, path);
 }
 
 }  // namespace ism

@@ -48,4 +48,14 @@ std::vector<Point_3> mesh_points(const Mesh& mesh);
 // oriented manifold.
 Mesh read_mesh(const std::string& path);
 
+// read_mesh for the two meshes of a map: also refuses exactly degenerate faces
+// (collinear corners, coincident corners included), InputError naming the first. The
+// map certificate proves a bijection of the triangles as the files give them, which is
+// a bijection of the surfaces in space only when no triangle is flat.
+Mesh read_mesh_to_map(const std::string& path);
+
+struct TopologyReport;
+// The same refusal for a mesh already analyzed (kernel/topology.h).
+void require_nondegenerate_faces(const TopologyReport& topology, const std::string& path);
+
 }  // namespace ism

@@ -9,6 +9,8 @@
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/read_mesh.h"
+#include "kernel/mesh.h"
+#include "kernel/topology.h"
 #include "kernel/mesh_hash.h"
 
 namespace ism::cli {
@@ -26,6 +28,7 @@ TriangleSoup read_matching(const std::string& file, const MapMesh& expected, cha
   if (hash != expected.hash)
     throw InputError(file, std::string("is not the map's mesh ") + name + " (hash " + hash_hex(hash) + ", the map's " +
                                hash_hex(expected.hash) + ")");
+  require_nondegenerate_faces(analyze_topology(soup), file);
   return soup;
 }
 

@@ -58,8 +58,8 @@ int run_map(const MapArgs& args) {
                                 args.features.landmarks_b});
   require_writable_file(args.out);
   Stopwatch stage;
-  const Mesh mesh_a = read_mesh(args.a);
-  const Mesh mesh_b = read_mesh(args.b);
+  const Mesh mesh_a = read_mesh_to_map(args.a);
+  const Mesh mesh_b = read_mesh_to_map(args.b);
   const double read_seconds = stage.seconds();
   MapPipelineOptions options;
   options.method = map_method_from_string(args.method);

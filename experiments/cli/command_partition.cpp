@@ -47,12 +47,12 @@ int run_partition(const PartitionArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   Mesh a, b;
   try {
-    a = read_mesh(args.a);
+    a = read_mesh_to_map(args.a);
   } catch (const PreconditionError& e) {
     throw InputError(args.a, e.what());
   }
   try {
-    b = read_mesh(args.b);
+    b = read_mesh_to_map(args.b);
   } catch (const PreconditionError& e) {
     throw InputError(args.b, e.what());
   }

@@ -49,5 +49,10 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";
     return 3;
+  } catch (const std::exception& e) {
+    // A broken internal invariant (logic_error, out_of_range from .at(), ...): one
+    // line and its own status instead of an abort.
+    std::cerr << "error: internal: " << e.what() << "\n";
+    return 4;
   }
 }

@@ -49,8 +49,8 @@ PairResult run_pair(const PairSpec& pair) {
   const Stopwatch total;
   try {
     Stopwatch stage;
-    const Mesh mesh_a = read_mesh(pair.mesh_a);
-    const Mesh mesh_b = read_mesh(pair.mesh_b);
+    const Mesh mesh_a = read_mesh_to_map(pair.mesh_a);
+    const Mesh mesh_b = read_mesh_to_map(pair.mesh_b);
     result.seconds.emplace_back("read", stage.seconds());
     row["genus"] = genus(mesh_a);
     row["faces_a"] = mesh_a.number_of_faces();

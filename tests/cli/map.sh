@@ -61,6 +61,12 @@ check; "$ism" certify "$tmp/missing.ismap" "$s" "$e" >/dev/null 2>"$tmp/err"; [ 
 check; "$ism" map "$n" "$b" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*--features" "$tmp/err" || fail "kanai without features should exit 2"
 check; "$ism" map "$n" "$b" --features "$tmp/missing.pairs" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/missing.pairs" "$tmp/err" || fail "a missing feature file should exit 2 naming it"
 check; "$ism" map "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --out "$n" >/dev/null 2>&1; [ $? -eq 2 ] || fail "--out onto an input should exit 2"
+# A mesh with two exactly coincident corners (flat faces) cannot be mapped in space:
+# refused with exit 2 naming a face, by map and by partition.
+printf '2 2\n3 3\n4 4\n5 5\n' >"$tmp/oct.pairs"
+oct=$data/map/coincident_corners.off
+check; "$ism" map "$oct" "$oct" --features "$tmp/oct.pairs" --out "$tmp/oct.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $oct: face [0-9]* has exactly collinear corners" "$tmp/err" || fail "a degenerate mesh should be refused by map: $(cat "$tmp/err")"
+check; "$ism" partition "$oct" "$oct" --features "$tmp/oct.pairs" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "collinear corners" "$tmp/err" || fail "a degenerate mesh should be refused by partition"
 # An output folder that does not exist is refused before any work (in well under a second).
 start=$(date +%s%N)
 check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/no/such/dir/m.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*m.ismap: cannot be written: the folder .* does not exist" "$tmp/err" || fail "a missing output folder should exit 2: $(cat "$tmp/err")"
