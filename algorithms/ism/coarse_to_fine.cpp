@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "algorithms/map/tile_map.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
 
@@ -157,14 +158,11 @@ class Drawing {
     vertex_patch_.assign(n, -1);
     for (std::size_t p = 0; p < part.path_vertices.size(); ++p) {
       const std::vector<std::uint32_t>& chain = part.path_vertices[p];
-      // Arc-length fractions, as the tile layout computes them.
-      std::vector<double> s(chain.size(), 0.0);
-      for (std::size_t k = 1; k < chain.size(); ++k)
-        s[k] = s[k - 1] + std::sqrt(CGAL::to_double(CGAL::squared_distance(s_.pm.points[chain[k - 1]], s_.pm.points[chain[k]])));
-      const double total = s.back();
+      // Arc-length fractions of the tile layout, so the final tiles see the same points.
+      const std::vector<double> s = arc_fractions(part.refined, chain);
       for (std::size_t k = 1; k + 1 < chain.size(); ++k) {
         vertex_path_[chain[k]] = static_cast<int>(p);
-        fraction_[chain[k]] = s[k] / total;
+        fraction_[chain[k]] = s[k];
       }
     }
     alive_on_path_.resize(part.path_vertices.size());
@@ -415,11 +413,7 @@ class Drawing {
     return out;
   }
 
-  static Point_2 on_circle(int k, double fraction) {
-    // The tile layout's expression, so that both agree bit for bit.
-    const double angle = 2 * pi * (static_cast<double>(k) + fraction) / 3.0;
-    return {std::cos(angle), std::sin(angle)};
-  }
+  static Point_2 on_circle(int k, double fraction) { return tile_boundary_point(static_cast<std::size_t>(k), fraction, 3); }
 
   const ConstrainedSimplification& s_;
   const std::vector<PatchFrame>* frames_;
@@ -485,6 +479,7 @@ class CoarseToFine {
       }
     }
     finish_level(level, options_.final_sweeps);
+    if (!optimize_) result_.stretch_unoptimized = stretch();
     CoarseToFineResult& out = result_;
     for (int s = 0; s < 2; ++s) out.chart[s] = drawing_[s]->charts();
     out.stretch_final = stretch();
@@ -512,12 +507,6 @@ class CoarseToFine {
     std::vector<Triangle_2> out;
     for (const std::uint32_t f : drawing_[side]->level().incident_faces(u)) out.push_back(drawing_[side]->chart_triangle(f));
     return out;
-  }
-
-  static bool positive_in_doubles(const std::vector<Triangle_2>& triangles) {
-    for (const Triangle_2& t : triangles)
-      if (!(signed_area(t[0], t[1], t[2]) > 0)) return false;
-    return true;
   }
 
   static bool positive_exactly(const std::vector<Triangle_2>& triangles) {
@@ -864,8 +853,9 @@ class CoarseToFine {
     double best_energy = local_energy(side, u);
     if (!std::isfinite(best_energy)) return;
     Point_2 best = start;
-    // Directions: steepest descent (central differences at a tenth of the nearest ring
-    // edge's distance... of the ring's size), then fixed ones k pi / n.
+    // Directions: steepest descent, then fixed ones k pi / n. The gradient is a central
+    // difference with a step of 1e-4 of the ring's size: it only proposes a line, whose
+    // points are then evaluated and, if kept, certified exactly.
     double size = 0;
     for (const Point_2& p : ring) size = std::max(size, std::abs(p.x() - start.x()) + std::abs(p.y() - start.y()));
     std::vector<std::pair<double, double>> lines;
@@ -925,11 +915,9 @@ class CoarseToFine {
     if (best == start) return;
     d.move(u, best);
     const std::vector<Triangle_2> star = star_triangles(side, u);
-    bool ok;
-    if (options_.validate == IsmValidation::every_step && options_.certify_region)
-      ok = certify(star, level);
-    else
-      ok = positive_in_doubles(star);
+    // Kept only when exact: through the validation layer when every step is certified.
+    const bool ok = options_.validate == IsmValidation::every_step && options_.certify_region ? certify(star, level)
+                                                                                           : positive_exactly(star);
     if (ok) {
       ++level.moves_accepted;
       ++result_.moves_accepted;
@@ -962,10 +950,7 @@ class CoarseToFine {
   void finish_level(CoarseToFineLevel& level, int sweeps) {
     level.vertices_a = drawing_[0]->level().live_vertices();
     level.vertices_b = drawing_[1]->level().live_vertices();
-    if (!optimize_) {
-      result_.stretch_unoptimized = stretch();
-      return;
-    }
+    if (!optimize_) return;  // the unoptimized run measures only its final level
     level.stretch_before_sweep = stretch();
     try_reembedding(level);
     for (int k = 0; k < sweeps; ++k) sweep(level);

@@ -48,9 +48,10 @@ enum class IsmValidation { every_step, levels, end };
 
 struct CoarseToFineOptions {
   IsmMetric metric = IsmMetric::stretch;
-  // every_step: each split and move certified exactly through certify_region;
-  // levels: moves checked in doubles, every level's whole drawing certified exactly;
-  // end: doubles only until the final map's certificate.
+  // every_step: each split and move certified through certify_region (the validation
+  // layer); levels: splits and moves decided by the exact orientation predicate here,
+  // every level's whole drawing certified through certify_region; end: decided
+  // exactly here, certified only by the final map's certificate.
   IsmValidation validate = IsmValidation::every_step;
   int line_directions = 4;   // line searches per vertex optimization (directions k pi / n)
   int line_evaluations = 9;  // golden-section evaluations per line search

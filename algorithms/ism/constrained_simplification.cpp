@@ -296,33 +296,37 @@ class Simplifier {
         if (ring[i] == w) return chart[i];
       return origin;
     };
-    // The new face that holds the origin (exact orientation tests on the chart's
-    // doubles); otherwise the one whose smallest barycentric weight is largest.
+    // The new face that holds the origin, decided exactly on the chart's doubles (the
+    // first by face id); its weights are the sub-triangle areas, clamped at 0. When no
+    // face holds it (the chart of a non-convex ring), the face whose smallest weight
+    // relative to its area is largest, weights clamped: an initial place only, which
+    // the coarse-to-fine optimization moves and certifies before anything is kept.
+    std::optional<SurfacePoint> best;
     double best_score = -HUGE_VAL;
-    SurfacePoint best = SurfacePoint::in_face(Face_index(s.changed_corners.front().face), 1, 1, 1);
     for (const VertexSplit::ChangedCorner& c : s.changed_corners) {
       FaceCorners after = level_.faces()[c.face];
       after[c.slot] = v;
       const Point_2 p[3] = {chart_of(after[0]), chart_of(after[1]), chart_of(after[2])};
+      bool holds = true;
       std::array<double, 3> w{};
       for (int k = 0; k < 3; ++k) {
         const Point_2 &a = p[(k + 1) % 3], &b = p[(k + 2) % 3];
-        w[k] = orientation_2(a, b, origin) == Orientation::negative ? -1.0 : 0.0;
-        const double area = 0.5 * ((b.x() - a.x()) * (origin.y() - a.y()) - (b.y() - a.y()) * (origin.x() - a.x()));
-        w[k] = w[k] < 0 ? std::min(area, -1e-300) : std::max(area, 0.0);
+        holds = holds && orientation_2(a, b, origin) != Orientation::negative;
+        w[k] = 0.5 * ((b.x() - a.x()) * (origin.y() - a.y()) - (b.y() - a.y()) * (origin.x() - a.x()));
       }
-      const double total = w[0] + w[1] + w[2];
-      const double score = total != 0 ? std::min({w[0], w[1], w[2]}) / std::abs(total) : -HUGE_VAL;
-      if (score > best_score) {
+      const std::array<double, 3> clamped{std::max(w[0], 0.0), std::max(w[1], 0.0), std::max(w[2], 0.0)};
+      const SurfacePoint place = clamped[0] + clamped[1] + clamped[2] > 0
+                                     ? SurfacePoint::in_face(Face_index(c.face), clamped[0], clamped[1], clamped[2])
+                                     : SurfacePoint::in_face(Face_index(c.face), 1, 1, 1);
+      if (holds) return place;
+      const double total = std::abs(w[0] + w[1] + w[2]);
+      const double score = total > 0 ? std::min({w[0], w[1], w[2]}) / total : -HUGE_VAL;
+      if (!best || score > best_score) {
         best_score = score;
-        const std::array<double, 3> clamped{std::max(w[0], 0.0), std::max(w[1], 0.0), std::max(w[2], 0.0)};
-        if (clamped[0] + clamped[1] + clamped[2] > 0)
-          best = SurfacePoint::in_face(Face_index(c.face), clamped[0], clamped[1], clamped[2]);
-        else
-          best = SurfacePoint::in_face(Face_index(c.face), 1, 1, 1);
+        best = place;
       }
     }
-    return best;
+    return *best;
   }
 
   void try_collapse(std::uint32_t u) {

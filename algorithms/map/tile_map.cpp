@@ -27,22 +27,6 @@ struct PathSample {
   std::array<ExactPlace, 2> place;
 };
 
-// Cumulative arc-length fractions of a refined vertex chain: 0 first, exactly 1 last.
-std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain) {
-  std::vector<double> s(chain.size(), 0.0);
-  for (std::size_t k = 1; k < chain.size(); ++k)
-    s[k] = s[k - 1] + std::sqrt(CGAL::to_double(
-                          CGAL::squared_distance(mesh.point(Vertex_index(chain[k - 1])), mesh.point(Vertex_index(chain[k])))));
-  const double total = s.back();
-  if (!(total > 0)) throw PreconditionError("map_tiles: a path has zero length");
-  for (double& x : s) x /= total;
-  s.back() = 1.0;
-  // Matching the two meshes' samples needs distinct fractions along each path.
-  for (std::size_t k = 1; k < s.size(); ++k)
-    if (!(s[k] > s[k - 1])) throw PreconditionError("map_tiles: a path has a step too short for its arc-length fractions");
-  return s;
-}
-
 // The exact place of the point at exact parameter t of the refined segment u -> v,
 // expressed in an original face holding both ends (one exists: a refined edge lies in
 // an original face).
@@ -231,8 +215,7 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
       // Side k spans angles [2 pi k / n, 2 pi (k + 1) / n] on the circle.
       const double fraction = ps.reversed ? 1.0 - sample.s : sample.s;
       // Corner k is fraction 0 of side k, evaluated by the same expression on both tiles.
-      const double angle = 2 * pi * (static_cast<double>(k) + fraction) / static_cast<double>(n);
-      const Point_2 position(std::cos(angle), std::sin(angle));
+      const Point_2 position = tile_boundary_point(k, fraction, n);
       if (q + 1 == along.size()) break;  // the next side's first sample (its corner)
       if (sample.vertex[side] >= 0) {
         const std::uint32_t v = loop[at % loop.size()].idx();
@@ -322,6 +305,26 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
 }
 
 }  // namespace
+
+std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain) {
+  std::vector<double> s(chain.size(), 0.0);
+  for (std::size_t k = 1; k < chain.size(); ++k)
+    s[k] = s[k - 1] + std::sqrt(CGAL::to_double(
+                          CGAL::squared_distance(mesh.point(Vertex_index(chain[k - 1])), mesh.point(Vertex_index(chain[k])))));
+  const double total = s.back();
+  if (!(total > 0)) throw PreconditionError("map_tiles: a path has zero length");
+  for (double& x : s) x /= total;
+  s.back() = 1.0;
+  // Matching the two meshes' samples needs distinct fractions along each path.
+  for (std::size_t k = 1; k < s.size(); ++k)
+    if (!(s[k] > s[k - 1])) throw PreconditionError("map_tiles: a path has a step too short for its arc-length fractions");
+  return s;
+}
+
+Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n) {
+  const double angle = 2 * pi * (static_cast<double>(k) + fraction) / static_cast<double>(n);
+  return {std::cos(angle), std::sin(angle)};
+}
 
 TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                         std::string options_json, const TileMapOptions& options) {

@@ -67,6 +67,14 @@ struct TileMapResult {
   std::size_t custom_fallbacks = 0;    // tile sides whose custom embedding was refused
 };
 
+// The tile layout, shared with every embedding drawn in it (algorithms/ism): the
+// cumulative arc-length fractions of a refined vertex chain (0 first, exactly 1 last;
+// PreconditionError for a path of zero length or a step too short to separate two
+// fractions), and the point at `fraction` of side k of an n-sided tile on the unit
+// circle (corner k at fraction 0).
+std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain);
+Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n);
+
 // \pre partition.legal; original_a and original_b are the meshes it was computed on.
 // \throw PreconditionError when a tile is not a disk bounded by its sides, or a tile
 //        embedding cannot be made locally injective (named in the message).

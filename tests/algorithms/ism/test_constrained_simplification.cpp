@@ -4,6 +4,8 @@
 // restores the refined meshes exactly.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "algorithms/ism/constrained_simplification.h"
 #include "algorithms/partition/consistent_partition.h"
 #include "algorithms/partition/feature_input.h"
@@ -22,8 +24,13 @@ MeshPartition partition(const Mesh& a, const Mesh& b, const FeaturePairs& pairs)
 }
 
 // Replays the collapses one by one, checking each recorded place against the level it
-// refers to, then splits back to full resolution.
-void check_round_trip(const ConstrainedSimplification& s, const Mesh& refined) {
+// refers to (a removed path vertex sits on an edge: one weight exactly 0), then splits
+// back to full resolution.
+void check_round_trip(const ConstrainedSimplification& s, const PartitionSide& side) {
+  const Mesh& refined = side.refined;
+  std::vector<char> inside_path(refined.number_of_vertices(), 0);
+  for (const std::vector<std::uint32_t>& chain : side.path_vertices)
+    for (std::size_t k = 1; k + 1 < chain.size(); ++k) inside_path[chain[k]] = 1;
   MeshLevel level(s.pm.faces, s.pm.points.size());
   std::size_t bad_places = 0, path_places_off_edge = 0;
   for (const VertexSplit& split : s.pm.collapses) {
@@ -33,6 +40,8 @@ void check_round_trip(const ConstrainedSimplification& s, const Mesh& refined) {
                     in_face->weights[0] >= 0 && in_face->weights[1] >= 0 && in_face->weights[2] >= 0 &&
                     in_face->weights[0] + in_face->weights[1] + in_face->weights[2] > 0;
     bad_places += !ok;
+    if (ok && inside_path[split.removed])
+      path_places_off_edge += std::count(in_face->weights.begin(), in_face->weights.end(), 0.0) != 1;
   }
   CHECK(bad_places == 0);
   CHECK(path_places_off_edge == 0);
@@ -71,8 +80,8 @@ void check_pair(const Mesh& a, const Mesh& b, const FeaturePairs& pairs) {
   const MeshLevel coarse = level_after(sa.pm, sa.pm.collapses.size());
   CHECK(coarse.live_vertices() == p.features);
   CHECK(coarse.live_faces() == p.patches.size());
-  check_round_trip(sa, p.side[0].refined);
-  check_round_trip(sb, p.side[1].refined);
+  check_round_trip(sa, p.side[0]);
+  check_round_trip(sb, p.side[1]);
 }
 
 FeaturePairs landmark_pairs(const std::string& la, const std::string& lb) {
