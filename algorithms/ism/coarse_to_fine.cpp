@@ -77,6 +77,13 @@ std::optional<Metric> metric(const Triangle_2& chart, const std::array<Point_3, 
   return Metric{i11 * t11 + i21 * t21, i11 * t12 + i21 * t22, i12 * t12 + i22 * t22};
 }
 
+// The metric of a piece that can carry energy: positive in the chart and in space.
+std::optional<Metric> metric_of(const Triangle_2& chart, const std::array<Point_3, 3>& space) {
+  const std::optional<Metric> g = metric(chart, space);
+  if (!g || !(g->det() > 0)) return std::nullopt;
+  return g;
+}
+
 // tr(G^-1 H).
 double trace_of_quotient(const Metric& g, const Metric& h) {
   const double d = g.det();
@@ -139,6 +146,41 @@ struct Piece {
   std::array<Point_3, 3> space;
 };
 
+// An axis-aligned box in the chart.
+struct Box {
+  double x0 = infinite, y0 = infinite, x1 = -infinite, y1 = -infinite;
+  void grow(const Point_2& p) {
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  void grow(const Box& b) { x0 = std::min(x0, b.x0), x1 = std::max(x1, b.x1), y0 = std::min(y0, b.y0), y1 = std::max(y1, b.y1); }
+};
+
+// Boxes that share no point of positive area: pieces inside them overlap in no area.
+bool disjoint(const Box& a, const Box& b) { return a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0; }
+
+// What a face's drawing costs to compute and is read many times while a vertex of the
+// other mesh moves: its pieces, each with its metric (none when degenerate in the
+// chart), and its drawn bounds. Valid until a corner moves or the face changes.
+struct DrawnFace {
+  bool valid = false;
+  std::uint64_t epoch = 0;  // the patch's epoch when computed
+  bool triangle_has_metric = false;  // the face's own chart triangle is positive with a metric
+  std::vector<Piece> pieces;
+  std::vector<std::optional<Metric>> metrics;
+  std::vector<Box> boxes;  // of the pieces
+  Box box;                 // of all pieces
+  Triangle_2 bounds;
+};
+
+// What depends only on a face's connectivity and its fixed (feature and path) corners:
+// the other mesh's path points inserted on its boundary edges and the box of its arcs.
+// Valid until the face changes or the other mesh adds a point on the patch's sides.
+struct FaceBoundary {
+  std::uint64_t epoch = 0;  // 0: not computed; else the patch's epoch when computed
+  std::array<std::vector<std::pair<Point_2, Point_3>>, 3> inserted;
+  Box arcs;
+};
+
 struct PatchFrame {
   std::array<std::uint32_t, 3> corner{};  // feature ids, counterclockwise
   std::array<std::uint32_t, 3> path{};    // side k runs from corner k to corner k + 1 along path[k]
@@ -172,10 +214,31 @@ class Drawing {
     for (std::uint32_t f = 0; f < s_.pm.faces.size(); ++f)
       for (const std::uint32_t v : s_.pm.faces[f])
         if (is_patch_vertex(v)) vertex_patch_[v] = s_.face_patch[f];
+    // Features and path vertices never move: their place in each chart that holds them,
+    // computed once (a feature at its corner, a path vertex at its fraction of a side).
+    fixed_position_.resize(n);
+    for (std::uint32_t v = 0; v < n; ++v) {
+      if (is_patch_vertex(v)) continue;
+      for (std::size_t p = 0; p < frames.size(); ++p)
+        for (int k = 0; k < 3; ++k) {
+          const PatchFrame& frame = frames[p];
+          if (s_.vertex_feature[v] >= 0 && frame.corner[k] == static_cast<std::uint32_t>(s_.vertex_feature[v])) {
+            fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, 0.0));
+            break;
+          }
+          if (vertex_path_[v] >= 0 && frame.path[k] == static_cast<std::uint32_t>(vertex_path_[v])) {
+            fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v]));
+            break;
+          }
+        }
+    }
+    patch_epoch_.assign(frames.size(), 1);
+    drawn_.resize(s_.pm.faces.size());
+    boundary_.resize(s_.pm.faces.size());
     std::vector<std::size_t> patch_faces(frames.size(), 0);
     for (const int p : s_.face_patch) ++patch_faces[static_cast<std::size_t>(p)];
     for (std::size_t p = 0; p < frames.size(); ++p)
-      grids_.emplace_back(std::clamp(static_cast<int>(std::sqrt(static_cast<double>(patch_faces[p])) / 2), 1, 64));
+      grids_.emplace_back(std::clamp(static_cast<int>(std::sqrt(static_cast<double>(patch_faces[p]))), 1, 128));
     face_range_.assign(s_.pm.faces.size(), {0, -1, 0, -1});
     for (const auto& [f, corners] : level_.live_face_list()) {
       (void)corners;
@@ -185,7 +248,10 @@ class Drawing {
   }
 
   // The other mesh's drawing: its path points cut this mesh's boundary faces.
-  void set_other(const Drawing* other) { other_ = other; }
+  void set_other(const Drawing* other) {
+    other_ = other;
+    for (std::uint64_t& e : patch_epoch_) ++e;  // what was drawn without it is stale
+  }
 
   const MeshLevel& level() const { return level_; }
   const ConstrainedSimplification& simplified() const { return s_; }
@@ -199,19 +265,11 @@ class Drawing {
 
   // Where vertex v sits in patch p's chart.
   Point_2 position(std::uint32_t v, int patch) const {
-    const PatchFrame& frame = (*frames_)[static_cast<std::size_t>(patch)];
-    if (s_.vertex_feature[v] >= 0) {
-      for (int k = 0; k < 3; ++k)
-        if (frame.corner[k] == static_cast<std::uint32_t>(s_.vertex_feature[v])) return on_circle(k, 0.0);
-      throw PreconditionError("ISM: a feature is not a corner of its face's patch");
-    }
-    if (vertex_path_[v] >= 0) {
-      for (int k = 0; k < 3; ++k)
-        if (frame.path[k] == static_cast<std::uint32_t>(vertex_path_[v]))
-          return on_circle(k, frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v]);
-      throw PreconditionError("ISM: a path vertex is not on a side of its face's patch");
-    }
-    return chart_[v];
+    if (is_patch_vertex(v)) return chart_[v];
+    for (const auto& [q, x] : fixed_position_[v])
+      if (q == patch) return x;
+    throw PreconditionError(s_.vertex_feature[v] >= 0 ? "ISM: a feature is not a corner of its face's patch"
+                                                      : "ISM: a path vertex is not on a side of its face's patch");
   }
 
   Triangle_2 chart_triangle(std::uint32_t f) const {
@@ -238,10 +296,12 @@ class Drawing {
   }
 
   void register_face(std::uint32_t f) {
+    drawn_[f].valid = false;
     face_range_[f] = grids_[static_cast<std::size_t>(patch_of_face(f))].range(drawn_bounds(f));
     grids_[static_cast<std::size_t>(patch_of_face(f))].insert(f, face_range_[f]);
   }
   void unregister_face(std::uint32_t f) {
+    drawn_[f].valid = false;
     grids_[static_cast<std::size_t>(patch_of_face(f))].erase(f, face_range_[f]);
     face_range_[f] = {0, -1, 0, -1};
   }
@@ -256,6 +316,14 @@ class Drawing {
       total_area_ -= area_3(c.face);
     }
     level_.split(vs);
+    // Which edges of a face lie on its patch's boundary can change only for faces
+    // around the split (those that gained a corner, came back, or share an edge with them).
+    for (const std::uint32_t f : level_.incident_faces(u))
+      for (const std::uint32_t w : level_.faces()[f])
+        for (const std::uint32_t g : level_.incident_faces(w)) {
+          boundary_[g].epoch = 0;
+          drawn_[g].valid = false;
+        }
     for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
       register_face(c.face);
       total_area_ += area_3(c.face);
@@ -279,14 +347,10 @@ class Drawing {
   // (tile_map inserts them the same way: a fan from the opposite corner when one edge
   // has points, from the face's centre when several do).
   std::vector<Piece> pieces(std::uint32_t f) const {
-    const FaceCorners& c = level_.faces()[f];
-    const int patch = patch_of_face(f);
-    std::array<std::vector<std::pair<Point_2, Point_3>>, 3> inserted;
+    const auto& inserted = boundary(f).inserted;
     int sides_with_points = 0, the_side = -1;
-    for (int k = 0; k < 3; ++k) {
-      inserted[k] = boundary_points(c[k], c[(k + 1) % 3], f, patch);
+    for (int k = 0; k < 3; ++k)
       if (!inserted[k].empty()) ++sides_with_points, the_side = k;
-    }
     const Triangle_2 t = chart_triangle(f);
     const std::array<Point_3, 3> x = space_triangle(f);
     if (sides_with_points == 0) return {Piece{t, x}};
@@ -323,28 +387,67 @@ class Drawing {
   // A box that holds the face as drawn, whatever points the other mesh inserts: the
   // triangle and, for a boundary edge, the arc between its ends.
   Triangle_2 drawn_bounds(std::uint32_t f) const {
-    const Triangle_2 t = chart_triangle(f);
-    double x0 = t[0].x(), x1 = x0, y0 = t[0].y(), y1 = y0;
-    auto grow = [&](const Point_2& p) {
-      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
-    };
-    for (const Point_2& p : t) grow(p);
-    const FaceCorners& c = level_.faces()[f];
-    for (int k = 0; k < 3; ++k) {
-      const auto ends = boundary_edge_fractions(c[k], c[(k + 1) % 3], f, patch_of_face(f));
-      if (!ends) continue;
-      const auto& [side, a, b] = *ends;
-      for (int j = 1; j < 8; ++j) {
-        const double q = a + (b - a) * j / 8.0;
-        // Chords of an eighth of the arc and the arc's bulge: 1 / cos(pi / 24) < 1.01.
-        const Point_2 p = on_circle(side, q);
-        grow(Point_2(p.x() * 1.01, p.y() * 1.01));
-      }
-    }
-    return {Point_2(x0, y0), Point_2(x1, y0), Point_2(x1, y1)};
+    Box box = boundary(f).arcs;
+    for (const Point_2& p : chart_triangle(f)) box.grow(p);
+    return {Point_2(box.x0, box.y0), Point_2(box.x1, box.y0), Point_2(box.x1, box.y1)};
   }
 
+  // The face's pieces with their metrics and its bounds, computed once per position.
+  const DrawnFace& drawn(std::uint32_t f) const {
+    DrawnFace& d = drawn_[f];
+    const std::uint64_t epoch = patch_epoch_[static_cast<std::size_t>(patch_of_face(f))];
+    if (d.valid && d.epoch == epoch) return d;
+    d.epoch = epoch;
+    d.triangle_has_metric = metric_of(chart_triangle(f), space_triangle(f)).has_value();
+    d.pieces = pieces(f);
+    d.metrics.clear();
+    d.boxes.clear();
+    d.box = Box{};
+    for (const Piece& p : d.pieces) {
+      d.metrics.push_back(metric_of(p.chart, p.space));
+      Box b;
+      for (const Point_2& x : p.chart) b.grow(x);
+      d.boxes.push_back(b);
+      d.box.grow(b);
+    }
+    d.bounds = drawn_bounds(f);
+    d.valid = true;
+    return d;
+  }
+
+  // The other mesh added a point on path `path`: the faces of the patches it bounds
+  // are drawn anew when next read.
+  void other_added_path_point(std::uint32_t path) {
+    for (std::size_t p = 0; p < frames_->size(); ++p)
+      for (int k = 0; k < 3; ++k)
+        if ((*frames_)[p].path[k] == path) ++patch_epoch_[p];
+  }
+  int vertex_path(std::uint32_t v) const { return vertex_path_[v]; }
+
  private:
+  const FaceBoundary& boundary(std::uint32_t f) const {
+    FaceBoundary& b = boundary_[f];
+    const int patch = patch_of_face(f);
+    const std::uint64_t epoch = patch_epoch_[static_cast<std::size_t>(patch)];
+    if (b.epoch == epoch) return b;
+    const FaceCorners& c = level_.faces()[f];
+    b.arcs = Box{};
+    for (int k = 0; k < 3; ++k) {
+      b.inserted[k] = boundary_points(c[k], c[(k + 1) % 3], f, patch);
+      const auto ends = boundary_edge_fractions(c[k], c[(k + 1) % 3], f, patch);
+      if (!ends) continue;
+      const auto& [side, from, to] = *ends;
+      for (int j = 1; j < 8; ++j) {
+        const double q = from + (to - from) * j / 8.0;
+        // Chords of an eighth of the arc and the arc's bulge: 1 / cos(pi / 24) < 1.01.
+        const Point_2 x = on_circle(side, q);
+        b.arcs.grow(Point_2(x.x() * 1.01, x.y() * 1.01));
+      }
+    }
+    b.epoch = epoch;
+    return b;
+  }
+
   // When edge (a, b) of face f lies on patch `patch`'s boundary (a path edge): the side
   // of the patch and the fractions along that side of a and b.
   std::optional<std::tuple<int, double, double>> boundary_edge_fractions(std::uint32_t a, std::uint32_t b,
@@ -425,6 +528,10 @@ class Drawing {
   std::vector<FaceGrid> grids_;
   std::vector<std::array<int, 4>> face_range_;
   std::vector<std::set<std::pair<double, std::uint32_t>>> alive_on_path_;  // by path: (fraction, vertex)
+  std::vector<std::vector<std::pair<int, Point_2>>> fixed_position_;  // by vertex: (patch, chart point)
+  std::vector<std::uint64_t> patch_epoch_;                           // by patch: bumped by the other's path points
+  mutable std::vector<DrawnFace> drawn_;                             // by face
+  mutable std::vector<FaceBoundary> boundary_;                       // by face
   const Drawing* other_ = nullptr;
   double total_area_ = 0;
 };
@@ -436,6 +543,7 @@ class CoarseToFine {
   CoarseToFine(const MeshPartition& partition, const std::array<ConstrainedSimplification, 2>& simplified,
                const CoarseToFineOptions& options, bool optimize)
       : partition_(partition), simplified_(simplified), options_(options), optimize_(optimize) {
+
     for (const PartitionPatch& patch : partition.patches) {
       if (patch.sides.size() != 3 || patch.corners.size() != 3)
         throw PreconditionError("ISM: every patch must be a triangle (" + std::to_string(patch.sides.size()) + " sides)");
@@ -519,6 +627,7 @@ class CoarseToFine {
   void split(int side, const VertexSplit& vs, CoarseToFineLevel& level) {
     Drawing& d = *drawing_[side];
     const std::uint32_t u = d.split(vs);
+    if (d.vertex_path(u) >= 0) drawing_[1 - side]->other_added_path_point(static_cast<std::uint32_t>(d.vertex_path(u)));
     ++level.splits;
     ++result_.splits;
     if (!valid_star(side, u, level)) {
@@ -790,21 +899,23 @@ class CoarseToFine {
     const double ta = drawing_[0]->total_area(), tb = drawing_[1]->total_area(), scale = ta / tb;
     double energy = 0;
     for (const std::uint32_t f : faces) {
-      if (!metric_of(d.chart_triangle(f), d.space_triangle(f))) return infinite;
-      const std::vector<Piece> ours = d.pieces(f);
+      const DrawnFace& ours = d.drawn(f);
+      if (!ours.triangle_has_metric) return infinite;
       const FaceGrid& grid = o.grid(d.patch_of_face(f));
       ++query_;  // a face of the other side may meet several of ours: each pair once
-      grid.query(grid.range(d.drawn_bounds(f)), [&](std::uint32_t g) {
+      grid.query(grid.range(ours.bounds), [&](std::uint32_t g) {
         if (stamp_[1 - side][g] == query_) return;
         stamp_[1 - side][g] = query_;
-        const std::vector<Piece> theirs = o.pieces(g);
-        for (const Piece& p : ours) {
-          const std::optional<Metric> gp = metric_of(p.chart, p.space);
-          if (!gp) continue;
-          for (const Piece& q : theirs) {
-            const double area = overlap_area(p.chart, q.chart);
+        const DrawnFace& theirs = o.drawn(g);
+        if (disjoint(ours.box, theirs.box)) return;
+        for (std::size_t i = 0; i < ours.pieces.size(); ++i) {
+          const std::optional<Metric>& gp = ours.metrics[i];
+          if (!gp || disjoint(ours.boxes[i], theirs.box)) continue;
+          for (std::size_t j = 0; j < theirs.pieces.size(); ++j) {
+            if (disjoint(ours.boxes[i], theirs.boxes[j])) continue;
+            const double area = overlap_area(ours.pieces[i].chart, theirs.pieces[j].chart);
             if (!(area > 0)) continue;
-            const std::optional<Metric> gq = metric_of(q.chart, q.space);
+            const std::optional<Metric>& gq = theirs.metrics[j];
             if (!gq) continue;
             energy += area * (side == 0 ? cell_term(*gp, *gq, ta, tb, scale, metric)
                                         : cell_term(*gq, *gp, ta, tb, scale, metric));
@@ -813,12 +924,6 @@ class CoarseToFine {
       });
     }
     return energy;
-  }
-
-  static std::optional<Metric> metric_of(const Triangle_2& chart, const std::array<Point_3, 3>& space) {
-    const std::optional<Metric> g = metric(chart, space);
-    if (!g || !(g->det() > 0)) return std::nullopt;
-    return g;
   }
 
   // Per unit chart area of a cell: the symmetric stretch density (each direction
