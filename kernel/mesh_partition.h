@@ -68,9 +68,23 @@ struct MeshPartition {
   std::vector<PartitionPath> paths;
   std::vector<PartitionPatch> patches;
   std::size_t inserted_features = 0;
-  bool legal = false;                 // the certificate's verdict at the end
-  std::string failure;                // why not, when !legal
+  // Only a certificate sets `legal` (partition_consistently with a validator; see
+  // algorithms/pipeline/certified_partition.h): a partition traced without one stays
+  // `uncertified`, and map builders refuse it like an illegal one.
+  enum class Verdict { uncertified, legal, illegal };
+  Verdict verdict = Verdict::uncertified;
+  std::string failure;  // why not, when illegal
   PartitionCounters counters;
+  bool legal() const { return verdict == Verdict::legal; }
 };
+
+inline std::string to_string(MeshPartition::Verdict verdict) {
+  switch (verdict) {
+    case MeshPartition::Verdict::legal: return "legal";
+    case MeshPartition::Verdict::illegal: return "illegal";
+    case MeshPartition::Verdict::uncertified: break;
+  }
+  return "uncertified";
+}
 
 }  // namespace ism

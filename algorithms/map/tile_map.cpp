@@ -328,7 +328,8 @@ Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n) {
 
 TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                         std::string options_json, const TileMapOptions& options) {
-  if (!partition.legal) throw PreconditionError("map_tiles: the partition is not certified legal");
+  if (!partition.legal())
+    throw PreconditionError("map_tiles: the partition is not certified legal (it is " + to_string(partition.verdict) + ")");
   const std::array<const Mesh*, 2> original{&original_a, &original_b};
   MapBuilder builder(mesh_points(original_a), mesh_triangles(original_a), mesh_points(original_b),
                      mesh_triangles(original_b));

@@ -75,7 +75,7 @@ struct TileMapResult {
 std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain);
 Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n);
 
-// \pre partition.legal; original_a and original_b are the meshes it was computed on.
+// \pre partition.legal() (certified); original_a and original_b are the meshes it was computed on.
 // \throw PreconditionError when a tile is not a disk bounded by its sides, or a tile
 //        embedding cannot be made locally injective (named in the message).
 TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,

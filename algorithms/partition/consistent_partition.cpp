@@ -469,8 +469,8 @@ struct Tracer {
     ++counters.validations;
     out.counters.validations = counters.validations;
     out.failure = check(out);
-    out.legal = out.failure.empty();
-    return out.legal;
+    out.verdict = out.failure.empty() ? MeshPartition::Verdict::legal : MeshPartition::Verdict::illegal;
+    return out.legal();
   }
 };
 
@@ -544,18 +544,15 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
   t.say("partition: " + std::to_string(out.paths.size()) + " paths, " + std::to_string(out.patches.size()) + " patches, " +
         std::to_string(out.inserted_features) + " inserted features");
   if (!failure.empty()) {
-    out.legal = false;
+    out.verdict = MeshPartition::Verdict::illegal;
     out.failure = failure;
     return out;
   }
-  if (options.validate) {
-    t.validate_now(out, true);
-  } else {
-    out.legal = true;
-  }
-  if (out.legal && !options.control_faces.empty()) {
+  // Without a validator the partition stays uncertified: no flag says legal unchecked.
+  if (options.validate) t.validate_now(out, true);
+  if (out.verdict != MeshPartition::Verdict::illegal && !options.control_faces.empty()) {
     out.failure = t.compare_with_control(out, options.control_faces);
-    out.legal = out.failure.empty();
+    if (!out.failure.empty()) out.verdict = MeshPartition::Verdict::illegal;
   }
   return out;
 }

@@ -1,5 +1,5 @@
 // The consistent partition with the validation layer wired in (Schreiner et al. 2004,
-// slides 11-12): the full certificate at the end (its verdict is partition.legal), and
+// slides 11-12): the full certificate at the end (it sets partition.verdict), and
 // the refinement/path/rotation checks after every accepted path on request. Shared by
 // `ism partition` and the map pipeline so the certificate is wired in one place.
 #pragma once

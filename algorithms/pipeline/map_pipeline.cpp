@@ -37,7 +37,7 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
   } catch (const PreconditionError& e) {
     throw MapPipelineError(Stage::partition, 1, e.what());
   }
-  if (!partition.legal) throw MapPipelineError(Stage::partition_legality, 1, partition.failure);
+  if (!partition.legal()) throw MapPipelineError(Stage::partition_legality, 1, partition.failure);
   out.features = pairs.size();
   out.inserted_features = partition.inserted_features;
   out.seconds.emplace_back("partition", seconds_since(stage));

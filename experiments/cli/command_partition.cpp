@@ -71,7 +71,7 @@ int run_partition(const PartitionArgs& args) {
   }
   const PartitionCertificate certificate = certify_partition(result, a, b);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const bool legal = result.legal && certificate.legal;
+  const bool legal = result.legal() && certificate.legal;
   if (!args.out.empty()) {
     std::filesystem::create_directories(args.out);
     for (int s = 0; s < 2; ++s) {

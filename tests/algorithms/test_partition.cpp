@@ -24,7 +24,7 @@ MeshPartition run(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, bool 
   const PartitionCertificate c = certify_partition(p, a, b);
   INFO(p.failure << " / " << c.failure);
   CHECK(c.legal);
-  CHECK(p.legal);
+  CHECK(p.legal());
   return p;
 }
 
@@ -153,7 +153,7 @@ TEST_CASE("random consistent pairings, adjacent features, features on a boundary
       if (pairs.size() < 7 && v != 0 && v != 293 && v != 167 && !a.is_border(Vertex_index(v))) pairs.push_back({v, v});
     }
     const MeshPartition p = run(a, a, pairs);
-    CHECK(p.legal);
+    CHECK(p.legal());
   }
 }
 
@@ -170,14 +170,14 @@ TEST_CASE("Kanai mode: a cube control mesh on sphere / ellipsoid gives its six q
   options.validate_step = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b, false).failure; };
   const MeshPartition p = partition_consistently(a, b, pairs, options);
   INFO(p.failure);
-  CHECK(p.legal);
+  CHECK(p.legal());
   CHECK(p.patches.size() == 6);
   CHECK(p.paths.size() == 12);
   CHECK(p.inserted_features == 0);
   for (const PartitionPatch& patch : p.patches) CHECK(patch.sides.size() == 4);
   // The same quads listed clockwise are not the tiles found on the meshes.
   for (auto& face : options.control_faces) std::reverse(face.begin(), face.end());
-  CHECK_FALSE(partition_consistently(a, b, pairs, options).legal);
+  CHECK_FALSE(partition_consistently(a, b, pairs, options).legal());
 }
 
 }  // namespace ism

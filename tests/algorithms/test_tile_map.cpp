@@ -20,7 +20,7 @@ TileMapResult tile_map(const Mesh& a, const Mesh& b, const FeaturePairs& pairs) 
   PartitionOptions options;
   options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
   const MeshPartition partition = partition_consistently(a, b, pairs, options);
-  REQUIRE(partition.legal);
+  REQUIRE(partition.legal());
   return map_tiles(partition, a, b, "{}");
 }
 
@@ -65,6 +65,20 @@ TEST_CASE("tile maps: sphere and ellipsoid from 5 features, deterministic bytes"
   const TileMapResult first = tile_map(a, b, pairs);
   REQUIRE(certify_map(first.map).valid);
   CHECK(format_map(tile_map(a, b, pairs).map) == format_map(first.map));
+}
+
+TEST_CASE("tile maps refuse a partition no certificate has judged, and an illegal one", "[tile_map]") {
+  const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off")), b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
+  const FeaturePairs pairs = read_feature_pairs(test::fixture("partition/sphere_cube.pairs"));
+  MeshPartition traced = partition_consistently(a, b, pairs);  // no validator
+  REQUIRE(traced.verdict == MeshPartition::Verdict::uncertified);
+  REQUIRE(traced.failure.empty());
+  REQUIRE_THROWS_WITH(map_tiles(traced, a, b, "{}"), Catch::Contains("not certified legal (it is uncertified)"));
+  traced.verdict = MeshPartition::Verdict::illegal;
+  REQUIRE_THROWS_WITH(map_tiles(traced, a, b, "{}"), Catch::Contains("(it is illegal)"));
+  // The same partition, certified, maps.
+  REQUIRE(certify_partition(traced, a, b).legal);
+  REQUIRE(tile_map(a, b, pairs).map.cell_count() > 0);
 }
 
 TEST_CASE("tile maps certify on shared pairs: genus 0, genus 1, genus 2, boundary", "[tile_map]") {

@@ -19,7 +19,7 @@ MeshPartition partition(const Mesh& a, const Mesh& b, const FeaturePairs& pairs)
   PartitionOptions options;
   options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
   MeshPartition p = partition_consistently(a, b, pairs, options);
-  REQUIRE(p.legal);
+  REQUIRE(p.legal());
   return p;
 }
 
