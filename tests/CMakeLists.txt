@@ -5,6 +5,7 @@ add_executable(ism_tests
   kernel/test_topology.cpp
   kernel/test_manifest.cpp
   kernel/test_mesh.cpp
+  kernel/test_map_file.cpp
   algorithms/test_disk_map.cpp
   algorithms/test_sphere_map.cpp
   algorithms/test_cgal_parameterization.cpp

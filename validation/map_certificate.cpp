@@ -393,7 +393,7 @@ Witness Certifier::check_cells() {
         if (!in_a || !frame(node.on_b, (*b_.tris)[fb], fb, pb[i])) {
           Witness& w = located[thread];
           w = fail(MapCheck::vertex_location, "node " + std::to_string(first[i]) + " of cell " + std::to_string(c) +
-                                                  " is not placed on the cell's " + (in_a ? a_.face_text(fa) : b_.face_text(fb)));
+                                                  " is not placed on the cell's " + (in_a ? b_.face_text(fb) : a_.face_text(fa)));
           w.cell = static_cast<long long>(c), w.node = first[i], w.face = in_a ? fb : fa;
           break;
         }

@@ -95,6 +95,9 @@ class MapReader {
   // Bounds a claimed element count by the bytes left, so a corrupt header cannot make
   // the reader allocate without limit (every element takes at least two bytes).
   std::uint64_t byte_bound() const { return scanner_.bytes_left() / 2 + 1; }
+  // The same for elements listed on the rest of the current line (the scanner's count
+  // starts after it, which would refuse a long last line).
+  std::uint64_t line_bound() const { return line_.size() / 2 + 1; }
 
   [[noreturn]] void fail(const std::string& problem) const { throw InputError(name_, problem, scanner_.where()); }
 
@@ -175,7 +178,7 @@ void read_partition(MapReader& in, InterSurfaceMap& map) {
     MapPartition::Path path;
     path.from = in.index("path start feature", features);
     path.to = in.index("path end feature", features);
-    const std::uint64_t length = in.count("path length", in.byte_bound());
+    const std::uint64_t length = in.count("path length", in.line_bound());
     if (length < 2) in.fail("a path needs at least two nodes");
     for (std::uint64_t k = 0; k < length; ++k) path.nodes.push_back(in.index("path node", map.nodes.size()));
     in.end_of_line();
@@ -286,7 +289,7 @@ InterSurfaceMap parse_map(const std::string& text, const std::string& name) {
     in.require_line("a cell");
     const std::uint32_t face_a = in.index("face of A", map.mesh_a.triangles.size());
     const std::uint32_t face_b = in.index("face of B", map.mesh_b.triangles.size());
-    const std::uint64_t size = in.count("cell size", in.byte_bound());
+    const std::uint64_t size = in.count("cell size", in.line_bound());
     if (size < 3) in.fail("a cell needs at least three nodes");
     cell.clear();
     for (std::uint64_t k = 0; k < size; ++k) cell.push_back(in.index("cell node", nodes));
