@@ -2,10 +2,13 @@
 
 #include <Eigen/Sparse>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <set>
+#include <thread>
 #include <tuple>
 
 #include "algorithms/map/tile_map.h"
@@ -261,6 +264,7 @@ class Drawing {
   const Point_3& point(std::uint32_t v) const { return s_.pm.points[v]; }
   double total_area() const { return total_area_; }
   std::vector<Point_2>& charts() { return chart_; }
+  const std::vector<Point_2>& charts() const { return chart_; }
   const FaceGrid& grid(int patch) const { return grids_[static_cast<std::size_t>(patch)]; }
 
   // Where vertex v sits in patch p's chart.
@@ -565,6 +569,7 @@ class CoarseToFine {
     drawing_[1]->set_other(&*drawing_[0]);
     stamp_.assign(2, {});
     for (int s = 0; s < 2; ++s) stamp_[s].assign(simplified[s].pm.faces.size(), 0);
+    query_.assign(frames_.size(), 0);
   }
 
   CoarseToFineResult run() {
@@ -587,10 +592,18 @@ class CoarseToFine {
       }
     }
     finish_level(level, options_.final_sweeps);
-    if (!optimize_) result_.stretch_unoptimized = stretch();
     CoarseToFineResult& out = result_;
+    for (const CoarseToFineLevel& l : out.levels) {
+      out.splits += l.splits;
+      out.moves_accepted += l.moves_accepted;
+      out.moves_rejected += l.moves_rejected;
+      out.steps_certified += l.steps_certified;
+      out.certification_failures += l.certification_failures;
+      out.repairs += l.repairs;
+    }
     for (int s = 0; s < 2; ++s) out.chart[s] = drawing_[s]->charts();
     out.stretch_final = stretch();
+    if (!optimize_) out.stretch_unoptimized = out.stretch_final;
     return std::move(out);
   }
 
@@ -605,9 +618,8 @@ class CoarseToFine {
   bool certify(const std::vector<Triangle_2>& triangles, CoarseToFineLevel& level) {
     if (!options_.certify_region) return true;
     ++level.steps_certified;
-    ++result_.steps_certified;
     if (options_.certify_region(triangles)) return true;
-    ++result_.certification_failures;
+    ++level.certification_failures;
     return false;
   }
 
@@ -629,10 +641,8 @@ class CoarseToFine {
     const std::uint32_t u = d.split(vs);
     if (d.vertex_path(u) >= 0) drawing_[1 - side]->other_added_path_point(static_cast<std::uint32_t>(d.vertex_path(u)));
     ++level.splits;
-    ++result_.splits;
     if (!valid_star(side, u, level)) {
       ++level.repairs;
-      ++result_.repairs;
       bool repaired = false;
       if (d.is_patch_vertex(u)) {
         if (const std::optional<Point_2> x = kernel_point(side, u)) {
@@ -678,7 +688,7 @@ class CoarseToFine {
     std::vector<std::uint32_t> ring = patch_neighbours(side, {u});
     if (on_path) ring = patch_neighbours(side, ring, ring);
     for (int pass = 0; pass < (on_path ? 2 : 1); ++pass)
-      for (const std::uint32_t w : ring) optimize_vertex(side, w, level);
+      for (const std::uint32_t w : ring) optimize_vertex(side, w, level, options_.neighbour_directions);
   }
 
   // The patch vertices adjacent to `from`, with `also` (sorted, unique).
@@ -867,7 +877,7 @@ class CoarseToFine {
   // A global step of each level: each mesh's patch re-embedded by mean-value weights,
   // kept only where it lowers the energy (the coarse-to-fine local moves then refine).
   void try_reembedding(CoarseToFineLevel& level) {
-    for (int patch = 0; patch < static_cast<int>(frames_.size()); ++patch) {
+    for_each_patch(level, [&](int patch, CoarseToFineLevel& part) {
       std::array<std::vector<std::uint32_t>, 2> inner;
       std::array<std::vector<Point_2>, 2> before;
       for (int side = 0; side < 2; ++side) {
@@ -878,17 +888,17 @@ class CoarseToFine {
             before[side].push_back(d.charts()[v]);
           }
       }
-      if (inner[0].empty() && inner[1].empty()) continue;
+      if (inner[0].empty() && inner[1].empty()) return;
       const double old_energy = patch_energy(patch);
-      const bool ok = tutte_patch(0, patch, Weights::mean_value, level) && tutte_patch(1, patch, Weights::mean_value, level);
+      const bool ok = tutte_patch(0, patch, Weights::mean_value, part) && tutte_patch(1, patch, Weights::mean_value, part);
       const double new_energy = ok ? patch_energy(patch) : -1;
       if (ok && new_energy < old_energy) {
-        ++level.reembeddings;
-        continue;
+        ++part.reembeddings;
+        return;
       }
       for (int side = 0; side < 2; ++side)
         for (std::size_t i = 0; i < inner[side].size(); ++i) drawing_[side]->move(inner[side][i], before[side][i]);
-    }
+    });
   }
 
   // The energy of the cells between `faces` of `side` and the other side's faces, both
@@ -902,10 +912,13 @@ class CoarseToFine {
       const DrawnFace& ours = d.drawn(f);
       if (!ours.triangle_has_metric) return infinite;
       const FaceGrid& grid = o.grid(d.patch_of_face(f));
-      ++query_;  // a face of the other side may meet several of ours: each pair once
+      // A face of the other side may meet several of ours: each pair once. The stamps
+      // count per patch, so that patches can be evaluated on separate threads.
+      std::uint32_t& query = query_[static_cast<std::size_t>(d.patch_of_face(f))];
+      ++query;
       grid.query(grid.range(ours.bounds), [&](std::uint32_t g) {
-        if (stamp_[1 - side][g] == query_) return;
-        stamp_[1 - side][g] = query_;
+        if (stamp_[1 - side][g] == query) return;
+        stamp_[1 - side][g] = query;
         const DrawnFace& theirs = o.drawn(g);
         if (disjoint(ours.box, theirs.box)) return;
         for (std::size_t i = 0; i < ours.pieces.size(); ++i) {
@@ -935,13 +948,21 @@ class CoarseToFine {
   }
 
   // Symmetric stretch of the current levels: sqrt((E_ab + E_ba) / 2).
+  // Summed by patch (in parallel), then over patches in order.
   double stretch() {
     const Drawing& d = *drawing_[0];
-    std::vector<std::uint32_t> all;
-    for (const auto& [f, corners] : d.level().live_face_list()) all.push_back(f);
-    double energy = 0;
-    for (const std::uint32_t f : all) energy += cell_energy(0, {f}, IsmMetric::stretch);
-    return std::sqrt(energy / 2);
+    std::vector<std::vector<std::uint32_t>> by_patch(frames_.size());
+    for (const auto& [f, corners] : d.level().live_face_list())
+      by_patch[static_cast<std::size_t>(d.patch_of_face(f))].push_back(f);
+    std::vector<double> energy(frames_.size(), 0.0);
+    CoarseToFineLevel unused;
+    for_each_patch(unused, [&](int patch, CoarseToFineLevel&) {
+      for (const std::uint32_t f : by_patch[static_cast<std::size_t>(patch)])
+        energy[static_cast<std::size_t>(patch)] += cell_energy(0, {f}, IsmMetric::stretch);
+    });
+    double total = 0;
+    for (const double e : energy) total += e;
+    return std::sqrt(total / 2);
   }
 
   double local_energy(int side, std::uint32_t u) {
@@ -950,7 +971,9 @@ class CoarseToFine {
   }
 
   // Line searches inside the kernel of u's one-ring (slide 19).
-  void optimize_vertex(int side, std::uint32_t u, CoarseToFineLevel& level) {
+  // `directions` fixed lines after the steepest-descent line (options_.line_directions
+  // when negative).
+  void optimize_vertex(int side, std::uint32_t u, CoarseToFineLevel& level, int directions_wanted = -1) {
     Drawing& d = *drawing_[side];
     const std::vector<Point_2> ring = ring_polygon(side, u);
     if (ring.size() < 3) return;
@@ -976,7 +999,7 @@ class CoarseToFine {
       const double norm = std::hypot(gx, gy);
       if (std::isfinite(norm) && norm > 0) lines.emplace_back(-gx / norm, -gy / norm);
     }
-    const int directions = std::max(0, options_.line_directions);
+    const int directions = std::max(0, directions_wanted >= 0 ? directions_wanted : options_.line_directions);
     for (int k = 0; k < directions; ++k) lines.emplace_back(std::cos(pi * k / directions), std::sin(pi * k / directions));
     for (const auto& [dx, dy] : lines) {
       // The chord of the kernel through `best` along (dx, dy): every ring edge a -> b
@@ -1025,11 +1048,9 @@ class CoarseToFine {
                                                                                            : positive_exactly(star);
     if (ok) {
       ++level.moves_accepted;
-      ++result_.moves_accepted;
     } else {
       d.move(u, start);  // undone, counted
       ++level.moves_rejected;
-      ++result_.moves_rejected;
     }
   }
 
@@ -1042,11 +1063,55 @@ class CoarseToFine {
     }
   }
 
+  // A global pass: every patch vertex of A, then of B, in increasing id within its
+  // patch. A vertex's energy involves only its patch's chart, so patches run on
+  // separate threads and the result is the same as one thread's.
   void sweep(CoarseToFineLevel& level) {
     for (int side = 0; side < 2; ++side) {
-      Drawing& d = *drawing_[side];
+      const Drawing& d = *drawing_[side];
+      std::vector<std::vector<std::uint32_t>> by_patch(frames_.size());
       for (std::uint32_t v = 0; v < d.charts().size(); ++v)
-        if (d.level().vertex_alive(v) && d.is_patch_vertex(v)) optimize_vertex(side, v, level);
+        if (d.level().vertex_alive(v) && d.is_patch_vertex(v))
+          by_patch[static_cast<std::size_t>(d.patch_of_vertex(v))].push_back(v);
+      for_each_patch(level, [&](int patch, CoarseToFineLevel& part) {
+        for (const std::uint32_t v : by_patch[static_cast<std::size_t>(patch)]) optimize_vertex(side, v, part);
+      });
+    }
+  }
+
+  // Runs work(patch, counts) for every patch on up to options_.threads threads, each
+  // patch's counts added to `level` in patch order. \pre work touches only that
+  // patch's vertices, faces and counters.
+  template <class Work>
+  void for_each_patch(CoarseToFineLevel& level, Work&& work) {
+    const std::size_t patches = frames_.size();
+    std::vector<CoarseToFineLevel> parts(patches);
+    std::vector<std::exception_ptr> errors(patches);
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t p = next++; p < patches; p = next++) {
+        try {
+          work(static_cast<int>(p), parts[p]);
+        } catch (...) {
+          errors[p] = std::current_exception();
+        }
+      }
+    };
+    const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options_.threads, 1)), 1, patches);
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (std::thread& t : pool) t.join();
+    for (std::size_t p = 0; p < patches; ++p) {
+      if (errors[p]) std::rethrow_exception(errors[p]);
+      level.moves_accepted += parts[p].moves_accepted;
+      level.moves_rejected += parts[p].moves_rejected;
+      level.steps_certified += parts[p].steps_certified;
+      level.certification_failures += parts[p].certification_failures;
+      level.repairs += parts[p].repairs;
+      level.reembeddings += parts[p].reembeddings;
+      level.patch_repairs += parts[p].patch_repairs;
+      level.uniform_repairs += parts[p].uniform_repairs;
     }
   }
 
@@ -1088,7 +1153,7 @@ class CoarseToFine {
   std::vector<PatchFrame> frames_;
   std::array<std::optional<Drawing>, 2> drawing_;
   std::vector<std::vector<std::uint32_t>> stamp_;
-  std::uint32_t query_ = 0;
+  std::vector<std::uint32_t> query_;  // by patch
   CoarseToFineResult result_;
 };
 

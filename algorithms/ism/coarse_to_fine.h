@@ -53,9 +53,15 @@ struct CoarseToFineOptions {
   // every level's whole drawing certified through certify_region; end: decided
   // exactly here, certified only by the final map's certificate.
   IsmValidation validate = IsmValidation::every_step;
-  int line_directions = 4;   // line searches per vertex optimization (directions k pi / n)
+  int line_directions = 4;   // fixed line searches per vertex optimization (directions k pi / n), after the gradient's
+  // After a split the new vertex gets every line search and its neighbours the gradient's
+  // and this many fixed ones: they are searched again in every global pass, and on the
+  // shared four-legged pairs and cat/horse the full search here doubled the time for a
+  // held-out landmark error within its run-to-run spread (docs/ism.md).
+  int neighbour_directions = 0;
   int line_evaluations = 9;  // golden-section evaluations per line search
   int final_sweeps = 4;      // global passes at full resolution
+  int threads = 2;           // patches optimized at once in global passes (results do not depend on it)
   // The validation layer: true when every triangle is strictly counterclockwise
   // (validation/chart_certificate.h). Unset: nothing is certified (steps_certified = 0).
   std::function<bool(const std::vector<std::array<Point_2, 3>>&)> certify_region;
@@ -65,6 +71,7 @@ struct CoarseToFineOptions {
 struct CoarseToFineLevel {
   std::size_t vertices_a = 0, vertices_b = 0;
   std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, repairs = 0;
+  std::size_t certification_failures = 0;  // steps the certificate refused (undone or repaired)
   std::size_t reembeddings = 0;     // patches whose mean-value re-embedding lowered the energy
   std::size_t patch_repairs = 0;    // splits repaired by re-embedding their patch (mean-value weights)
   std::size_t uniform_repairs = 0;  // ... of which needed uniform weights

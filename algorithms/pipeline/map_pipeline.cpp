@@ -131,6 +131,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   CoarseToFineOptions c2f;
   c2f.metric = options.metric;
   c2f.validate = options.ism_validate;
+  c2f.threads = options.threads;
   c2f.certify_region = [](const std::vector<std::array<Point_2, 3>>& triangles) {
     return certify_chart_region(triangles).valid;
   };

@@ -35,8 +35,9 @@ double stretch_of(const InterSurfaceMap& map) {
 }
 
 MapPipelineResult run(const Pair& p, MapMethod method, IsmValidation validate = IsmValidation::every_step,
-                      IsmMetric metric = IsmMetric::stretch) {
+                      IsmMetric metric = IsmMetric::stretch, int threads = 2) {
   MapPipelineOptions options;
+  options.threads = threads;
   options.method = method;
   options.ism_validate = validate;
   options.metric = metric;
@@ -103,6 +104,11 @@ TEST_CASE("ISM maps are deterministic and every validation schedule certifies", 
   const MapPipelineResult first = run(p, MapMethod::ism);
   const MapPipelineResult again = run(p, MapMethod::ism);
   CHECK(same_map(first.map, again.map));
+  // Global passes run patches on separate threads: one thread gives the same map.
+  const MapPipelineResult one_thread = run(p, MapMethod::ism, IsmValidation::every_step, IsmMetric::stretch, 1);
+  CHECK(same_map(one_thread.map, first.map));
+  CHECK(one_thread.ism->optimization.stretch_final == first.ism->optimization.stretch_final);
+  CHECK(one_thread.ism->optimization.moves_accepted == first.ism->optimization.moves_accepted);
   for (const IsmValidation v : {IsmValidation::levels, IsmValidation::end}) {
     const MapPipelineResult r = run(p, MapMethod::ism, v);
     CHECK(r.certificate.valid);
