@@ -10,6 +10,7 @@ add_library(ism_kernel STATIC
   mesh_hash.cpp
   io/map_file.cpp
   face_barycentric.cpp
+  io/read_file.cpp
   io/read_mesh.cpp
   io/write_mesh.cpp
   io/read_obj.cpp

@@ -6,6 +6,8 @@
 
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
+#include "kernel/io/read_file.h"
+#include "kernel/io/text_scanner.h"
 #include "kernel/topology.h"
 
 namespace ism {
@@ -24,21 +26,17 @@ std::uint32_t parse_id(const std::string& token, const std::string& file, std::s
     used = 0;
   }
   if (used == 0 || used != token.size() || token[0] == '-' || v > 0xffffffffull) {
-    throw InputError(file, "'" + token + "' is not a vertex id", "line " + std::to_string(line));
+    throw InputError(file, io::quoted_token(token) + " is not a vertex id", "line " + std::to_string(line));
   }
   return static_cast<std::uint32_t>(v);
 }
 
-std::ifstream open(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot be opened");
-  return in;
-}
+std::istringstream open(const std::string& path) { return std::istringstream(io::read_file(path)); }
 
 }  // namespace
 
 std::vector<std::uint32_t> read_landmarks(const std::string& path) {
-  std::ifstream in = open(path);
+  std::istringstream in = open(path);
   const bool vts = ends_with(path, ".vts"), pinned = ends_with(path, ".pinned");
   std::vector<std::uint32_t> ids;
   std::string line;
@@ -63,7 +61,7 @@ std::vector<std::uint32_t> read_landmarks(const std::string& path) {
 }
 
 FeaturePairs read_feature_pairs(const std::string& path) {
-  std::ifstream in = open(path);
+  std::istringstream in = open(path);
   FeaturePairs pairs;
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
@@ -79,7 +77,7 @@ FeaturePairs read_feature_pairs(const std::string& path) {
 }
 
 std::vector<std::vector<std::uint32_t>> read_control_mesh(const std::string& path, std::size_t features) {
-  std::ifstream in = open(path);
+  std::istringstream in = open(path);
   std::vector<std::vector<std::uint32_t>> faces;
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {

@@ -8,6 +8,7 @@
 #include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/count_option.h"
 #include "experiments/cli/feature_options.h"
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
@@ -24,6 +25,7 @@ struct MapArgs {
   FeatureFiles features;
   bool json = false, write_uncertified = false;
   std::size_t max_cells = 10'000'000;
+  int threads = 2;
   std::string validate;  // empty: every-step for ism, end for kanai
   std::string metric = "stretch";
 };
@@ -67,6 +69,7 @@ int run_map(const MapArgs& args) {
   options.sphere_method = sphere_method_from_string(args.sphere_method);
   options.validate = args.validate == "every-step" ? StepValidation::every_step : StepValidation::end;
   options.metric = args.metric == "conformal" ? IsmMetric::conformal : IsmMetric::stretch;
+  options.threads = args.threads;
   options.ism_validate = args.validate == "end"      ? IsmValidation::end
                          : args.validate == "levels" ? IsmValidation::levels
                                                      : IsmValidation::every_step;
@@ -145,7 +148,9 @@ void add_map_command(CLI::App& app, Action& run) {
                   "accepted path (every-step)")
       ->check(CLI::IsMember({"end", "every-step", "levels"}));
   cmd->add_option("--max-cells", args->max_cells, "kanai: refuse a map with more cells than this")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(positive_count(1'000'000'000'000ull));
+  cmd->add_option("--threads", args->threads, "ism: patches optimized at once in global passes (the map is the same for any count)")
+      ->capture_default_str()->check(positive_count(256));
   cmd->add_option("--out", args->out, "the map file to write (.ismap, docs/map-format.md)")->required();
   cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");
   cmd->add_flag("--json", args->json, "print one JSON object");

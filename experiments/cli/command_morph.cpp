@@ -14,6 +14,7 @@
 #include "algorithms/morph/morph.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/count_option.h"
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
@@ -92,7 +93,7 @@ void add_morph_command(CLI::App& app, Action& run) {
   cmd->add_option("MAP", args->map, "map file (.ismap) from `ism map`")->required();
   CLI::Option* t = cmd->add_option("--t", args->t, "time in [0, 1]: 0 is A's shape, 1 is B's")->capture_default_str();
   cmd->add_option("--out", args->out, "the frame at --t, as OBJ");
-  cmd->add_option("--frames", args->frames, "write N frames at t = k / (N - 1) instead")->check(CLI::PositiveNumber);
+  cmd->add_option("--frames", args->frames, "write N frames at t = k / (N - 1) instead")->check(positive_count(1'000'000));
   cmd->add_option("--out-dir", args->out_dir, "folder for --frames (frame_00.obj ...)");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([&run, args, t] { run = [args, t] { return run_morph(*args, t->count() > 0); }; });

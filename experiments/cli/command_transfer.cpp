@@ -20,6 +20,7 @@
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
+#include "kernel/io/read_file.h"
 #include "kernel/io/text_scanner.h"
 #include "kernel/io/write_mesh.h"
 
@@ -33,11 +34,7 @@ struct TransferArgs {
 
 // Rows of numbers, one per vertex, all of one length (or `stride` when non-zero).
 std::vector<double> read_values(const std::string& path, std::size_t rows, std::size_t& stride) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string content = text.str();
+  const std::string content = io::read_file(path, "values file");
   io::reject_binary_bytes(content, path);
   io::LineScanner lines(content, '#');
   std::vector<double> values;

@@ -6,6 +6,7 @@
 
 #include "experiments/cli/commands.h"
 #include "kernel/error.h"
+#include "kernel/io/text_scanner.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ism: certified inter-surface maps between triangle meshes of the same topology"};
@@ -20,6 +21,21 @@ int main(int argc, char** argv) {
   ism::cli::add_certify_command(app, run);
   ism::cli::add_morph_command(app, run);
   ism::cli::add_transfer_command(app, run);
+  // CLI11 reports a mistyped command as "a subcommand is required": name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || command->get_name() == word;
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown command " << ism::io::quoted_token(word) << " (commands: " << names
+                << "; see ism --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "kernel/error.h"
+#include "kernel/io/read_file.h"
 
 namespace ism::experiments {
 namespace fs = std::filesystem;
 
 std::vector<PairSpec> read_manifest(const std::string& path, const std::string& shared_dir) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open the manifest");
+  std::istringstream in(io::read_file(path, "manifest"));
   const fs::path folder = fs::path(path).parent_path();
   std::vector<PairSpec> pairs;
   std::set<std::string> names;

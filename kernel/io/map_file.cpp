@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "kernel/error.h"
+#include "kernel/io/read_file.h"
 #include "kernel/io/text_scanner.h"
 #include "kernel/io/write_mesh.h"
 #include "kernel/mesh_hash.h"
@@ -61,7 +62,7 @@ class MapReader {
   }
   void keyword(std::string_view expected) {
     std::string_view t = token(std::string(expected).c_str());
-    if (t != expected) fail("expected '" + std::string(expected) + "', found '" + std::string(t) + "'");
+    if (t != expected) fail("expected '" + std::string(expected) + "', found " + io::quoted_token(t));
   }
   std::uint64_t count(const char* what, std::uint64_t limit) {
     long long value = io::parse_integer(token(what), name_, scanner_.where());
@@ -90,7 +91,7 @@ class MapReader {
     return std::string(rest);
   }
   void end_of_line() {
-    if (io::has_token(line_)) fail("unexpected extra token '" + std::string(io::next_token(line_)) + "'");
+    if (io::has_token(line_)) fail("unexpected extra token " + io::quoted_token(io::next_token(line_)));
   }
   // Bounds a claimed element count by the bytes left, so a corrupt header cannot make
   // the reader allocate without limit (every element takes at least two bytes).
@@ -304,7 +305,7 @@ InterSurfaceMap parse_map(const std::string& text, const std::string& name) {
     in.require_line("'end'");
     in.keyword("end");
   } else if (word != "end") {
-    in.fail("expected 'partition' or 'end', found '" + std::string(word) + "'");
+    in.fail("expected 'partition' or 'end', found " + io::quoted_token(word));
   }
   in.end_of_line();
   if (in.next_line()) in.fail("content after 'end'");
@@ -312,12 +313,7 @@ InterSurfaceMap parse_map(const std::string& text, const std::string& name) {
 }
 
 InterSurfaceMap read_map(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "read error");
-  return parse_map(text.str(), path);
+  return parse_map(io::read_file(path, "map file"), path);
 }
 
 }  // namespace ism

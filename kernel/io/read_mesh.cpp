@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "kernel/error.h"
+#include "kernel/io/read_file.h"
 #include "kernel/io/readers.h"
 
 namespace ism {
@@ -40,16 +41,7 @@ TriangleSoup parse_triangle_soup(const std::string& bytes, MeshFormat format, co
 
 TriangleSoup read_triangle_soup(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
-  std::error_code error;
-  const auto status = std::filesystem::status(path, error);
-  if (error || !std::filesystem::exists(status)) throw InputError(path, "no such file");
-  if (std::filesystem::is_directory(status)) throw InputError(path, "is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot be opened for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw InputError(path, "read error");
-  return parse_triangle_soup(content.str(), format, path);
+  return parse_triangle_soup(io::read_file(path, "mesh file"), format, path);
 }
 
 }  // namespace ism

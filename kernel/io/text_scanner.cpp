@@ -10,14 +10,14 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
-std::string quoted(std::string_view token) {
+}  // namespace
+
+std::string quoted_token(std::string_view token) {
   constexpr std::size_t max_shown = 32;
   std::string shown(token.substr(0, max_shown));
-  if (token.size() > max_shown) shown += "...";
+  if (token.size() > max_shown) shown += "... (" + std::to_string(token.size()) + " characters)";
   return "'" + shown + "'";
 }
-
-}  // namespace
 
 bool LineScanner::next(std::string_view& line) {
   if (position_ >= text_.size()) return false;
@@ -65,13 +65,13 @@ double parse_finite_double(std::string_view token, const std::string& file,
   double value = 0.0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error == std::errc::result_out_of_range) {
-    throw InputError(file, "number " + quoted(token) + " is out of the range of a double", where);
+    throw InputError(file, "number " + quoted_token(token) + " is out of the range of a double", where);
   }
   if (error != std::errc() || end != digits.data() + digits.size()) {
-    throw InputError(file, "expected a number, found " + quoted(token), where);
+    throw InputError(file, "expected a number, found " + quoted_token(token), where);
   }
   if (!std::isfinite(value)) {
-    throw InputError(file, "coordinate " + quoted(token) + " is not finite", where);
+    throw InputError(file, "coordinate " + quoted_token(token) + " is not finite", where);
   }
   return value;
 }
@@ -84,10 +84,10 @@ long long parse_integer(std::string_view token, const std::string& file,
   long long value = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error == std::errc::result_out_of_range) {
-    throw InputError(file, "integer " + quoted(token) + " is out of range", where);
+    throw InputError(file, "integer " + quoted_token(token) + " is out of range", where);
   }
   if (error != std::errc() || end != digits.data() + digits.size()) {
-    throw InputError(file, "expected an integer, found " + quoted(token), where);
+    throw InputError(file, "expected an integer, found " + quoted_token(token), where);
   }
   return value;
 }

@@ -33,6 +33,9 @@ class LineScanner {
 // Removes and returns the next whitespace-separated token of `rest` ("" when none).
 std::string_view next_token(std::string_view& rest);
 
+// A token as a message shows it: quoted, cut after 32 characters (with its length).
+std::string quoted_token(std::string_view token);
+
 // Whether `rest` has another token.
 bool has_token(std::string_view rest);
 

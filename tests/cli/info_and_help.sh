@@ -38,6 +38,31 @@ cp /tmp/ism_cli_out.$$ /tmp/ism_cli_first.$$
 "$ism" info --json "$meshes/sphere.off" >/tmp/ism_cli_out.$$ 2>/dev/null
 checked=$((checked + 1))
 cmp -s /tmp/ism_cli_first.$$ /tmp/ism_cli_out.$$ || { echo "FAIL info --json is not deterministic"; failures=$((failures + 1)); }
+# One short line naming the problem (issue 11, item 12).
+said() {  # said DESCRIPTION PATTERN: the last stderr is one line under 300 characters matching PATTERN
+  checked=$((checked + 1))
+  if [ "$(wc -l </tmp/ism_cli_err.$$)" -ne 1 ] || [ "$(wc -c </tmp/ism_cli_err.$$)" -gt 300 ] ||
+     ! grep -q -- "$2" /tmp/ism_cli_err.$$; then
+    echo "FAIL $1: $(head -c 400 /tmp/ism_cli_err.$$)"; failures=$((failures + 1))
+  fi
+}
+expect 2 "a mistyped command" -- "$ism" frobnicate "$meshes/sphere.off"
+said "the mistyped command is named" "unknown command 'frobnicate' (commands: info, "
+expect 2 "--max-cells out of range" -- "$ism" map "$meshes/sphere.off" "$meshes/ellipsoid.off" \
+  --features "$meshes/sphere_ellipsoid.pairs" --max-cells 1e309 --out /tmp/ism_cli_never.$$.ismap
+said "a short range message" "expected an integer from 1 to"
+scratch=$(mktemp -d)
+{ printf '0 '; printf '9%.0s' $(seq 400); echo; } >"$scratch/long_id.pairs"
+expect 2 "a 400-digit feature id" -- "$ism" partition "$meshes/sphere.off" "$meshes/ellipsoid.off" --features "$scratch/long_id.pairs"
+said "the id is cut" "(400 characters)"
+mkdir "$scratch/folder.pairs" "$scratch/folder.ismap"
+expect 2 "a folder as the feature file" -- "$ism" map "$meshes/sphere.off" "$meshes/ellipsoid.off" \
+  --features "$scratch/folder.pairs" --out "$scratch/m.ismap"
+said "a folder is named as one" "folder.pairs: is a directory, not a file"
+expect 2 "a folder as the map file" -- "$ism" certify "$scratch/folder.ismap" "$meshes/sphere.off" "$meshes/ellipsoid.off"
+said "a folder is named as one" "folder.ismap: is a directory, not a map file"
+rm -rf "$scratch"
+
 expect 0 "info text output" -- "$ism" info "$meshes/ellipsoid.off"
 checked=$((checked + 1))
 grep -q "usable for mapping    yes" /tmp/ism_cli_out.$$ || { echo "FAIL text output lacks the verdict"; failures=$((failures + 1)); }
