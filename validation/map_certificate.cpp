@@ -763,6 +763,31 @@ Witness Certifier::check_partition(MapCertificate& out) {
   return {};
 }
 
+// Each given feature pair is its feature's node: a vertex place on both meshes, those
+// vertices. The places are the stored integers, so this is exact.
+Witness check_features(const InterSurfaceMap& map, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+                       MapCertificate& out) {
+  if (pairs.empty()) return {};
+  if (!map.has_partition) return fail(MapCheck::features, "the map stores no partition, so no feature nodes");
+  const std::vector<std::uint32_t>& nodes = map.partition.feature_nodes;
+  if (nodes.size() < pairs.size())
+    return fail(MapCheck::features, std::to_string(pairs.size()) + " feature pairs given, the map has " +
+                                        std::to_string(nodes.size()) + " features");
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const MapNode& node = map.nodes[nodes[k]];
+    auto is_vertex = [](const MapPlace& p, std::uint32_t v) { return p.kind == MapPlace::Kind::vertex && p.ids[0] == v; };
+    if (!is_vertex(node.on_a, pairs[k].first) || !is_vertex(node.on_b, pairs[k].second)) {
+      Witness w = fail(MapCheck::features, "feature " + std::to_string(k) + " (vertex " + std::to_string(pairs[k].first) +
+                                               " of A, vertex " + std::to_string(pairs[k].second) + " of B) has node " +
+                                               std::to_string(nodes[k]) + ", which is not both");
+      w.node = nodes[k];
+      return w;
+    }
+  }
+  out.features = pairs.size();
+  return {};
+}
+
 }  // namespace
 
 MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3>& points_a,
@@ -787,6 +812,7 @@ MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3
   if (!w.set) w = build_edges(b);
   Certifier certifier(map, a, b, options);
   if (!w.set) w = certifier.run(out);
+  if (!w.set) w = check_features(map, options.features, out);
   out.valid = !w.set;
   if (w.set) {
     out.check = w.check;

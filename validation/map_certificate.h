@@ -63,7 +63,8 @@ namespace ism {
   X(cell_orientation, "a cell is not strictly counterclockwise in both meshes")  \
   X(face_tiling, "the cells of a face do not tile it")                           \
   X(edge_crossings, "the meshes disagree on the crossings along an edge")        \
-  X(partition, "the partition is not a legal patch layout")
+  X(partition, "the partition is not a legal patch layout")                     \
+  X(features, "a feature's node is not exactly its pair's vertices")
 
 enum class MapCheck : std::uint8_t {
 #define ISM_MAP_CHECK_ENUM(name, what) name,
@@ -81,6 +82,10 @@ struct MapCertifyOptions {
   // faces of B they touch and those faces' cells (node checks stay global).
   std::vector<std::uint32_t> faces_a;
   int threads = 2;  // for the per-cell and per-face passes
+  // Feature pairs the map must honour (vertex of A, vertex of B), in the order they
+  // were given: feature k's node of the stored partition must be exactly vertex
+  // features[k].first on A and features[k].second on B. Empty: not checked.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> features;
 };
 
 struct MapCertificate {
@@ -96,6 +101,7 @@ struct MapCertificate {
   std::size_t faces_tiled = 0;            // faces of A and B
   std::size_t crossings = 0;              // nodes on an edge of both meshes
   std::size_t paths = 0, patches = 0;
+  std::size_t features = 0;  // feature pairs checked against their nodes
   double seconds = 0;
   // On failure: the first failed check, its element (-1 when not applicable) and why.
   MapCheck check = MapCheck::meshes;

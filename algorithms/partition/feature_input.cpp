@@ -169,16 +169,14 @@ FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& 
   if (files.pairs.empty() == (files.landmarks_a.empty() || files.landmarks_b.empty()))
     throw InputError(file_a, "give either --features or both --landmarks-a and --landmarks-b");
   check_partitionable(a, file_a, b, file_b);
-  FeaturePairs pairs;
-  std::string file = files.pairs;
-  if (!files.pairs.empty()) {
-    pairs = read_feature_pairs(files.pairs);
-  } else {
-    pairs = pair_landmarks(read_landmarks(files.landmarks_a), read_landmarks(files.landmarks_b), files.landmarks_b);
-    file = files.landmarks_b;
-  }
-  check_features(pairs, a, b, file);
+  const FeaturePairs pairs = read_feature_files(files);
+  check_features(pairs, a, b, files.pairs.empty() ? files.landmarks_b : files.pairs);
   return pairs;
+}
+
+FeaturePairs read_feature_files(const FeatureFiles& files) {
+  if (!files.pairs.empty()) return read_feature_pairs(files.pairs);
+  return pair_landmarks(read_landmarks(files.landmarks_a), read_landmarks(files.landmarks_b), files.landmarks_b);
 }
 
 }  // namespace ism

@@ -48,4 +48,8 @@ struct FeatureFiles {
 FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& a, const std::string& file_a,
                                          const Mesh& b, const std::string& file_b);
 
+// The pairs the files name, unchecked (the pair file, else the landmark lists row by
+// row). \pre files.pairs or both landmark files are set.
+FeaturePairs read_feature_files(const FeatureFiles& files);
+
 }  // namespace ism

@@ -29,7 +29,8 @@ nlohmann::ordered_json certificate_summary(const MapCertificate& c) {
                  {"faces_tiled", c.faces_tiled},
                  {"crossings", c.crossings},
                  {"paths", c.paths},
-                 {"patches", c.patches}};
+                 {"patches", c.patches},
+                 {"features", c.features}};
   j["seconds"] = c.seconds;
   if (!c.valid) {
     const auto index = [](long long i) { return i < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(i); };

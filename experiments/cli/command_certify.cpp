@@ -1,11 +1,13 @@
-// `ism certify M.ismap A B [--json]`: re-checks a saved map from the file alone
-// (validation/map_certificate.h), against the meshes given. Exit 0 certified, 1 not
+// `ism certify M.ismap A B [--features PAIRS | --landmarks-a LA --landmarks-b LB]
+// [--json]`: re-checks a saved map from the file alone (validation/map_certificate.h),
+// against the meshes given, and with features that each feature's node is its pair. Exit 0 certified, 1 not
 // bijective (the witness is printed), 2 when the files cannot be read or do not belong
 // together.
 #include <iostream>
 
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/feature_options.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/read_mesh.h"
@@ -18,6 +20,7 @@ namespace {
 
 struct CertifyArgs {
   std::string map, a, b;
+  FeatureFiles features;  // optional: the pairs the map must honour
   bool json = false;
 };
 
@@ -36,8 +39,15 @@ int run_certify(const CertifyArgs& args) {
   const InterSurfaceMap map = read_map(args.map);
   const TriangleSoup a = read_matching(args.a, map.mesh_a, 'A');
   const TriangleSoup b = read_matching(args.b, map.mesh_b, 'B');
+  MapCertifyOptions options;
+  const FeatureFiles& f = args.features;
+  if (!f.pairs.empty() || !f.landmarks_a.empty() || !f.landmarks_b.empty()) {
+    if (f.pairs.empty() == (f.landmarks_a.empty() || f.landmarks_b.empty()))
+      throw InputError(args.map, "give either --features or both --landmarks-a and --landmarks-b");
+    options.features = read_feature_files(f);
+  }
   std::cerr << "certify: " << map.cell_count() << " cells, " << map.nodes.size() << " nodes\n";
-  const MapCertificate certificate = certify_map(map, a.points, a.triangles, b.points, b.triangles);
+  const MapCertificate certificate = certify_map(map, a.points, a.triangles, b.points, b.triangles, options);
   if (args.json) {
     nlohmann::ordered_json j;
     j["map"] = args.map;
@@ -65,6 +75,7 @@ void add_certify_command(CLI::App& app, Action& run) {
   cmd->add_option("MAP", args->map, "map file (.ismap)")->required();
   cmd->add_option("A", args->a, "the map's first mesh")->required();
   cmd->add_option("B", args->b, "the map's second mesh")->required();
+  add_feature_options(*cmd, args->features);
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_certify(*args); }; });
 }

@@ -38,6 +38,11 @@ done
 check; grep -q '^map: level ' "$tmp/err" || fail "ism map shows no per-level progress on stderr"
 check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism2.ismap" >/dev/null 2>&1 && cmp -s "$tmp/ism.ismap" "$tmp/ism2.ismap" || fail "the same ism command gave different map files"
 check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" >/dev/null 2>&1 || fail "certify of an ism map"
+check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --json >"$tmp/f.json" 2>/dev/null &&
+  grep -q '"features": 5' "$tmp/f.json" || fail "certify --features checks every given pair"
+awk '!/^#/ && NF { $2 = $2 + 1 } { print }' "$data/partition/nefertiti_blob.pairs" >"$tmp/shifted.pairs"
+check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" --features "$tmp/shifted.pairs" >"$tmp/out" 2>/dev/null; [ $? -eq 1 ] &&
+  grep -q "check features failed" "$tmp/out" || fail "certify --features refuses pairs the map does not honour"
 check; "$ism" map "$n" "$b" --method ism --validate levels --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism3.ismap" >/dev/null 2>&1 && "$ism" certify "$tmp/ism3.ismap" "$n" "$b" >/dev/null 2>&1 || fail "ism --validate levels"
 check; "$ism" map "$n" "$b" --method ism --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*--features" "$tmp/err" || fail "ism without features should exit 2"
 check; "$ism" morph "$tmp/ism.ismap" --t 0.5 --out "$tmp/ism_half.obj" >/dev/null 2>&1 && [ -s "$tmp/ism_half.obj" ] || fail "morph of an ism map"

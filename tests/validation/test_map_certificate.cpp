@@ -275,6 +275,33 @@ TEST_CASE("a stored partition is checked", "[map_certificate]") {
   CHECK(c.check == MapCheck::partition);
 }
 
+TEST_CASE("given feature pairs are checked against the stored feature nodes", "[map_certificate]") {
+  InterSurfaceMap map = identity_map({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 3}, {0, 3, 2}});
+  ism::MapCertifyOptions options;
+  options.features = {{0, 0}, {3, 3}};
+  ism::MapCertificate c = ism::certify_map(map, options);
+  CHECK(c.check == MapCheck::features);  // no partition stored: no feature nodes
+  map.has_partition = true;
+  map.partition.feature_nodes = {0, 3};
+  map.partition.paths = {{0, 1, {0, 3}}};
+  map.partition.cell_patch = {0, 1};
+  map.partition.patches = 2;
+  c = ism::certify_map(map, options);
+  INFO(c.message);
+  CHECK(c.valid);
+  CHECK(c.features == 2);
+  // A pair the map does not honour, with the node it names.
+  options.features = {{0, 0}, {3, 2}};
+  c = ism::certify_map(map, options);
+  CHECK_FALSE(c.valid);
+  CHECK(c.check == MapCheck::features);
+  CHECK(c.node == 3);
+  CHECK_THAT(c.message, Catch::Contains("feature 1 (vertex 3 of A, vertex 2 of B)"));
+  // More pairs than the map has features.
+  options.features = {{0, 0}, {3, 3}, {1, 1}};
+  CHECK(ism::certify_map(map, options).check == MapCheck::features);
+}
+
 TEST_CASE("two threads report the same first witness as one", "[map_certificate]") {
   const ism::TriangleSoup soup = ism::read_triangle_soup(ism::test::shared_mesh("libigl-tutorial-data/camelhead.off"));
   InterSurfaceMap map = identity_map(soup.points, soup.triangles);
