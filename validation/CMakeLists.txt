@@ -7,4 +7,4 @@ add_library(ism_validation STATIC
   map_certificate.cpp
 )
 # Linked to the kernel only, so the build enforces their independence.
-target_link_libraries(ism_validation PUBLIC ism_kernel PRIVATE ism_warnings)
+target_link_libraries(ism_validation PUBLIC ism_kernel PRIVATE nlohmann_json::nlohmann_json ism_warnings)

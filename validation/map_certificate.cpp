@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "kernel/mesh_hash.h"
@@ -266,6 +267,8 @@ class Certifier {
   Witness check_edges(MeshTables& m);
   Witness check_boundaries();
   Witness check_partition(MapCertificate& out);
+  Witness check_triangular_patches(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& edges,
+                                   const std::vector<std::uint64_t>& path_edges) const;
 
   const MapPlace& place(std::uint32_t node, bool on_a) const { return on_a ? map_.nodes[node].on_a : map_.nodes[node].on_b; }
 
@@ -640,6 +643,81 @@ Witness Certifier::run_checks(MapCertificate& out) {
   if (Witness w = check_boundaries(); w.set) return w;
   if (map_.has_partition)
     if (Witness w = check_partition(out); w.set) return w;
+  if (!map_.has_partition) {
+    // A map built from features carries its partition (docs/map-format.md).
+    const nlohmann::json options = nlohmann::json::parse(map_.options_json, nullptr, false);
+    if (options.is_object() && options.contains("features") && options["features"].is_number_integer() &&
+        options["features"].get<long long>() > 0)
+      return fail(MapCheck::partition, "the map was built from " + std::to_string(options["features"].get<long long>()) +
+                                           " features but stores no partition");
+  }
+  return {};
+}
+
+// The patch layout ISM and the tile maps are built on (Schreiner et al. 2004, slide
+// 12): every feature is an end of a path, the mesh boundary runs along paths, the two
+// sides of a path lie in different patches, and every patch (a disk, checked before)
+// is bounded by exactly three path sides. `edges` are the cell edges (key, cell)
+// sorted, `path_edges` the keys of the paths' edges sorted.
+Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& edges,
+                                            const std::vector<std::uint64_t>& path_edges) const {
+  const MapPartition& part = map_.partition;
+  const auto bad = [](std::string message) { return fail(MapCheck::partition, std::move(message)); };
+  std::vector<std::uint8_t> is_end(part.feature_nodes.size(), 0);
+  for (const MapPartition::Path& path : part.paths) is_end[path.from] = is_end[path.to] = 1;
+  for (std::size_t k = 0; k < is_end.size(); ++k)
+    if (!is_end[k]) {
+      Witness w = bad("feature " + std::to_string(k) + " (node " + std::to_string(part.feature_nodes[k]) +
+                      ") is the end of no path");
+      w.node = part.feature_nodes[k];
+      return w;
+    }
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const bool alone = (i == 0 || edges[i - 1].first != edges[i].first) &&
+                       (i + 1 == edges.size() || edges[i + 1].first != edges[i].first);
+    if (alone && !std::binary_search(path_edges.begin(), path_edges.end(), edges[i].first)) {
+      Witness w = bad("cell " + std::to_string(edges[i].second) + " has an edge on the mesh boundary {" +
+                      std::to_string(edges[i].first >> 32) + ", " + std::to_string(edges[i].first & 0xffffffffu) +
+                      "} that lies on no path");
+      w.cell = edges[i].second;
+      return w;
+    }
+  }
+  // Directed cell edges (u << 32 | v, cell): the cell on the left of u -> v.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> directed;
+  directed.reserve(map_.cell_nodes.size());
+  for (std::size_t c = 0; c < map_.cell_count(); ++c) {
+    const std::uint32_t b = map_.cell_offsets[c], k = map_.cell_offsets[c + 1] - b;
+    for (std::uint32_t j = 0; j < k; ++j)
+      directed.emplace_back(std::uint64_t(map_.cell_nodes[b + j]) << 32 | map_.cell_nodes[b + (j + 1) % k], std::uint32_t(c));
+  }
+  std::sort(directed.begin(), directed.end());
+  const auto left_of = [&](std::uint32_t u, std::uint32_t v) {
+    const std::uint64_t key = std::uint64_t(u) << 32 | v;
+    const auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(key, std::uint32_t(0)));
+    return it != directed.end() && it->first == key ? it->second : none;
+  };
+  std::vector<std::size_t> sides(part.patches, 0);
+  for (std::size_t p = 0; p < part.paths.size(); ++p) {
+    const std::vector<std::uint32_t>& nodes = part.paths[p].nodes;
+    std::array<std::uint32_t, 2> patch{none, none};  // left, right
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+      for (int s = 0; s < 2; ++s) {
+        const std::uint32_t c = s == 0 ? left_of(nodes[i], nodes[i + 1]) : left_of(nodes[i + 1], nodes[i]);
+        if (c == none) continue;
+        const std::uint32_t q = part.cell_patch[c];
+        if (patch[s] == none) patch[s] = q;
+        if (patch[s] != q) return bad("path " + std::to_string(p) + " has more than one patch on one side");
+      }
+    if (patch[0] != none && patch[0] == patch[1])
+      return bad("path " + std::to_string(p) + " has patch " + std::to_string(patch[0]) + " on both sides");
+    for (const std::uint32_t q : patch)
+      if (q != none) ++sides[q];
+  }
+  for (std::size_t q = 0; q < part.patches; ++q)
+    if (sides[q] != 3)
+      return bad("patch " + std::to_string(q) + " is bounded by " + std::to_string(sides[q]) +
+                 " path sides, a triangular patch by 3");
   return {};
 }
 
@@ -758,6 +836,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
     if (patch_root[q] == none) return bad("patch " + std::to_string(q) + " has no cell");
     if (euler[q] != 1) return bad("patch " + std::to_string(q) + " has Euler characteristic " + std::to_string(euler[q]) + ", a disk has 1");
   }
+  if (Witness w = check_triangular_patches(edges, path_edges); w.set) return w;
   out.paths = part.paths.size();
   out.patches = part.patches;
   return {};

@@ -12,6 +12,8 @@
 #include <map>
 #include <random>
 
+#include "algorithms/partition/feature_input.h"
+#include "algorithms/pipeline/map_pipeline.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/mesh_hash.h"
 #include "tests/brute_force_overlay.h"
@@ -88,6 +90,18 @@ void move_across_edge(InterSurfaceMap& map, std::uint32_t n) {
 
 const InterSurfaceMap& overlay_7_5() {
   static const InterSurfaceMap map = overlay_map(5, 7);
+  return map;
+}
+
+// The unit square as two triangular patches: features at the corners (nodes 0..3),
+// paths along the four sides and the diagonal 0 - 3.
+InterSurfaceMap square_with_two_patches() {
+  InterSurfaceMap map = identity_map({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 3}, {0, 3, 2}});
+  map.has_partition = true;
+  map.partition.feature_nodes = {0, 3, 1, 2};
+  map.partition.paths = {{0, 2, {0, 1}}, {2, 1, {1, 3}}, {1, 3, {3, 2}}, {3, 0, {2, 0}}, {0, 1, {0, 3}}};
+  map.partition.cell_patch = {0, 1};
+  map.partition.patches = 2;
   return map;
 }
 
@@ -253,39 +267,150 @@ TEST_CASE("local certification checks the cells of the given faces", "[map_certi
 TEST_CASE("a stored partition is checked", "[map_certificate]") {
   // Two patches of the 1 x 1 overlay (the two triangles of the square) split along
   // the diagonal path from corner 0 to corner 3.
-  InterSurfaceMap map = identity_map({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 3}, {0, 3, 2}});
-  map.has_partition = true;
-  map.partition.feature_nodes = {0, 3};
-  map.partition.paths = {{0, 1, {0, 3}}};
-  map.partition.cell_patch = {0, 1};
-  map.partition.patches = 2;
+  InterSurfaceMap map = square_with_two_patches();
   ism::MapCertificate c = certify(map);
   INFO(c.message);
   CHECK(c.valid);
-  CHECK(c.paths == 1);
+  CHECK(c.paths == 5);
+  CHECK(c.patches == 2);
   map.partition.cell_patch = {0, 0};
   map.partition.patches = 1;
   c = certify(map);  // one patch, and its boundary runs through the path's middle
   CHECK(c.valid == false);
   CHECK(c.check == MapCheck::partition);
-  map.partition.paths = {{0, 1, {0, 1, 3}}};
-  map.partition.cell_patch = {0, 1};
-  map.partition.patches = 2;
-  c = certify(map);  // the path runs along the boundary: cells across the diagonal differ
+  map = square_with_two_patches();
+  map.partition.paths[4] = {0, 1, {0, 1, 3}};
+  c = certify(map);  // the diagonal's path runs along the boundary: cells across the diagonal differ
   CHECK(c.check == MapCheck::partition);
 }
 
+namespace {
+
+// A tile map of a pair with boundary (nefertiti / blob: 5 features, boundary paths).
+const InterSurfaceMap& tile_map_with_boundary() {
+  static const InterSurfaceMap map = [] {
+    const ism::Mesh a = ism::read_mesh(ism::test::shared_mesh("cgal/nefertiti.off"));
+    const ism::Mesh b = ism::read_mesh(ism::test::shared_mesh("cgal/blob.off"));
+    ism::MapPipelineOptions options;
+    options.method = ism::MapMethod::kanai;
+    return ism::compute_map(a, b, ism::read_feature_pairs(ism::test::fixture("partition/nefertiti_blob.pairs")), options).map;
+  }();
+  return map;
+}
+
+// Patch ids on the two sides of each path (-1: the mesh boundary), from the cells.
+std::vector<std::array<long long, 2>> path_sides(const InterSurfaceMap& map) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> left;
+  for (std::size_t c = 0; c < map.cell_count(); ++c) {
+    const std::uint32_t b = map.cell_offsets[c], k = map.cell_offsets[c + 1] - b;
+    for (std::uint32_t j = 0; j < k; ++j) left[{map.cell_nodes[b + j], map.cell_nodes[b + (j + 1) % k]}] = std::uint32_t(c);
+  }
+  std::vector<std::array<long long, 2>> out;
+  for (const auto& path : map.partition.paths) {
+    std::array<long long, 2> side{-1, -1};
+    for (int s = 0; s < 2; ++s) {
+      const auto it = s == 0 ? left.find({path.nodes[0], path.nodes[1]}) : left.find({path.nodes[1], path.nodes[0]});
+      if (it != left.end()) side[s] = map.partition.cell_patch[it->second];
+    }
+    out.push_back(side);
+  }
+  return out;
+}
+
+// By node: whether a path passes it.
+std::vector<std::uint8_t> nodes_on_paths(const InterSurfaceMap& map) {
+  std::vector<std::uint8_t> on_path(map.nodes.size(), 0);
+  for (const auto& path : map.partition.paths)
+    for (const std::uint32_t n : path.nodes) on_path[n] = 1;
+  return on_path;
+}
+
+// Patch `from` joins patch `into`; the last patch takes `from`'s id.
+void merge_patches(InterSurfaceMap& map, std::uint32_t from, std::uint32_t into) {
+  const std::uint32_t last = static_cast<std::uint32_t>(map.partition.patches - 1);
+  for (std::uint32_t& q : map.partition.cell_patch) q = q == from ? into : q;
+  for (std::uint32_t& q : map.partition.cell_patch) q = q == last ? from : q;
+  --map.partition.patches;
+}
+
+}  // namespace
+
+TEST_CASE("the partition check refuses what is not a layout of triangular patches", "[map_certificate]") {
+  const InterSurfaceMap& base = tile_map_with_boundary();
+  REQUIRE(base.has_partition);
+  REQUIRE(certify(base).valid);
+  const std::vector<std::array<long long, 2>> sides = path_sides(base);
+  std::size_t boundary_path = sides.size(), inner_path = sides.size();
+  for (std::size_t p = 0; p < sides.size(); ++p) {
+    if (sides[p][1] < 0 && boundary_path == sides.size()) boundary_path = p;
+    if (sides[p][0] >= 0 && sides[p][1] >= 0 && inner_path == sides.size()) inner_path = p;
+  }
+  REQUIRE(boundary_path < sides.size());
+  REQUIRE(inner_path < sides.size());
+  auto expect_partition_failure = [](const InterSurfaceMap& map, const std::string& why) {
+    const ism::MapCertificate c = certify(map);
+    INFO(c.message);
+    CHECK_FALSE(c.valid);
+    CHECK(c.check == MapCheck::partition);
+    CHECK_THAT(c.message, Catch::Contains(why));
+  };
+  SECTION("a path along a boundary loop deleted") {
+    InterSurfaceMap map = base;
+    map.partition.paths.erase(map.partition.paths.begin() + static_cast<long>(boundary_path));
+    expect_partition_failure(map, "lies on no path");
+  }
+  SECTION("an extra feature on no path") {
+    InterSurfaceMap map = base;
+    const std::vector<std::uint8_t> on_path = nodes_on_paths(map);
+    const auto free_node = std::find(on_path.begin(), on_path.end(), 0);
+    REQUIRE(free_node != on_path.end());
+    map.partition.feature_nodes.push_back(static_cast<std::uint32_t>(free_node - on_path.begin()));
+    expect_partition_failure(map, "is the end of no path");
+  }
+  SECTION("two patches merged into a four-sided one") {
+    InterSurfaceMap map = base;
+    const std::uint32_t into = static_cast<std::uint32_t>(sides[inner_path][0]);
+    const std::uint32_t from = static_cast<std::uint32_t>(sides[inner_path][1]);
+    map.partition.paths.erase(map.partition.paths.begin() + static_cast<long>(inner_path));
+    merge_patches(map, from, into);
+    expect_partition_failure(map, "path sides, a triangular patch by 3");
+  }
+  SECTION("a path with the same patch on both sides") {
+    // A slit: a new feature at a free node next to a feature, joined to it by a
+    // one-edge path. The patch stays connected and a disk, and the slit is no side.
+    InterSurfaceMap map = base;
+    const std::vector<std::uint8_t> on_path = nodes_on_paths(map);
+    const std::uint32_t feature = map.partition.feature_nodes[0];
+    std::uint32_t free_node = 0xffffffffu;
+    for (std::size_t c = 0; c < map.cell_count() && free_node == 0xffffffffu; ++c) {
+      const std::uint32_t b = map.cell_offsets[c], k = map.cell_offsets[c + 1] - b;
+      for (std::uint32_t j = 0; j < k; ++j)
+        if (map.cell_nodes[b + j] == feature && !on_path[map.cell_nodes[b + (j + 1) % k]]) {
+          free_node = map.cell_nodes[b + (j + 1) % k];
+          break;
+        }
+    }
+    REQUIRE(free_node != 0xffffffffu);
+    map.partition.feature_nodes.push_back(free_node);
+    map.partition.paths.push_back({0, static_cast<std::uint32_t>(map.partition.feature_nodes.size() - 1), {feature, free_node}});
+    expect_partition_failure(map, "on both sides");
+  }
+  SECTION("a map built from features without its partition") {
+    InterSurfaceMap map = base;
+    map.has_partition = false;
+    map.partition = {};
+    expect_partition_failure(map, "features but stores no partition");
+  }
+}
+
 TEST_CASE("given feature pairs are checked against the stored feature nodes", "[map_certificate]") {
-  InterSurfaceMap map = identity_map({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 3}, {0, 3, 2}});
+  InterSurfaceMap map = square_with_two_patches();
+  map.has_partition = false;
   ism::MapCertifyOptions options;
   options.features = {{0, 0}, {3, 3}};
   ism::MapCertificate c = ism::certify_map(map, options);
   CHECK(c.check == MapCheck::features);  // no partition stored: no feature nodes
-  map.has_partition = true;
-  map.partition.feature_nodes = {0, 3};
-  map.partition.paths = {{0, 1, {0, 3}}};
-  map.partition.cell_patch = {0, 1};
-  map.partition.patches = 2;
+  map = square_with_two_patches();
   c = ism::certify_map(map, options);
   INFO(c.message);
   CHECK(c.valid);
@@ -298,7 +423,7 @@ TEST_CASE("given feature pairs are checked against the stored feature nodes", "[
   CHECK(c.node == 3);
   CHECK_THAT(c.message, Catch::Contains("feature 1 (vertex 3 of A, vertex 2 of B)"));
   // More pairs than the map has features.
-  options.features = {{0, 0}, {3, 3}, {1, 1}};
+  options.features = {{0, 0}, {3, 3}, {1, 1}, {2, 2}, {1, 2}};
   CHECK(ism::certify_map(map, options).check == MapCheck::features);
 }
 
