@@ -315,9 +315,11 @@ std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint3
   if (!(total > 0)) throw PreconditionError("map_tiles: a path has zero length");
   for (double& x : s) x /= total;
   s.back() = 1.0;
-  // Matching the two meshes' samples needs distinct fractions along each path.
+  // Matching the two meshes' samples needs distinct fractions along each path, and a
+  // tile that draws the path reversed uses 1 - s (rounded): distinct too.
   for (std::size_t k = 1; k < s.size(); ++k)
-    if (!(s[k] > s[k - 1])) throw PreconditionError("map_tiles: a path has a step too short for its arc-length fractions");
+    if (!(s[k] > s[k - 1]) || !(1.0 - s[k] < 1.0 - s[k - 1]))
+      throw PreconditionError("map_tiles: a path has a step too short for its arc-length fractions");
   return s;
 }
 
@@ -375,10 +377,19 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
         }
         tile[side].mesh.point(v) = Point_3(round_to_double(x), round_to_double(y), round_to_double(z));
       }
+      const auto certified = [&](const std::vector<Point_2>& embedding, std::string* why) {
+        if (!options.certify_embedding) return true;
+        *why = options.certify_embedding(tile[side].mesh, embedding);
+        if (!why->empty()) return false;
+        ++result.embeddings_certified;
+        return true;
+      };
+      std::string failure;
       if (options.embed) {
         const TileEmbeddingInput input{patch, side, &tile[side].mesh, tile[side].refined_vertex, &tile[side].fixed};
         std::vector<Point_2> custom = options.embed(input);
-        if (custom.size() == tile[side].mesh.number_of_vertices() && all_counterclockwise(tile[side].mesh, custom)) {
+        if (custom.size() == tile[side].mesh.number_of_vertices() && all_counterclockwise(tile[side].mesh, custom) &&
+            certified(custom, &failure)) {
           uv[side] = std::move(custom);
           continue;
         }
@@ -394,6 +405,9 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
       if (!map.locally_injective)
         throw PreconditionError("map_tiles: the embedding of patch " + std::to_string(patch) + " on mesh " +
                                 (side == 0 ? "A" : "B") + " is not locally injective");
+      if (!certified(map.uv, &failure))
+        throw PreconditionError("map_tiles: the embedding of patch " + std::to_string(patch) + " on mesh " +
+                                (side == 0 ? "A" : "B") + " does not certify: " + failure);
       uv[side] = std::move(map.uv);
     }
     const MutualTessellation m = overlay_planar({tile[0].mesh, uv[0]}, {tile[1].mesh, uv[1]});

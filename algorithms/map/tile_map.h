@@ -56,6 +56,13 @@ struct TileMapOptions {
   // strictly counterclockwise everywhere (exact), falls back to the disk method
   // (counted in TileMapResult::custom_fallbacks).
   std::function<std::vector<Point_2>(const TileEmbeddingInput&)> embed;
+  // The validation layer (validation/embedding_certificate.h, wired by the pipeline):
+  // each tile side's embedding is certified a bijection onto its boundary polygon
+  // before it is overlaid; the failure, empty when certified. A custom embedding that
+  // fails falls back to the disk method; a disk map that fails is an error. Unset:
+  // tiles are only checked to be strictly counterclockwise (and the final map by its
+  // certificate).
+  std::function<std::string(const Mesh&, const std::vector<Point_2>&)> certify_embedding;
 };
 
 struct TileMapResult {
@@ -65,12 +72,13 @@ struct TileMapResult {
   std::size_t centroid_splits = 0;
   std::vector<std::string> fallbacks;  // per tile side, repair steps of the disk maps
   std::size_t custom_fallbacks = 0;    // tile sides whose custom embedding was refused
+  std::size_t embeddings_certified = 0;  // tile sides certified by certify_embedding
 };
 
 // The tile layout, shared with every embedding drawn in it (algorithms/ism): the
 // cumulative arc-length fractions of a refined vertex chain (0 first, exactly 1 last;
 // PreconditionError for a path of zero length or a step too short to separate two
-// fractions), and the point at `fraction` of side k of an n-sided tile on the unit
+// fractions, s or 1 - s as rounded, the two directions a side is drawn in), and the point at `fraction` of side k of an n-sided tile on the unit
 // circle (corner k at fraction 0).
 std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain);
 Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n);

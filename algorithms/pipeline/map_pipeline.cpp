@@ -49,6 +49,10 @@ TileMapOptions tile_options_of(const MapPipelineOptions& options) {
   tile_options.method = options.disk_method;
   tile_options.max_cells = options.max_cells;
   tile_options.progress = options.progress;
+  // Every tile embedding is certified before it is overlaid (issue 11, item 6).
+  tile_options.certify_embedding = [](const Mesh& tile, const std::vector<Point_2>& uv) {
+    return certify_disk_embedding(tile, uv).failure;
+  };
   return tile_options;
 }
 

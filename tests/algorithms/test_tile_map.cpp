@@ -10,6 +10,7 @@
 #include "algorithms/partition/feature_input.h"
 #include "kernel/io/map_file.h"
 #include "tests/test_paths.h"
+#include "validation/embedding_certificate.h"
 #include "validation/map_certificate.h"
 #include "validation/partition_certificate.h"
 
@@ -79,6 +80,31 @@ TEST_CASE("tile maps refuse a partition no certificate has judged, and an illega
   // The same partition, certified, maps.
   REQUIRE(certify_partition(traced, a, b).legal);
   REQUIRE(tile_map(a, b, pairs).map.cell_count() > 0);
+}
+
+TEST_CASE("each tile embedding goes through the validation layer before its overlay", "[tile_map]") {
+  const Mesh a = read_mesh(test::shared_mesh("cgal/nefertiti.off")), b = read_mesh(test::shared_mesh("cgal/blob.off"));
+  const FeaturePairs pairs = read_feature_pairs(test::fixture("partition/nefertiti_blob.pairs"));
+  PartitionOptions partition_options;
+  partition_options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  const MeshPartition partition = partition_consistently(a, b, pairs, partition_options);
+  REQUIRE(partition.legal());
+  TileMapOptions options;
+  std::size_t calls = 0;
+  options.certify_embedding = [&calls](const Mesh& tile, const std::vector<Point_2>& uv) {
+    ++calls;
+    return certify_disk_embedding(tile, uv).failure;
+  };
+  const TileMapResult certified = map_tiles(partition, a, b, "{}", options);
+  CHECK(certified.embeddings_certified == 2 * certified.tiles);
+  CHECK(calls == 2 * certified.tiles);
+  CHECK(certify_map(certified.map).valid);
+  // The layer decides: a custom embedding it refuses falls back to the disk method,
+  // and a disk map it refuses stops the map, naming the tile.
+  options.embed = [](const TileEmbeddingInput& in) { return *in.boundary; };  // inner vertices at the origin
+  options.certify_embedding = [](const Mesh&, const std::vector<Point_2>&) { return std::string("refused by the test"); };
+  REQUIRE_THROWS_WITH(map_tiles(partition, a, b, "{}", options),
+                      Catch::Contains("patch 0 on mesh A does not certify: refused by the test"));
 }
 
 TEST_CASE("tile maps certify on shared pairs: genus 0, genus 1, genus 2, boundary", "[tile_map]") {
