@@ -36,6 +36,17 @@ Refined insert_boundary_points(const PlanarEmbedding& target, const PlanarEmbedd
   std::vector<Point_2> others;
   for (Vertex_index v : other_loop) others.push_back(other.uv[v.idx()]);
   std::sort(others.begin(), others.end(), less);
+  // A merged boundary meets each direction from the centre once: a point of the other
+  // boundary in the direction of one of ours must be that vertex (decided exactly).
+  for (Vertex_index v : loop) {
+    const Point_2& p = target.uv[v.idx()];
+    const auto [first, last] = std::equal_range(others.begin(), others.end(), p, less);
+    for (auto it = first; it != last; ++it)
+      if (*it != p)
+        throw PreconditionError("merge_boundaries: the other boundary has the point (" + std::to_string(it->x()) + ", " +
+                                std::to_string(it->y()) + ") in the direction of boundary vertex " +
+                                std::to_string(v.idx()) + " but not at it: the two boundaries cannot be merged");
+  }
 
   Refined out;
   out.uv = target.uv;
@@ -110,10 +121,14 @@ BoundaryMergedPair merge_boundaries(const PlanarEmbedding& a, const PlanarEmbedd
     cy += a.uv[v.idx()].y();
   }
   const AngleLess less{Point_2(cx / static_cast<double>(loop.size()), cy / static_cast<double>(loop.size()))};
-  for (std::size_t k = 0; k < loop.size(); ++k) {
-    if (orientation_2(a.uv[loop[k].idx()], a.uv[loop[(k + 1) % loop.size()].idx()], less.centre) != Orientation::positive) {
-      throw PreconditionError("merge_boundaries: the domain is not convex around its boundary's centre");
-    }
+  // Both boundaries must be star-shaped around the centre (each edge sees it on its
+  // left), or the angular merge below is not a polygon.
+  for (const auto& [e, name] : {std::make_pair(&a, "A"), std::make_pair(&b, "B")}) {
+    const std::vector<Vertex_index> l = boundary_loops(e->mesh).at(0);
+    for (std::size_t k = 0; k < l.size(); ++k)
+      if (orientation_2(e->uv[l[k].idx()], e->uv[l[(k + 1) % l.size()].idx()], less.centre) != Orientation::positive)
+        throw PreconditionError(std::string("merge_boundaries: the boundary of ") + name +
+                                " is not star-shaped around A's boundary centre");
   }
   Refined ra = insert_boundary_points(a, b, less);
   Refined rb = insert_boundary_points(b, a, less);

@@ -1,22 +1,27 @@
 // `ism overlay A_UV.obj B_UV.obj --meshes A B --out merged.obj`: the exact mutual
 // tessellation of two planar embeddings (as written by `ism param`) of one domain,
 // written as Kanai's interpolation mesh: merged.obj carries the geometry on A's
-// surface, merged.b.obj the same connectivity on B's surface.
+// surface, merged.b.obj the same connectivity on B's surface. The overlay is certified
+// as a map between the two meshes (exit 1 when it does not certify) before it is written.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "algorithms/map/map_builder.h"
+#include "algorithms/map/map_from_overlay.h"
 #include "algorithms/overlay/boundary_merge.h"
 #include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/overlay.h"
+#include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/io/write_mesh.h"
 #include "validation/embedding_certificate.h"
+#include "validation/map_certificate.h"
 
 namespace ism::cli {
 namespace {
@@ -75,6 +80,15 @@ std::vector<Point_3> read_sphere_embedding(const std::string& file, const Mesh& 
   return xyz;
 }
 
+// The overlay as a map between the meshes it was computed on, certified exactly
+// (validation/map_certificate.h) before anything is written.
+MapCertificate certify_overlay(const MutualTessellation& m, bool sphere, const Mesh& a, const Mesh& b) {
+  if (sphere) return certify_map(map_from_sphere_overlay(m, a, b, "{}"));
+  MapBuilder builder(mesh_points(a), mesh_triangles(a), mesh_points(b), mesh_triangles(b));
+  add_overlay(builder, m, OverlayDomain::planar, a, identity_refinement(a), b, identity_refinement(b));
+  return certify_map(builder.finish("{}"));
+}
+
 std::string second_geometry_path(const std::string& out) {
   std::filesystem::path path(out);
   const std::string extension = path.extension().string();
@@ -112,6 +126,13 @@ int run_overlay(const OverlayArgs& args) {
     throw InputError(args.uv_a, std::string("cannot be overlaid with ") + args.uv_b + ": " + e.what());
   }
   const auto overlaid = std::chrono::steady_clock::now();
+  const MapCertificate certificate = certify_overlay(m, args.sphere, merged ? merged->mesh_a : mesh_a,
+                                                     merged ? merged->mesh_b : mesh_b);
+  if (!certificate.valid) {
+    std::cout << "NOT certified: the overlay of " << args.uv_a << " and " << args.uv_b << ": check "
+              << to_string(certificate.check) << " failed: " << certificate.message << "\n";
+    return 1;
+  }
   std::vector<std::string> outputs;
   std::size_t triangles = 0;
   if (!args.out.empty()) {
@@ -141,12 +162,14 @@ int run_overlay(const OverlayArgs& args) {
     j["cells"] = m.cells.size();
     j["triangles"] = triangles;
     j["outputs"] = outputs;
+    j["certified"] = certificate.valid;
+    j["certificate"] = certificate_summary(certificate);
     j["overlay_seconds"] = overlay_seconds;
     j["seconds"] = seconds;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "overlay: " << m.nodes.size() << " nodes (" << m.crossings << " crossings), " << m.edges
-              << " edges, " << m.cells.size() << " cells\n";
+              << " edges, " << m.cells.size() << " cells, certified a bijection (" << certificate.kernel << ")\n";
     for (const std::string& o : outputs) std::cout << "  written: " << o << "\n";
   }
   return 0;

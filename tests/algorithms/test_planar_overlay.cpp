@@ -18,6 +18,7 @@
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
+#include "tests/mesh_builders.h"
 #include "tests/test_paths.h"
 
 namespace {
@@ -316,6 +317,22 @@ TEST_CASE("the interpolation mesh keeps both meshes' vertices and tiles the doma
     total += twice / 2;
   }
   if (merged.centroids == 0) CHECK(total == 1);
+}
+
+TEST_CASE("boundaries that cannot be merged are refused with the reason", "[algorithms][overlay]") {
+  // The grid over [0,1]^2 twice, around the centre (0.5, 0.5). B's boundary midpoint
+  // (1, 0.5) moved inwards along its direction to (0.9, 0.5): A has a vertex there.
+  const Mesh mesh = ism::test::grid(2);
+  std::vector<Point_2> uv;
+  for (ism::Vertex_index v : mesh.vertices()) uv.emplace_back(mesh.point(v).x(), mesh.point(v).y());
+  std::vector<Point_2> moved = uv;
+  moved[5] = Point_2(0.9, 0.5);  // vertex (i, j) = (2, 1)
+  CHECK_THROWS_WITH(ism::merge_boundaries({mesh, uv}, {mesh, moved}),
+                    Catch::Contains("in the direction of boundary vertex 5 but not at it"));
+  // B's boundary bent past the centre: not star-shaped, refused for B too.
+  std::vector<Point_2> bent = uv;
+  bent[5] = Point_2(0.2, 0.5);
+  CHECK_THROWS_WITH(ism::merge_boundaries({mesh, uv}, {mesh, bent}), Catch::Contains("the boundary of B is not star-shaped"));
 }
 
 TEST_CASE("circle maps overlay once their boundaries are merged", "[algorithms][overlay][shared]") {
