@@ -28,7 +28,8 @@ class TimeKeepingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      if (!run.error_occurred && run.iterations > 0) seconds_[run.benchmark_name()] = run.GetAdjustedRealTime();
+      // By the registered name: suffixes such as "/iterations:1/real_time" are left off.
+      if (!run.error_occurred && run.iterations > 0) seconds_[run.run_name.function_name] = run.GetAdjustedRealTime();
     }
     ConsoleReporter::ReportRuns(runs);
   }
