@@ -6,21 +6,24 @@ add_executable(ism_tests
   kernel/test_manifest.cpp
   kernel/test_mesh.cpp
   kernel/test_map_file.cpp
-  algorithms/test_disk_map.cpp
-  algorithms/test_sphere_map.cpp
-  algorithms/test_cgal_parameterization.cpp
-  algorithms/test_planar_overlay.cpp
-  algorithms/test_sphere_overlay.cpp
-  algorithms/test_map_from_overlay.cpp
-  algorithms/test_tile_map.cpp
+  algorithms/parameterization/test_disk_map.cpp
+  algorithms/parameterization/test_sphere_map.cpp
+  algorithms/parameterization/test_cgal_parameterization.cpp
+  algorithms/overlay/test_planar_overlay.cpp
+  algorithms/overlay/test_sphere_overlay.cpp
+  algorithms/map/test_map_from_overlay.cpp
+  algorithms/map/test_tile_map.cpp
   validation/test_embedding_certificate.cpp
-  algorithms/test_partition.cpp
+  algorithms/partition/test_partition.cpp
   validation/test_map_certificate.cpp
   validation/test_partition_certificate.cpp
   validation/test_chart_certificate.cpp
   algorithms/map/test_stretch.cpp
   algorithms/ism/test_constrained_simplification.cpp
   algorithms/ism/test_coarse_to_fine.cpp
+  algorithms/geodesic/test_shortest_path.cpp
+  algorithms/transfer/test_transfer.cpp
+  algorithms/morph/test_morph.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
