@@ -167,7 +167,9 @@ bool disjoint(const Box& a, const Box& b) { return a.x1 <= b.x0 || b.x1 <= a.x0 
 struct DrawnFace {
   bool valid = false;
   std::uint64_t epoch = 0;  // the patch's epoch when computed
-  bool triangle_has_metric = false;  // the face's own chart triangle is positive with a metric
+  // The face's own chart triangle is positive (in doubles: a move that breaks this has
+  // infinite energy; decisions are exact elsewhere).
+  bool chart_positive = false;
   std::vector<Piece> pieces;
   std::vector<std::optional<Metric>> metrics;
   std::vector<Box> boxes;  // of the pieces
@@ -402,7 +404,8 @@ class Drawing {
     const std::uint64_t epoch = patch_epoch_[static_cast<std::size_t>(patch_of_face(f))];
     if (d.valid && d.epoch == epoch) return d;
     d.epoch = epoch;
-    d.triangle_has_metric = metric_of(chart_triangle(f), space_triangle(f)).has_value();
+    const Triangle_2 t = chart_triangle(f);
+    d.chart_positive = signed_area(t[0], t[1], t[2]) > 0;
     d.pieces = pieces(f);
     d.metrics.clear();
     d.boxes.clear();
@@ -910,7 +913,10 @@ class CoarseToFine {
     double energy = 0;
     for (const std::uint32_t f : faces) {
       const DrawnFace& ours = d.drawn(f);
-      if (!ours.triangle_has_metric) return infinite;
+      // A face flat in space (three collinear corners, which coarse levels of meshes
+      // with straight beams can have) carries no stretch the optimizer could change:
+      // its pieces have no metric and count nothing, so its neighbours still move.
+      if (!ours.chart_positive) return infinite;
       const FaceGrid& grid = o.grid(d.patch_of_face(f));
       // A face of the other side may meet several of ours: each pair once. The stamps
       // count per patch, so that patches can be evaluated on separate threads.
