@@ -6,11 +6,42 @@
 #include <map>
 #include <set>
 
-#include "kernel/face_barycentric.h"
 #include "kernel/predicates.h"
 
 namespace ism {
 namespace {
+
+using Q = Exact_rational;
+
+// Exact barycentric coordinates (summing to 1) of a place in closed face f, or nothing
+// when it is not on f: a vertex is a unit vector, an edge point at t is (1 - t, t) on
+// its corners, a face point's weights divided by their sum, all in rationals.
+std::optional<std::array<Q, 3>> exact_barycentric(const SurfacePoint& p, Face_index f, const Mesh& mesh) {
+  const std::array<Vertex_index, 3> c = face_corners(f, mesh);
+  const auto corner = [&c](Vertex_index v) {
+    for (int i = 0; i < 3; ++i)
+      if (c[i] == v) return i;
+    return -1;
+  };
+  std::array<Q, 3> w{Q(0), Q(0), Q(0)};
+  if (const auto* v = std::get_if<SurfacePoint::OnVertex>(&p.where)) {
+    const int i = corner(v->vertex);
+    if (i < 0) return std::nullopt;
+    w[i] = 1;
+  } else if (const auto* e = std::get_if<SurfacePoint::OnEdge>(&p.where)) {
+    const int i = corner(mesh.source(e->halfedge)), j = corner(mesh.target(e->halfedge));
+    if (i < 0 || j < 0) return std::nullopt;
+    w[i] = Q(1) - Q(e->t);
+    w[j] = Q(e->t);
+  } else {
+    const auto& in = std::get<SurfacePoint::InFace>(p.where);
+    if (in.face != f) return std::nullopt;
+    const Q sum = Q(in.weights[0]) + Q(in.weights[1]) + Q(in.weights[2]);
+    if (CGAL::sign(sum) != CGAL::POSITIVE) return std::nullopt;
+    for (int k = 0; k < 3; ++k) w[k] = Q(in.weights[k]) / sum;
+  }
+  return w;
+}
 
 struct Checker {
   const MeshPartition& p;
@@ -38,14 +69,12 @@ struct Checker {
       ++c.faces_checked;
       const std::uint32_t of = ps.face_original[f.idx()];
       if (of >= original[s]->number_of_faces()) return fail("refinement", s, f.idx(), "face has no original face");
-      Point_3 w[3];
-      int k = 0;
-      for (Vertex_index v : face_corners(f, m)) {
-        const auto b = barycentric_in_face(ps.vertex_on_original[v.idx()], Face_index(of), *original[s]);
-        if (!b) return fail("refinement", s, f.idx(), "face has a corner outside its original face");
-        w[k++] = *b;
-      }
-      if (orientation_3_origin(w[0], w[1], w[2]) != Orientation::positive) {
+      const auto v = face_corners(f, m);
+      const std::optional<Orientation> o = refined_face_orientation(
+          {ps.vertex_on_original[v[0].idx()], ps.vertex_on_original[v[1].idx()], ps.vertex_on_original[v[2].idx()]},
+          Face_index(of), *original[s]);
+      if (!o) return fail("refinement", s, f.idx(), "face has a corner outside its original face");
+      if (*o != Orientation::positive) {
         ++c.negative_faces;
         return fail("refinement", s, f.idx(), "face is not positively oriented inside its original face");
       }
@@ -233,6 +262,20 @@ struct Checker {
 };
 
 }  // namespace
+
+std::optional<Orientation> refined_face_orientation(const std::array<SurfacePoint, 3>& corners, Face_index f,
+                                                    const Mesh& original) {
+  std::array<std::array<Q, 3>, 3> w;
+  for (int k = 0; k < 3; ++k) {
+    const auto b = exact_barycentric(corners[k], f, original);
+    if (!b) return std::nullopt;
+    w[k] = *b;
+  }
+  const Q det = w[0][0] * (w[1][1] * w[2][2] - w[1][2] * w[2][1]) - w[0][1] * (w[1][0] * w[2][2] - w[1][2] * w[2][0]) +
+                w[0][2] * (w[1][0] * w[2][1] - w[1][1] * w[2][0]);
+  const CGAL::Sign sign = CGAL::sign(det);
+  return sign == CGAL::POSITIVE ? Orientation::positive : sign == CGAL::NEGATIVE ? Orientation::negative : Orientation::zero;
+}
 
 PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                                        bool check_patches) {

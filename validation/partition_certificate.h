@@ -2,8 +2,10 @@
 // Kanai 2000, tiles). Uses only kernel/ code and the MeshPartition value, never the
 // tracer that built it. Checks, on both meshes:
 //  - "refinement": every refined face is positively oriented in the barycentric
-//    coordinates of its original face (exact orientation_3_origin), so the refined
-//    mesh is a real subdivision of the original;
+//    coordinates of its original face, so the refined mesh is a real subdivision of
+//    the original. The coordinates are evaluated here, exactly, as the map's places
+//    are (an edge point at t is (1 - t, t) in rationals; a face point's weights
+//    normalized exactly): the certificate shares no evaluation with the refiner;
 //  - "path_endpoints": every path starts and ends at its features' refined vertices;
 //  - "paths_simple": consecutive path vertices are joined by a refined edge, no vertex
 //    or edge repeats inside a path;
@@ -18,11 +20,15 @@
 //    same orientation), and every side of every path bounds exactly one patch.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "kernel/mesh.h"
 #include "kernel/mesh_partition.h"
+#include "kernel/predicates.h"
+#include "kernel/surface_point.h"
 
 namespace ism {
 
@@ -40,5 +46,11 @@ struct PartitionCertificate {
 // checked (a network under construction, whose faces are not disks yet).
 PartitionCertificate certify_partition(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                                        bool check_patches = true);
+
+// The "refinement" test of one refined face: the sign of det[p, q, r] of its corners'
+// exact barycentric coordinates in original face f (positive: a real piece of f);
+// nothing when a corner does not lie on the closed face f.
+std::optional<Orientation> refined_face_orientation(const std::array<SurfacePoint, 3>& corners, Face_index f,
+                                                    const Mesh& original);
 
 }  // namespace ism

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "algorithms/partition/consistent_partition.h"
+#include "kernel/face_barycentric.h"
 #include "tests/test_paths.h"
 #include "validation/partition_certificate.h"
 
@@ -70,6 +71,38 @@ TEST_CASE("the partition certificate names the broken check", "[partition]") {
     p.side[1].face_patch[0] = (p.side[1].face_patch[0] + 1) % static_cast<int>(p.patches.size());
     CHECK(certify_partition(p, a, b).failed_check == "patch_disk");
   }
+}
+
+}  // namespace ism
+
+namespace ism {
+
+// Three corners of a thin refined face in one original triangle: edge points on its
+// sides 0 -> 1 (t) and 0 -> 2 (s), and a face point within an ulp of the segment
+// between them. Exactly, the face is positive; with 1 - t and 1 - s rounded to doubles
+// (what kernel/face_barycentric, shared with the refiner, computes) it is negative. The
+// certificate evaluates the places as the map does, exactly (issue 11, item 4).
+TEST_CASE("the refinement check evaluates places exactly, not through the refiner's doubles", "[validation][partition]") {
+  TriangleSoup soup;
+  soup.points = {Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0)};
+  soup.triangles = {{0, 1, 2}};
+  const Mesh mesh = build_mesh(soup);
+  const Face_index f(0);
+  REQUIRE(face_corners(f, mesh)[0] == Vertex_index(0));
+  REQUIRE(face_corners(f, mesh)[1] == Vertex_index(1));
+  const double t = 0.30340086682041895, s = 0.29060200855600155;
+  const std::array<SurfacePoint, 3> corners{
+      SurfacePoint::on_edge(CGAL::halfedge(Vertex_index(0), Vertex_index(1), mesh).first, t),
+      SurfacePoint::on_edge(CGAL::halfedge(Vertex_index(0), Vertex_index(2), mesh).first, s),
+      SurfacePoint::in_face(f, 0.6986262530874839, 0.255347366695605, 0.04602638021691109)};
+  CHECK(refined_face_orientation(corners, f, mesh) == Orientation::positive);
+  // The doubles' answer, for the record.
+  Point_3 w[3];
+  for (int k = 0; k < 3; ++k) w[k] = *barycentric_in_face(corners[k], f, mesh);
+  CHECK(orientation_3_origin(w[0], w[1], w[2]) == Orientation::negative);
+  // A corner off the face is no answer.
+  const std::array<SurfacePoint, 3> off{corners[0], corners[1], SurfacePoint::in_face(Face_index(1), 1, 1, 1)};
+  CHECK_FALSE(refined_face_orientation(off, f, mesh).has_value());
 }
 
 }  // namespace ism
