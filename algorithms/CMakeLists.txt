@@ -10,9 +10,9 @@ add_library(ism_algorithms STATIC
   map/map_from_overlay.cpp
   map/stretch.cpp
   map/tile_map.cpp
+  morph/interpolation_mesh.cpp
   morph/morph.cpp
   overlay/boundary_merge.cpp
-  overlay/interpolation_mesh.cpp
   overlay/overlay.cpp
   overlay/segment_trace.cpp
   parameterization/area_preserving.cpp

@@ -11,8 +11,8 @@
 
 #include "algorithms/map/map_builder.h"
 #include "algorithms/map/map_from_overlay.h"
+#include "algorithms/morph/interpolation_mesh.h"
 #include "algorithms/overlay/boundary_merge.h"
-#include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/overlay.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"

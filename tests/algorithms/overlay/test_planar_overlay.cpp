@@ -10,13 +10,13 @@
 #include <random>
 #include <set>
 
+#include "algorithms/morph/interpolation_mesh.h"
 #include "algorithms/overlay/boundary_merge.h"
-#include "algorithms/overlay/interpolation_mesh.h"
 #include "algorithms/overlay/overlay.h"
 #include "algorithms/parameterization/disk_map.h"
-#include "kernel/io/read_mesh.h"
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
+#include "kernel/io/read_mesh.h"
 #include "kernel/predicates.h"
 #include "tests/mesh_builders.h"
 #include "tests/test_paths.h"

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <map>
 
-#include "algorithms/overlay/interpolation_mesh.h"
+#include "algorithms/morph/interpolation_mesh.h"
 #include "algorithms/overlay/overlay.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "kernel/io/read_mesh.h"

@@ -1,4 +1,4 @@
-#include "algorithms/overlay/interpolation_mesh.h"
+#include "algorithms/morph/interpolation_mesh.h"
 
 #include "algorithms/map/map_from_overlay.h"
 #include "algorithms/morph/morph.h"
