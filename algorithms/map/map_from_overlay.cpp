@@ -125,11 +125,13 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   return index;
 }
 
-InterSurfaceMap map_from_sphere_overlay(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b,
-                                        std::string options_json, std::size_t* centroid_splits) {
+InterSurfaceMap map_from_overlay(const MutualTessellation& m, OverlayDomain domain, const Mesh& mesh_a,
+                                 const Mesh& mesh_b, std::string options_json, std::size_t* centroid_splits,
+                                 std::vector<std::uint32_t>* node_of) {
   MapBuilder builder(mesh_points(mesh_a), mesh_triangles(mesh_a), mesh_points(mesh_b), mesh_triangles(mesh_b));
-  add_overlay(builder, m, OverlayDomain::sphere, mesh_a, identity_refinement(mesh_a), mesh_b,
-              identity_refinement(mesh_b));
+  std::vector<std::uint32_t> index =
+      add_overlay(builder, m, domain, mesh_a, identity_refinement(mesh_a), mesh_b, identity_refinement(mesh_b));
+  if (node_of) *node_of = std::move(index);
   InterSurfaceMap map = builder.finish(std::move(options_json));
   if (centroid_splits) *centroid_splits = builder.centroid_splits();
   return map;

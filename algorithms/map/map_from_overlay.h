@@ -37,8 +37,11 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
                                        const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
                                        const Refinement& refine_b, std::uint32_t tag = 0);
 
-// The map of a sphere overlay of two meshes (Alexa 2002, section 4.4).
-InterSurfaceMap map_from_sphere_overlay(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b,
-                                        std::string options_json, std::size_t* centroid_splits = nullptr);
+// The map of an overlay of two whole meshes, planar or on the sphere (Alexa 2002,
+// section 4.4): add_overlay with identity refinements. `node_of`, when given, gets the
+// map node of every tessellation node.
+InterSurfaceMap map_from_overlay(const MutualTessellation& m, OverlayDomain domain, const Mesh& mesh_a,
+                                 const Mesh& mesh_b, std::string options_json, std::size_t* centroid_splits = nullptr,
+                                 std::vector<std::uint32_t>* node_of = nullptr);
 
 }  // namespace ism

@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "kernel/inter_surface_map.h"
 #include "kernel/kernels.h"
 #include "kernel/mesh.h"
 #include "kernel/mutual_tessellation.h"
@@ -27,6 +28,11 @@ struct InterpolationMesh {
 
 // \pre `m` was built from embeddings of mesh_a and mesh_b (same vertex numbering).
 InterpolationMesh interpolation_mesh(const MutualTessellation& m, const Mesh& mesh_a, const Mesh& mesh_b);
+
+// The same from the overlay's map already built (algorithms/map/map_from_overlay.h,
+// with its node_of and centroid count), e.g. once it has been certified.
+InterpolationMesh interpolation_mesh(const InterSurfaceMap& map, const std::vector<std::uint32_t>& node_of,
+                                     std::size_t centroids);
 
 // The same for a sphere overlay. A point of the sphere corresponds to the surface
 // point that its ray meets in the flat triangle of the face holding it (the central

@@ -1,6 +1,5 @@
 #include "algorithms/partition/feature_input.h"
 
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -166,12 +165,20 @@ void check_partitionable(const Mesh& a, const std::string& file_a, const Mesh& b
 
 FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& a, const std::string& file_a,
                                          const Mesh& b, const std::string& file_b) {
-  if (files.pairs.empty() == (files.landmarks_a.empty() || files.landmarks_b.empty()))
-    throw InputError(file_a, "give either --features or both --landmarks-a and --landmarks-b");
+  require_one_feature_form(files, file_a);
   check_partitionable(a, file_a, b, file_b);
   const FeaturePairs pairs = read_feature_files(files);
   check_features(pairs, a, b, files.pairs.empty() ? files.landmarks_b : files.pairs);
   return pairs;
+}
+
+bool any_feature_file(const FeatureFiles& files) {
+  return !files.pairs.empty() || !files.landmarks_a.empty() || !files.landmarks_b.empty();
+}
+
+void require_one_feature_form(const FeatureFiles& files, const std::string& name) {
+  if (files.pairs.empty() == (files.landmarks_a.empty() || files.landmarks_b.empty()))
+    throw InputError(name, "give either --features or both --landmarks-a and --landmarks-b");
 }
 
 FeaturePairs read_feature_files(const FeatureFiles& files) {

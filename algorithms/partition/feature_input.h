@@ -48,8 +48,12 @@ struct FeatureFiles {
 FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& a, const std::string& file_a,
                                          const Mesh& b, const std::string& file_b);
 
+// Whether any feature file is named; InputError naming `name` unless exactly one form is.
+bool any_feature_file(const FeatureFiles& files);
+void require_one_feature_form(const FeatureFiles& files, const std::string& name);
+
 // The pairs the files name, unchecked (the pair file, else the landmark lists row by
-// row). \pre files.pairs or both landmark files are set.
+// row). \pre require_one_feature_form(files, ...) passed.
 FeaturePairs read_feature_files(const FeatureFiles& files);
 
 }  // namespace ism

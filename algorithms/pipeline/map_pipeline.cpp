@@ -205,7 +205,7 @@ void build_sphere(const Mesh& a, const Mesh& b, const MapPipelineOptions& option
   recorded["method"] = "sphere";
   recorded["sphere_method"] = to_string(options.sphere_method);
   try {
-    out.map = map_from_sphere_overlay(m, a, b, recorded.dump(), &out.centroid_splits);
+    out.map = map_from_overlay(m, OverlayDomain::sphere, a, b, recorded.dump(), &out.centroid_splits);
   } catch (const PreconditionError& e) {
     throw MapPipelineError(Stage::sphere_overlay, 1, e.what());
   }

@@ -40,11 +40,9 @@ int run_certify(const CertifyArgs& args) {
   const TriangleSoup a = read_matching(args.a, map.mesh_a, 'A');
   const TriangleSoup b = read_matching(args.b, map.mesh_b, 'B');
   MapCertifyOptions options;
-  const FeatureFiles& f = args.features;
-  if (!f.pairs.empty() || !f.landmarks_a.empty() || !f.landmarks_b.empty()) {
-    if (f.pairs.empty() == (f.landmarks_a.empty() || f.landmarks_b.empty()))
-      throw InputError(args.map, "give either --features or both --landmarks-a and --landmarks-b");
-    options.features = read_feature_files(f);
+  if (any_feature_file(args.features)) {
+    require_one_feature_form(args.features, args.map);
+    options.features = read_feature_files(args.features);
   }
   std::cerr << "certify: " << map.cell_count() << " cells, " << map.nodes.size() << " nodes\n";
   const MapCertificate certificate = certify_map(map, a.points, a.triangles, b.points, b.triangles, options);

@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "algorithms/map/map_builder.h"
 #include "algorithms/map/map_from_overlay.h"
 #include "algorithms/morph/interpolation_mesh.h"
 #include "algorithms/overlay/boundary_merge.h"
@@ -80,15 +79,6 @@ std::vector<Point_3> read_sphere_embedding(const std::string& file, const Mesh& 
   return xyz;
 }
 
-// The overlay as a map between the meshes it was computed on, certified exactly
-// (validation/map_certificate.h) before anything is written.
-MapCertificate certify_overlay(const MutualTessellation& m, bool sphere, const Mesh& a, const Mesh& b) {
-  if (sphere) return certify_map(map_from_sphere_overlay(m, a, b, "{}"));
-  MapBuilder builder(mesh_points(a), mesh_triangles(a), mesh_points(b), mesh_triangles(b));
-  add_overlay(builder, m, OverlayDomain::planar, a, identity_refinement(a), b, identity_refinement(b));
-  return certify_map(builder.finish("{}"));
-}
-
 std::string second_geometry_path(const std::string& out) {
   std::filesystem::path path(out);
   const std::string extension = path.extension().string();
@@ -126,8 +116,15 @@ int run_overlay(const OverlayArgs& args) {
     throw InputError(args.uv_a, std::string("cannot be overlaid with ") + args.uv_b + ": " + e.what());
   }
   const auto overlaid = std::chrono::steady_clock::now();
-  const MapCertificate certificate = certify_overlay(m, args.sphere, merged ? merged->mesh_a : mesh_a,
-                                                     merged ? merged->mesh_b : mesh_b);
+  // The overlay as a map between the meshes it was computed on, certified exactly
+  // before anything is written; the interpolation mesh is that map's morph mesh.
+  const Mesh& used_a = merged ? merged->mesh_a : mesh_a;
+  const Mesh& used_b = merged ? merged->mesh_b : mesh_b;
+  std::size_t centroids = 0;
+  std::vector<std::uint32_t> node_of;
+  const InterSurfaceMap map = map_from_overlay(m, args.sphere ? OverlayDomain::sphere : OverlayDomain::planar, used_a,
+                                               used_b, "{}", &centroids, &node_of);
+  const MapCertificate certificate = certify_map(map);
   if (!certificate.valid) {
     std::cout << "NOT certified: the overlay of " << args.uv_a << " and " << args.uv_b << ": check "
               << to_string(certificate.check) << " failed: " << certificate.message << "\n";
@@ -138,10 +135,7 @@ int run_overlay(const OverlayArgs& args) {
   if (!args.out.empty()) {
     for (const std::string& out : {args.out, second_geometry_path(args.out)})
       refuse_overwriting(out, {args.uv_a, args.uv_b, args.meshes[0], args.meshes[1]});
-    const Mesh& used_a = merged ? merged->mesh_a : mesh_a;
-    const Mesh& used_b = merged ? merged->mesh_b : mesh_b;
-    const InterpolationMesh f_c =
-        args.sphere ? sphere_interpolation_mesh(m, used_a, used_b) : interpolation_mesh(m, used_a, used_b);
+    const InterpolationMesh f_c = interpolation_mesh(map, node_of, centroids);
     triangles = f_c.triangles.size();
     const std::string out_b = second_geometry_path(args.out);
     write_obj(args.out, f_c.on_a, f_c.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[0]});

@@ -12,7 +12,6 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "algorithms/transfer/transfer.h"
 #include "experiments/cli/certificate_json.h"

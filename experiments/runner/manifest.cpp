@@ -1,7 +1,6 @@
 #include "experiments/runner/manifest.h"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 

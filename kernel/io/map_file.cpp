@@ -2,7 +2,6 @@
 
 #include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"

@@ -20,7 +20,7 @@ ism::InterSurfaceMap sphere_overlay_map(const std::string& file_a, const std::st
   const ism::Mesh a = ism::read_mesh(file_a), b = ism::read_mesh(file_b);
   const std::vector<ism::Point_3> xyz_a = ism::map_to_sphere(a).xyz, xyz_b = ism::map_to_sphere(b).xyz;
   const ism::MutualTessellation m = ism::overlay_sphere({a, xyz_a}, {b, xyz_b});
-  return ism::map_from_sphere_overlay(m, a, b, "{\"method\":\"sphere\"}");
+  return ism::map_from_overlay(m, ism::OverlayDomain::sphere, a, b, "{\"method\":\"sphere\"}");
 }
 
 // The exact point of a place, for exact comparisons.
