@@ -9,6 +9,7 @@
 // face_corners order and det[e0, e1, e2] = 1.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "kernel/kernels.h"
@@ -22,5 +23,17 @@ namespace ism {
 // no side of f, a face point of another face). Weights of an edge point are (1 - t, t)
 // on its two corners and exactly 0 on the third, so it lies exactly on that side.
 std::optional<Point_3> barycentric_in_face(const SurfacePoint& p, Face_index f, const Mesh& mesh);
+
+// The same weights as exact rationals normalized to sum one (an edge point's 1 - t
+// is exact here), or nothing when the point does not lie on the closed face f. For
+// constructions that are rounded once (refinement split points) and for exact
+// orientation of refined faces.
+std::optional<std::array<Exact_rational, 3>> exact_barycentric_in_face(const SurfacePoint& p, Face_index f,
+                                                                        const Mesh& mesh);
+
+// The sign of det[p, q, r] of three exact barycentric triples: positive exactly when
+// the triangle p, q, r is positively oriented inside the face they are written in.
+CGAL::Sign exact_orientation_in_face(const std::array<Exact_rational, 3>& p, const std::array<Exact_rational, 3>& q,
+                                     const std::array<Exact_rational, 3>& r);
 
 }  // namespace ism

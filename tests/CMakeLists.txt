@@ -15,6 +15,7 @@ add_executable(ism_tests
   algorithms/map/test_tile_map.cpp
   validation/test_embedding_certificate.cpp
   algorithms/partition/test_partition.cpp
+  algorithms/partition/test_refined_mesh.cpp
   validation/test_map_certificate.cpp
   validation/test_partition_certificate.cpp
   validation/test_chart_certificate.cpp

@@ -26,16 +26,16 @@ RefinedMesh make_refined_mesh(const Mesh& original) {
 
 namespace {
 
-// Parameter of a point along original halfedge h, when the point lies on h's edge.
-std::optional<double> param_on(const SurfacePoint& p, Halfedge_index h, const Mesh& m) {
+// Exact parameter of a point along original halfedge h, when the point lies on h's edge.
+std::optional<Exact_rational> param_on(const SurfacePoint& p, Halfedge_index h, const Mesh& m) {
   if (const auto* v = std::get_if<SurfacePoint::OnVertex>(&p.where)) {
-    if (v->vertex == m.source(h)) return 0.0;
-    if (v->vertex == m.target(h)) return 1.0;
+    if (v->vertex == m.source(h)) return Exact_rational(0);
+    if (v->vertex == m.target(h)) return Exact_rational(1);
     return std::nullopt;
   }
   if (const auto* e = std::get_if<SurfacePoint::OnEdge>(&p.where)) {
-    if (e->halfedge == h) return e->t;
-    if (e->halfedge == m.opposite(h)) return 1.0 - e->t;
+    if (e->halfedge == h) return Exact_rational(e->t);
+    if (e->halfedge == m.opposite(h)) return Exact_rational(1) - e->t;
   }
   return std::nullopt;
 }
@@ -59,25 +59,25 @@ std::optional<Halfedge_index> common_edge(const SurfacePoint& a, const SurfacePo
   return std::nullopt;
 }
 
-Point_3 normalized(const Point_3& w) {
-  const double s = w.x() + w.y() + w.z();
-  return {w.x() / s, w.y() / s, w.z() / s};
-}
-
 }  // namespace
 
+// The point is constructed exactly from the two ends' exact barycentric weights and
+// rounded once per coordinate, so it is the double place nearest the segment (a point
+// on an original edge stays exactly on it). It may still lie half an ulp off the
+// segment's line; the inserter therefore checks the faces it creates exactly.
 SurfacePoint interpolate_place(const SurfacePoint& a, const SurfacePoint& b, double t, Face_index face_hint,
                                const Mesh& original) {
+  const Exact_rational et(t);
   if (const auto h = common_edge(a, b, original)) {
-    const double ta = *param_on(a, *h, original), tb = *param_on(b, *h, original);
-    return SurfacePoint::on_edge(*h, ta + t * (tb - ta));
+    const Exact_rational ta = *param_on(a, *h, original), tb = *param_on(b, *h, original);
+    return SurfacePoint::on_edge(*h, round_to_double(ta + et * (tb - ta)));
   }
-  const auto wa = barycentric_in_face(a, face_hint, original);
-  const auto wb = barycentric_in_face(b, face_hint, original);
+  const auto wa = exact_barycentric_in_face(a, face_hint, original);
+  const auto wb = exact_barycentric_in_face(b, face_hint, original);
   if (!wa || !wb) throw std::logic_error("interpolate_place: a segment end is not on the face hint");
-  const Point_3 na = normalized(*wa), nb = normalized(*wb);
-  return SurfacePoint::in_face(face_hint, (1 - t) * na.x() + t * nb.x(), (1 - t) * na.y() + t * nb.y(),
-                               (1 - t) * na.z() + t * nb.z());
+  std::array<double, 3> w;
+  for (int k = 0; k < 3; ++k) w[k] = round_to_double((*wa)[k] + et * ((*wb)[k] - (*wa)[k]));
+  return SurfacePoint::in_face(face_hint, w[0], w[1], w[2]);
 }
 
 namespace {
@@ -102,6 +102,30 @@ struct Inserter {
     r.face_stamp[child.idx()] = stamp;
     r.face_stamp[parent.idx()] = stamp;
     region_faces[region[parent.idx()]].push_back(child);
+  }
+
+  std::array<Exact_rational, 3> exact_bary(Vertex_index v, Face_index original_face) const {
+    const auto w = exact_barycentric_in_face(r.place[v.idx()], original_face, original);
+    if (!w) throw std::logic_error("insert_path: a vertex is not on its face's original face");
+    return *w;
+  }
+
+  // Whether the refined triangle a, b, c (counterclockwise) is a positively oriented
+  // piece of original face `of`, decided exactly on the vertices' places: the condition
+  // validation/partition_certificate checks for every refined face.
+  bool positive_piece(Vertex_index a, Vertex_index b, Vertex_index c, Face_index of) const {
+    return exact_orientation_in_face(exact_bary(a, of), exact_bary(b, of), exact_bary(c, of)) == CGAL::POSITIVE;
+  }
+
+  // Whether every face around refined vertex p is a positive piece of its original face.
+  bool pieces_positive_around(Vertex_index p) const {
+    const Mesh& m = r.mesh;
+    for (Halfedge_index h : CGAL::halfedges_around_target(m.halfedge(p), m)) {
+      const Face_index f = m.face(h);
+      if (f == Face_index()) continue;
+      if (!positive_piece(m.source(h), p, m.target(m.next(h)), Face_index(r.face_original[f.idx()]))) return false;
+    }
+    return true;
   }
 
   // Splits the edge of halfedge h (u -> w) at the given place; cuts its faces to their
@@ -148,14 +172,15 @@ struct Inserter {
           if (g == Face_index() || region[g.idx()] != reg || fixed_edges.count(m.edge(h).idx())) continue;
           const Vertex_index a = m.source(h), b = m.target(h);
           const Vertex_index c = m.target(m.next(h)), d = m.target(m.next(m.opposite(h)));
-          const Point_3 pa = bary(a, of), pb = bary(b, of), pc = bary(c, of), pd = bary(d, of);
+          const Point_3 pa = bary(a, of), pb = bary(b, of);
           const auto sa = orientation_3_origin(pu, pv, pa), sb = orientation_3_origin(pu, pv, pb);
           const auto su = orientation_3_origin(pa, pb, pu), sv = orientation_3_origin(pa, pb, pv);
           const bool crosses = static_cast<int>(sa) * static_cast<int>(sb) < 0 &&
                                static_cast<int>(su) * static_cast<int>(sv) < 0;
           if (!crosses) continue;
-          const auto ca = orientation_3_origin(pc, pd, pa), cb = orientation_3_origin(pc, pd, pb);
-          if (static_cast<int>(ca) * static_cast<int>(cb) >= 0) continue;  // not strictly convex
+          // The flip replaces a, b, c and b, a, d by a, d, c and d, b, c; it is taken only
+          // when both are positive pieces (the quad is strictly convex), decided exactly.
+          if (!positive_piece(a, d, c, of) || !positive_piece(d, b, c, of)) continue;
           CGAL::Euler::flip_edge(h, m);
           r.face_stamp[f.idx()] = stamp;
           r.face_stamp[g.idx()] = stamp;
@@ -206,6 +231,12 @@ InsertedPath insert_path(RefinedMesh& r, const Mesh& original, const TracedPath&
     for (const auto& [t, index] : points) {
       const SurfacePoint place = interpolate_place(pu, pw, t, original_hint, original);
       vertex_of[index] = ins.split(h, place);
+      // The rounded split point may lie off the edge's line, or out of order along it:
+      // then a face around it folds, and the path is refused rather than inserted.
+      if (!ins.pieces_positive_around(vertex_of[index])) {
+        out.failure = "path point " + std::to_string(index) + " rounds to a place that folds a face of its edge";
+        return out;
+      }
       // h now runs from the new vertex to w: the next point is further along it.
     }
   }

@@ -3,11 +3,13 @@
 // and cyclic order become combinatorial facts of one halfedge structure).
 //
 // Every refined vertex keeps its place on the ORIGINAL mesh (vertex, original halfedge
-// + t, or original face + weights; doubles obtained by interpolation) and every refined
-// face the index of the original face containing it. The refinement is a subdivision of
-// each original face exactly when every refined face is positively oriented in the
-// barycentric coordinates of its original face; validation/partition_certificate checks
-// that exactly. Refined positions are position_3 of the place.
+// + t, or original face + weights: doubles, each the exact interpolation rounded once)
+// and every refined face the index of the original face containing it. The refinement
+// is a subdivision of each original face exactly when every refined face is positively
+// oriented in the barycentric coordinates of its original face. The inserter keeps that
+// true by exact tests on the rounded places (a split whose rounded point folds a face,
+// and a flip that would, are refused); validation/partition_certificate checks it again
+// independently. Refined positions are position_3 of the place.
 #pragma once
 
 #include <cstdint>
@@ -42,13 +44,15 @@ struct InsertedPath {
 // recovered by exact edge flips inside the piece of that face (Sloan's edge recovery,
 // orientation in the original face's barycentric coordinates). Faces changed get
 // `stamp`. Fails (ok = false, the mesh may be partly refined: call it on a copy) when
-// a segment cannot be recovered, e.g. for a path crossing itself inside one face.
+// a segment cannot be recovered, e.g. for a path crossing itself inside one face, or
+// when a rounded split point would fold a face around it.
 // \pre the path was traced on r.mesh in its current state; `original` is r's original.
 InsertedPath insert_path(RefinedMesh& r, const Mesh& original, const TracedPath& path, std::uint32_t stamp);
 
-// The place of the point at parameter t on the refined segment a -> b, interpolated on
-// the original mesh; `face_hint` is the original face holding the segment when it does
-// not lie on an original edge.
+// The place of the point at parameter t on the refined segment a -> b on the original
+// mesh: the exact interpolation of the ends' places, rounded once per coordinate (on an
+// original edge it stays on that edge). `face_hint` is the original face holding the
+// segment when it does not lie on an original edge.
 SurfacePoint interpolate_place(const SurfacePoint& a, const SurfacePoint& b, double t, Face_index face_hint,
                                const Mesh& original);
 
