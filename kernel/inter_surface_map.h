@@ -28,28 +28,10 @@
 #include <string>
 #include <vector>
 
+#include "kernel/map_place.h"
 #include "kernel/triangle_soup.h"
 
 namespace ism {
-
-// Where a node sits on one mesh. Canonical: weights are finite and strictly positive
-// (a point with a zero weight sits on a lower-dimensional element and must be named
-// as that element).
-struct MapPlace {
-  enum class Kind : std::uint8_t { vertex, edge, face };
-  Kind kind = Kind::vertex;
-  // vertex: ids[0] = vertex. edge: ids[0], ids[1] = the edge's two vertices, point =
-  // (w0 v_ids[0] + w1 v_ids[1]) / (w0 + w1). face: ids[0] = face, point = (w0 c0 + w1 c1
-  // + w2 c2) / (w0 + w1 + w2) over the face's corners in the file's order.
-  std::array<std::uint32_t, 2> ids{};
-  std::array<double, 3> weights{};
-
-  static MapPlace vertex(std::uint32_t v) { return {Kind::vertex, {v, 0}, {1.0, 0.0, 0.0}}; }
-  static MapPlace edge(std::uint32_t v0, std::uint32_t v1, double w0, double w1) {
-    return {Kind::edge, {v0, v1}, {w0, w1, 0.0}};
-  }
-  static MapPlace face(std::uint32_t f, double w0, double w1, double w2) { return {Kind::face, {f, 0}, {w0, w1, w2}}; }
-};
 
 struct MapNode {
   MapPlace on_a, on_b;

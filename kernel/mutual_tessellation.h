@@ -20,17 +20,16 @@
 #include <vector>
 
 #include "kernel/kernels.h"
+#include "kernel/mesh_element.h"
 
 namespace ism {
 
-// Where a point sits on one of the two meshes, combinatorially.
-struct MeshPlace {
-  enum class Kind : std::uint8_t { vertex, edge, face };
-  Kind kind = Kind::vertex;
-  // vertex: corners[0]; edge: the directed edge corners[0] -> corners[1] (halfedge
-  // `element`); face: corners in counterclockwise order (face `element`).
+// Where a point sits on one of the two meshes: its element, with the element's corner
+// vertices from which the tessellation evaluates the point exactly. vertex: corners[0];
+// edge: the directed edge corners[0] -> corners[1] (halfedge `index`); face: corners in
+// counterclockwise order.
+struct MeshPlace : MeshElement {
   std::array<std::uint32_t, 3> corners{};
-  std::uint32_t element = 0;  // vertex, halfedge or face index
 };
 
 struct TessellationNode {

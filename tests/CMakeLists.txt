@@ -6,6 +6,7 @@ add_executable(ism_tests
   kernel/test_manifest.cpp
   kernel/test_mesh.cpp
   kernel/test_map_file.cpp
+  kernel/test_map_place.cpp
   algorithms/parameterization/test_disk_map.cpp
   algorithms/parameterization/test_sphere_map.cpp
   algorithms/parameterization/test_cgal_parameterization.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "kernel/mesh_hash.h"
@@ -173,33 +174,9 @@ std::string place_problem(const MapPlace& p, const MeshTables& m) {
 // The homogeneous coordinates of a place in face `face` with corners t; false when the
 // place is not on the closed face.
 bool frame(const MapPlace& p, const Triangle& t, std::uint32_t face, Vec3& out) {
-  out = {0, 0, 0};
-  switch (p.kind) {
-    case MapPlace::Kind::vertex:
-      for (int k = 0; k < 3; ++k) {
-        if (t[k] == p.ids[0]) {
-          out[k] = 1;
-          return true;
-        }
-      }
-      return false;
-    case MapPlace::Kind::edge: {
-      int i = -1, j = -1;
-      for (int k = 0; k < 3; ++k) {
-        if (t[k] == p.ids[0]) i = k;
-        if (t[k] == p.ids[1]) j = k;
-      }
-      if (i < 0 || j < 0) return false;
-      out[i] = p.weights[0];
-      out[j] = p.weights[1];
-      return true;
-    }
-    case MapPlace::Kind::face:
-      if (p.ids[0] != face) return false;
-      out = p.weights;
-      return true;
-  }
-  return false;
+  const std::optional<Vec3> w = weights_in_face(p, t, face);
+  out = w.value_or(Vec3{0, 0, 0});
+  return w.has_value();
 }
 
 Orientation det_sign(const Vec3& p, const Vec3& q, const Vec3& r) {

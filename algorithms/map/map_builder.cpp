@@ -1,6 +1,7 @@
 #include "algorithms/map/map_builder.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "kernel/error.h"
 #include "kernel/mesh_hash.h"
@@ -15,25 +16,12 @@ MapMesh embed(const std::vector<Point_3>& points, const std::vector<Triangle>& t
   return {points, triangles, mesh_hash(points, triangles)};
 }
 
-// A node's rounded homogeneous coordinates in the frame of face f (weights over f's
-// corners), as a point for the exact det[u, v, w] predicate. \pre the place is on f's
-// closure.
-Point_3 frame_coordinates(const MapPlace& place, const Triangle& face) {
-  std::array<double, 3> w{0.0, 0.0, 0.0};
-  switch (place.kind) {
-    case MapPlace::Kind::face:
-      w = place.weights;
-      break;
-    case MapPlace::Kind::edge:
-    case MapPlace::Kind::vertex: {
-      const int count = place.kind == MapPlace::Kind::edge ? 2 : 1;
-      for (int i = 0; i < count; ++i)
-        for (int k = 0; k < 3; ++k)
-          if (face[k] == place.ids[i]) w[k] = place.weights[i];
-      break;
-    }
-  }
-  return {w[0], w[1], w[2]};
+// A node's homogeneous coordinates in the frame of face f (weights over f's corners),
+// as a point for the exact det[u, v, w] predicate. \pre the place is on f's closure.
+Point_3 frame_coordinates(const MapPlace& place, const Triangle& face, std::uint32_t face_index) {
+  const std::optional<std::array<double, 3>> w = weights_in_face(place, face, face_index);
+  if (!w) throw std::logic_error("MapBuilder: a cell's node is not on the cell's face");
+  return {(*w)[0], (*w)[1], (*w)[2]};
 }
 
 // The bytes of a node's fields (not of the struct, whose padding is indeterminate).
@@ -49,18 +37,18 @@ std::string node_key(const MapNode& node) {
 
 }  // namespace
 
-bool lies_on_face(const ExactPlace& p, std::uint32_t face, const std::vector<Triangle>& triangles) {
+bool lies_on_face(const ExactSurfacePoint::InFace& p, std::uint32_t face, const std::vector<Triangle>& triangles) {
   const Triangle& frame = triangles.at(face);
-  const Triangle& from = triangles.at(p.face);
+  const Triangle& from = triangles.at(p.face.idx());
   for (int j = 0; j < 3; ++j)
     if (CGAL::sign(p.weights[j]) != 0 && std::find(frame.begin(), frame.end(), from[j]) == frame.end()) return false;
   return true;
 }
 
-void add_scaled(ExactPlace& out, const ExactPlace& p, const Exact_rational& scale,
+void add_scaled(ExactSurfacePoint::InFace& out, const ExactSurfacePoint::InFace& p, const Exact_rational& scale,
                 const std::vector<Triangle>& triangles) {
-  const Triangle& frame = triangles.at(out.face);
-  const Triangle& from = triangles.at(p.face);
+  const Triangle& frame = triangles.at(out.face.idx());
+  const Triangle& from = triangles.at(p.face.idx());
   for (int j = 0; j < 3; ++j) {
     if (CGAL::sign(p.weights[j]) == 0) continue;
     const auto slot = std::find(frame.begin(), frame.end(), from[j]);
@@ -75,8 +63,8 @@ MapBuilder::MapBuilder(const std::vector<Point_3>& points_a, const std::vector<T
   map_.mesh_b = embed(points_b, triangles_b);
 }
 
-MapPlace MapBuilder::canonical(const ExactPlace& place, const std::vector<Triangle>& triangles) const {
-  const Triangle& corners = triangles.at(place.face);
+MapPlace MapBuilder::canonical(const ExactSurfacePoint::InFace& place, const std::vector<Triangle>& triangles) const {
+  const Triangle& corners = triangles.at(place.face.idx());
   std::array<int, 3> nonzero{};
   int count = 0;
   for (int k = 0; k < 3; ++k) {
@@ -93,11 +81,11 @@ MapPlace MapBuilder::canonical(const ExactPlace& place, const std::vector<Triang
     return MapPlace::edge(corners[first], corners[second], round_to_double(place.weights[first]),
                           round_to_double(place.weights[second]));
   }
-  return MapPlace::face(place.face, round_to_double(place.weights[0]), round_to_double(place.weights[1]),
+  return MapPlace::face(place.face.idx(), round_to_double(place.weights[0]), round_to_double(place.weights[1]),
                         round_to_double(place.weights[2]));
 }
 
-std::uint32_t MapBuilder::add_node(const ExactPlace& on_a, const ExactPlace& on_b) {
+std::uint32_t MapBuilder::add_node(const ExactSurfacePoint::InFace& on_a, const ExactSurfacePoint::InFace& on_b) {
   MapNode node{canonical(on_a, map_.mesh_a.triangles), canonical(on_b, map_.mesh_b.triangles)};
   // A rounded weight can underflow to zero only for absurdly small exact weights; such
   // a place is not canonical and the certificate would refuse it, so say so here.
@@ -126,7 +114,7 @@ bool MapBuilder::fan_is_positive(const PendingCell& cell, std::size_t first) con
     const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
     const auto coordinates = [&](std::size_t k) {
       const MapNode& node = map_.nodes[cell.nodes[(first + k) % n]];
-      return frame_coordinates(side == 0 ? node.on_a : node.on_b, face);
+      return frame_coordinates(side == 0 ? node.on_a : node.on_b, face, side == 0 ? cell.face_a : cell.face_b);
     };
     const Point_3 apex = coordinates(0);
     for (std::size_t k = 1; k + 1 < n; ++k)
@@ -152,11 +140,13 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
     // Split around the centroid of the rounded nodes, taken exactly: it lies strictly
     // inside the (convex) cell, so inside both of its faces. Any inner point would do;
     // the map is whatever the rounded doubles say, and the certificate checks it.
-    std::array<ExactPlace, 2> centre{ExactPlace{cell.face_a, {0, 0, 0}}, ExactPlace{cell.face_b, {0, 0, 0}}};
+    std::array<ExactSurfacePoint::InFace, 2> centre{ExactSurfacePoint::InFace{Face_index(cell.face_a), {0, 0, 0}},
+                                                    ExactSurfacePoint::InFace{Face_index(cell.face_b), {0, 0, 0}}};
     for (int side = 0; side < 2; ++side) {
       const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
       for (std::uint32_t node : cell.nodes) {
-        const Point_3 w = frame_coordinates(side == 0 ? map_.nodes[node].on_a : map_.nodes[node].on_b, face);
+        const Point_3 w = frame_coordinates(side == 0 ? map_.nodes[node].on_a : map_.nodes[node].on_b, face,
+                                            side == 0 ? cell.face_a : cell.face_b);
         const Q sum = Q(w.x()) + Q(w.y()) + Q(w.z());
         if (CGAL::sign(sum) == 0) throw PreconditionError("MapBuilder: a cell's node is not on its face");
         for (int k = 0; k < 3; ++k) centre[side].weights[k] += Q(w[k]) / sum;

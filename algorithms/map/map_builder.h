@@ -3,7 +3,7 @@
 // rounded to the doubles a map file stores.
 //
 // Callers give each node's exact place on the original meshes as weights over the
-// corners of one face (ExactPlace; zeros allowed) and each cell as a counterclockwise
+// corners of one face (ExactSurfacePoint::InFace; zeros allowed) and each cell as a counterclockwise
 // node list. The builder
 //  - makes places canonical: a zero weight moves the node to the edge or vertex it
 //    lies on, so a point on an edge is one node shared by the faces on both sides;
@@ -25,23 +25,20 @@
 
 #include "kernel/inter_surface_map.h"
 #include "kernel/kernels.h"
+#include "kernel/surface_point.h"
 
 namespace ism {
 
-// An exact point of a mesh: weights over the corners of face `face` (in the mesh's
-// triangle order), non-negative, summing to one.
-struct ExactPlace {
-  std::uint32_t face = 0;
-  std::array<Exact_rational, 3> weights;
-};
+// Exact points are ExactSurfacePoint::InFace (kernel/surface_point.h): weights over the
+// corners of `face` in the triangle list's order, here non-negative and summing to one.
 
 // Whether every vertex carrying weight in `p` is a corner of face `face`.
-bool lies_on_face(const ExactPlace& p, std::uint32_t face, const std::vector<Triangle>& triangles);
+bool lies_on_face(const ExactSurfacePoint::InFace& p, std::uint32_t face, const std::vector<Triangle>& triangles);
 
 // out += scale * p, p's weights moved to the slots of the same vertices in out's face
 // (how a place of one face is written in the frame of another face holding it).
 // \throw PreconditionError when p does not lie on out's face.
-void add_scaled(ExactPlace& out, const ExactPlace& p, const Exact_rational& scale,
+void add_scaled(ExactSurfacePoint::InFace& out, const ExactSurfacePoint::InFace& p, const Exact_rational& scale,
                 const std::vector<Triangle>& triangles);
 
 class MapBuilder {
@@ -52,7 +49,7 @@ class MapBuilder {
 
   // Adds a node and returns its index; a node whose canonical places equal an earlier
   // node's is that node. \pre weights non-negative, summing to one.
-  std::uint32_t add_node(const ExactPlace& on_a, const ExactPlace& on_b);
+  std::uint32_t add_node(const ExactSurfacePoint::InFace& on_a, const ExactSurfacePoint::InFace& on_b);
 
   // Adds a cell lying in face_a of A and face_b of B, nodes counterclockwise; `tag`
   // (e.g. the cell's patch) follows the cell, and its pieces, into cell_tags().
@@ -74,7 +71,7 @@ class MapBuilder {
     std::vector<std::uint32_t> nodes;
     std::uint32_t tag;
   };
-  MapPlace canonical(const ExactPlace& place, const std::vector<Triangle>& triangles) const;
+  MapPlace canonical(const ExactSurfacePoint::InFace& place, const std::vector<Triangle>& triangles) const;
   bool fan_is_positive(const PendingCell& cell, std::size_t first) const;
 
   InterSurfaceMap map_;

@@ -15,9 +15,9 @@ Face_index face_at(const Mesh& mesh, Vertex_index v) {
 }
 
 // Weights w over vertices `ids` (repeats allowed, zeros ignored) as a place in face f.
-ExactPlace over_face(const Mesh& mesh, Face_index f, const std::array<std::uint32_t, 3>& ids,
-                     const std::array<Q, 3>& w) {
-  ExactPlace out{static_cast<std::uint32_t>(f.idx()), {0, 0, 0}};
+ExactSurfacePoint::InFace over_face(const Mesh& mesh, Face_index f, const std::array<std::uint32_t, 3>& ids,
+                                    const std::array<Q, 3>& w) {
+  ExactSurfacePoint::InFace out{f, {0, 0, 0}};
   const auto corners = face_corners(f, mesh);
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k)
@@ -27,8 +27,8 @@ ExactPlace over_face(const Mesh& mesh, Face_index f, const std::array<std::uint3
 
 // The exact place, on the tessellated mesh, of an overlay node: weights over the
 // corners of one of its faces.
-ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationNode& node, int side,
-                                OverlayDomain domain, const Mesh& mesh) {
+ExactSurfacePoint::InFace place_on_tessellated(const MutualTessellation& m, const TessellationNode& node, int side,
+                                               OverlayDomain domain, const Mesh& mesh) {
   const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
   switch (place.kind) {
     case MeshPlace::Kind::vertex:
@@ -37,7 +37,7 @@ ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationN
     case MeshPlace::Kind::edge: {
       const Q t = domain == OverlayDomain::planar ? exact_edge_parameter(m, node, side)
                                                   : exact_sphere_edge_parameter(m, node, side);
-      Halfedge_index h(place.element);
+      Halfedge_index h(place.index);
       if (mesh.is_border(h)) h = mesh.opposite(h);
       return over_face(mesh, mesh.face(h), {place.corners[0], place.corners[1], place.corners[1]}, {Q(1) - t, t, 0});
     }
@@ -51,17 +51,17 @@ ExactPlace place_on_tessellated(const MutualTessellation& m, const TessellationN
       } else {
         w = exact_sphere_face_weights(m, place, side, exact_direction(m, node));
       }
-      return over_face(mesh, Face_index(place.element), place.corners, w);
+      return over_face(mesh, Face_index(place.index), place.corners, w);
     }
   }
   throw PreconditionError("add_overlay: unknown place kind");
 }
 
 // Carries a place of a tessellated mesh to its original mesh.
-ExactPlace to_original(const ExactPlace& place, const Mesh& mesh, const Refinement& refine,
-                       const std::vector<Triangle>& original_triangles) {
-  ExactPlace out{refine.face_original.at(place.face), {0, 0, 0}};
-  const auto corners = face_corners(Face_index(place.face), mesh);
+ExactSurfacePoint::InFace to_original(const ExactSurfacePoint::InFace& place, const Mesh& mesh,
+                                      const Refinement& refine, const std::vector<Triangle>& original_triangles) {
+  ExactSurfacePoint::InFace out{Face_index(refine.face_original.at(place.face.idx())), {0, 0, 0}};
+  const auto corners = face_corners(place.face, mesh);
   for (int i = 0; i < 3; ++i)
     if (CGAL::sign(place.weights[i]) != 0)
       add_scaled(out, refine.vertex_place.at(corners[i].idx()), place.weights[i], original_triangles);
@@ -70,7 +70,7 @@ ExactPlace to_original(const ExactPlace& place, const Mesh& mesh, const Refineme
 
 }  // namespace
 
-ExactPlace exact_place(const SurfacePoint& point, const Mesh& mesh) {
+ExactSurfacePoint::InFace exact_place(const SurfacePoint& point, const Mesh& mesh) {
   if (const auto* v = std::get_if<SurfacePoint::OnVertex>(&point.where)) {
     const std::uint32_t id = v->vertex.idx();
     return over_face(mesh, face_at(mesh, v->vertex), {id, id, id}, {1, 0, 0});
@@ -95,7 +95,7 @@ Refinement identity_refinement(const Mesh& mesh) {
   for (Vertex_index v : mesh.vertices()) {
     const Face_index f = face_at(mesh, v);
     const auto c = face_corners(f, mesh);
-    ExactPlace place{static_cast<std::uint32_t>(f.idx()), {0, 0, 0}};
+    ExactSurfacePoint::InFace place{f, {0, 0, 0}};
     for (int k = 0; k < 3; ++k)
       if (c[k] == v) place.weights[k] = 1;
     out.vertex_place.push_back(place);
@@ -112,8 +112,10 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   std::vector<std::uint32_t> index;
   index.reserve(m.nodes.size());
   for (const TessellationNode& node : m.nodes) {
-    const ExactPlace a = to_original(place_on_tessellated(m, node, 0, domain, mesh_a), mesh_a, refine_a, original_a);
-    const ExactPlace b = to_original(place_on_tessellated(m, node, 1, domain, mesh_b), mesh_b, refine_b, original_b);
+    const ExactSurfacePoint::InFace a =
+        to_original(place_on_tessellated(m, node, 0, domain, mesh_a), mesh_a, refine_a, original_a);
+    const ExactSurfacePoint::InFace b =
+        to_original(place_on_tessellated(m, node, 1, domain, mesh_b), mesh_b, refine_b, original_b);
     index.push_back(builder.add_node(a, b));
   }
   std::vector<std::uint32_t> cell;

@@ -15,13 +15,13 @@ namespace ism {
 
 // Exact place of a surface point of an original mesh (the doubles of the point taken
 // exactly; face weights normalized exactly).
-ExactPlace exact_place(const SurfacePoint& point, const Mesh& mesh);
+ExactSurfacePoint::InFace exact_place(const SurfacePoint& point, const Mesh& mesh);
 
 // How a tessellated mesh sits in an original mesh: each of its vertices as an exact
 // place of the original, and each of its faces inside one original face. The identity
 // refinement of a mesh is `identity_refinement(mesh)`.
 struct Refinement {
-  std::vector<ExactPlace> vertex_place;      // per tessellated vertex
+  std::vector<ExactSurfacePoint::InFace> vertex_place;  // per tessellated vertex
   std::vector<std::uint32_t> face_original;  // per tessellated face
 };
 

@@ -11,6 +11,7 @@
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
+#include "kernel/topology.h"
 
 namespace ism {
 namespace {
@@ -24,16 +25,16 @@ constexpr double pi = 3.14159265358979323846;
 struct PathSample {
   double s = 0;
   std::array<long, 2> vertex{-1, -1};
-  std::array<ExactPlace, 2> place;
+  std::array<ExactSurfacePoint::InFace, 2> place;
 };
 
 // The exact place of the point at exact parameter t of the refined segment u -> v,
 // expressed in an original face holding both ends (one exists: a refined edge lies in
 // an original face).
-ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t, const Mesh& original,
-                            const std::vector<Triangle>& triangles) {
-  std::vector<std::uint32_t> candidates{u.face, v.face};
-  const Triangle& from = triangles.at(u.face);
+ExactSurfacePoint::InFace place_on_segment(const ExactSurfacePoint::InFace& u, const ExactSurfacePoint::InFace& v,
+                                           const Q& t, const Mesh& original, const std::vector<Triangle>& triangles) {
+  std::vector<std::uint32_t> candidates{u.face.idx(), v.face.idx()};
+  const Triangle& from = triangles.at(u.face.idx());
   for (int j = 0; j < 3; ++j) {
     if (CGAL::sign(u.weights[j]) == 0) continue;
     for (Face_index f : CGAL::faces_around_target(original.halfedge(Vertex_index(from[j])), original))
@@ -47,7 +48,7 @@ ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t
     }
   if (face == static_cast<std::uint32_t>(-1))
     throw PreconditionError("map_tiles: a refined path edge leaves every original face");
-  ExactPlace out{face, {0, 0, 0}};
+  ExactSurfacePoint::InFace out{Face_index(face), {0, 0, 0}};
   add_scaled(out, u, Q(1) - t, triangles);
   add_scaled(out, v, t, triangles);
   return out;
@@ -55,7 +56,7 @@ ExactPlace place_on_segment(const ExactPlace& u, const ExactPlace& v, const Q& t
 
 // Merges the vertex chains of one path on A and on B by arc-length fraction.
 std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t path,
-                                   const std::array<std::vector<ExactPlace>, 2>& refined_place,
+                                   const std::array<std::vector<ExactSurfacePoint::InFace>, 2>& refined_place,
                                    const std::array<const std::vector<Triangle>*, 2>& triangles,
                                    const std::array<const Mesh*, 2>& original) {
   std::array<std::vector<double>, 2> s;
@@ -122,7 +123,8 @@ struct TileSide {
 };
 
 TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id,
-                  const std::vector<std::vector<PathSample>>& samples, const std::vector<ExactPlace>& refined_place,
+                  const std::vector<std::vector<PathSample>>& samples,
+                  const std::vector<ExactSurfacePoint::InFace>& refined_place,
                   const std::vector<Triangle>& original_triangles, const std::vector<char>& is_network_edge) {
   const PartitionSide& part = partition.side[side];
   const Mesh& refined = part.refined;
@@ -174,9 +176,7 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
   }
   Mesh cut = build_mesh(soup);
   const auto loops = boundary_loops(cut);
-  if (loops.size() != 1 ||
-      static_cast<long>(cut.number_of_vertices()) - static_cast<long>(cut.number_of_edges()) +
-              static_cast<long>(cut.number_of_faces()) != 1)
+  if (loops.size() != 1 || euler_characteristic(cut) != 1)
     throw PreconditionError("map_tiles: patch " + std::to_string(patch_id) + " is not a disk on mesh " +
                             (side == 0 ? "A" : "B"));
   const std::vector<Vertex_index>& loop = loops[0];
@@ -200,7 +200,7 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
   // vertices, the other mesh's samples are inserted as new tile vertices.
   const std::size_t n = patch.sides.size();
   std::vector<Point_2> fixed(refined_of_tile.size(), Point_2(0, 0));
-  std::vector<ExactPlace> tile_place(refined_of_tile.size());
+  std::vector<ExactSurfacePoint::InFace> tile_place(refined_of_tile.size());
   for (std::size_t v = 0; v < refined_of_tile.size(); ++v) tile_place[v] = refined_place.at(refined_of_tile[v]);
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> inserted;  // directed loop edge -> new vertices
   std::size_t at = start;
@@ -287,7 +287,7 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
     const std::uint32_t centre = static_cast<std::uint32_t>(refined_soup.points.size());
     refined_soup.points.push_back(Point_3(0, 0, 0));
     fixed.push_back(Point_2(0, 0));
-    ExactPlace middle{original, {0, 0, 0}};
+    ExactSurfacePoint::InFace middle{Face_index(original), {0, 0, 0}};
     for (int k = 0; k < 3; ++k) add_scaled(middle, tile_place[t[k]], Q(1) / Q(3), original_triangles);
     refine.vertex_place.push_back(middle);
     for (std::size_t j = 0; j < polygon.size(); ++j) {
@@ -338,7 +338,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   const std::array<const std::vector<Triangle>*, 2> triangles{&builder.triangles_a(), &builder.triangles_b()};
 
   // Exact places of every refined vertex, and which refined edges carry paths.
-  std::array<std::vector<ExactPlace>, 2> refined_place;
+  std::array<std::vector<ExactSurfacePoint::InFace>, 2> refined_place;
   std::array<std::vector<char>, 2> is_network_edge;
   for (int side = 0; side < 2; ++side) {
     const PartitionSide& part = partition.side[side];
@@ -366,8 +366,8 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
       // The tile's 3D geometry feeds the disk map's weights: every vertex at the
       // position of its exact place on the original mesh, rounded.
       for (Vertex_index v : tile[side].mesh.vertices()) {
-        const ExactPlace& place = tile[side].refine.vertex_place[v.idx()];
-        const Triangle& corners = triangles[side]->at(place.face);
+        const ExactSurfacePoint::InFace& place = tile[side].refine.vertex_place[v.idx()];
+        const Triangle& corners = triangles[side]->at(place.face.idx());
         Q x = 0, y = 0, z = 0;
         for (int k = 0; k < 3; ++k) {
           const Point_3& c = original[side]->point(Vertex_index(corners[k]));
@@ -433,8 +433,8 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   // they are found, being equal places).
   MapPartition map_partition;
   for (std::size_t f = 0; f < partition.features; ++f) {
-    const ExactPlace a = refined_place[0].at(partition.side[0].feature_vertex.at(f));
-    const ExactPlace b = refined_place[1].at(partition.side[1].feature_vertex.at(f));
+    const ExactSurfacePoint::InFace a = refined_place[0].at(partition.side[0].feature_vertex.at(f));
+    const ExactSurfacePoint::InFace b = refined_place[1].at(partition.side[1].feature_vertex.at(f));
     map_partition.feature_nodes.push_back(builder.add_node(a, b));
   }
   for (std::size_t p = 0; p < partition.paths.size(); ++p) {

@@ -7,20 +7,11 @@ namespace ism {
 Point_3 place_position(const MapPlace& place, const MapMesh& mesh) {
   using Q = Exact_rational;
   if (place.kind == MapPlace::Kind::vertex) return mesh.points.at(place.ids[0]);
-  std::array<std::uint32_t, 3> corners{};
-  int count = 0;
-  if (place.kind == MapPlace::Kind::edge) {
-    corners = {place.ids[0], place.ids[1], 0};
-    count = 2;
-  } else {
-    const Triangle& t = mesh.triangles.at(place.ids[0]);
-    corners = {t[0], t[1], t[2]};
-    count = 3;
-  }
+  const WeightedCorners c = weighted_corners(place, mesh.triangles);
   Q sum = 0, x = 0, y = 0, z = 0;
-  for (int k = 0; k < count; ++k) {
-    const Q w(place.weights[k]);
-    const Point_3& p = mesh.points.at(corners[k]);
+  for (int k = 0; k < c.count; ++k) {
+    const Q w(c.weights[k]);
+    const Point_3& p = mesh.points.at(c.vertices[k]);
     sum += w;
     x += w * Q(p.x());
     y += w * Q(p.y());

@@ -25,22 +25,24 @@ struct Embedded {
   const std::vector<Point>& points;
 };
 
-Place trace_between(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                    const Place& start, TraceBuffers& out) {
+MeshElement trace_between(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                          const MeshElement& start, TraceBuffers& out) {
   return trace_segment(m, uv, p, q, start, out);
 }
-Place trace_between(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
-                    const Place& start, TraceBuffers& out) {
+MeshElement trace_between(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
+                          const MeshElement& start, TraceBuffers& out) {
   return trace_arc(m, xyz, p, q, start, out);
 }
-Place locate_scan(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) { return locate_by_scan(m, uv, p); }
-Place locate_scan(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p) {
+MeshElement locate_scan(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) {
+  return locate_by_scan(m, uv, p);
+}
+MeshElement locate_scan(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p) {
   return locate_on_sphere_by_scan(m, xyz, p);
 }
 
 // The traces of every edge of one mesh through the other, in flat buffers.
 struct Traces {
-  std::vector<Place> place_in_other;  // per vertex
+  std::vector<MeshElement> place_in_other;  // per vertex
   struct Edge {
     Halfedge_index h;  // traced from source(h) to target(h)
     std::uint32_t first_station, first_piece;
@@ -56,7 +58,7 @@ template <class Point>
 Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
   Traces traces;
   const Mesh& m = from.mesh;
-  traces.place_in_other.assign(m.number_of_vertices(), Place{});
+  traces.place_in_other.assign(m.number_of_vertices(), MeshElement{});
   traces.edges.reserve(m.number_of_edges() + 1);
   traces.buffers.pieces.reserve(2 * m.number_of_edges());
   traces.buffers.stations.reserve(m.number_of_edges());
@@ -77,8 +79,8 @@ Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
         const Vertex_index w = m.target(h);
         traces.edges.push_back({h, static_cast<std::uint32_t>(traces.buffers.stations.size()),
                                 static_cast<std::uint32_t>(traces.buffers.pieces.size())});
-        const Place end = trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()],
-                                        traces.place_in_other[u.idx()], traces.buffers);
+        const MeshElement end = trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()],
+                                              traces.place_in_other[u.idx()], traces.buffers);
         if (!known[w.idx()]) {
           traces.place_in_other[w.idx()] = end;
           known[w.idx()] = true;
@@ -136,23 +138,19 @@ class Builder {
   const Mesh& mesh(Side s) const { return e_[s]->mesh; }
   const std::vector<Point>& uv(Side s) const { return e_[s]->points; }
 
-  MeshPlace place_of(Side s, const Place& place) const {
+  // The element with its corners on side s.
+  MeshPlace place_of(Side s, const MeshElement& element) const {
     MeshPlace result;
-    result.element = place.index;
-    switch (place.kind) {
-      case Place::Kind::vertex:
-        result.kind = MeshPlace::Kind::vertex;
-        result.corners = {place.index, place.index, place.index};
-        break;
-      case Place::Kind::edge: {
-        result.kind = MeshPlace::Kind::edge;
-        const Halfedge_index h(place.index);
+    static_cast<MeshElement&>(result) = element;
+    switch (element.kind) {
+      case MeshElement::Kind::vertex: result.corners = {element.index, element.index, element.index}; break;
+      case MeshElement::Kind::edge: {
+        const Halfedge_index h(element.index);
         result.corners = {mesh(s).source(h).idx(), mesh(s).target(h).idx(), none};
         break;
       }
-      case Place::Kind::face: {
-        result.kind = MeshPlace::Kind::face;
-        const auto c = face_corners(Face_index(place.index), mesh(s));
+      case MeshElement::Kind::face: {
+        const auto c = face_corners(Face_index(element.index), mesh(s));
         result.corners = {c[0].idx(), c[1].idx(), c[2].idx()};
         break;
       }
@@ -160,13 +158,7 @@ class Builder {
     return result;
   }
 
-  static MeshPlace vertex_place(std::uint32_t v) {
-    MeshPlace p;
-    p.kind = MeshPlace::Kind::vertex;
-    p.corners = {v, v, v};
-    p.element = v;
-    return p;
-  }
+  MeshPlace vertex_place(Side s, std::uint32_t v) const { return place_of(s, {MeshElement::Kind::vertex, v}); }
 
   std::uint32_t add_node(const TessellationNode& node) {
     out_.nodes.push_back(node);
@@ -180,9 +172,9 @@ class Builder {
     for (Vertex_index v : mesh(0).vertices()) {
       const MeshPlace on_b = place_of(1, ta.place_in_other[v.idx()]);
       out_.a_vertex_in_b.push_back(on_b);
-      const std::uint32_t id = add_node({vertex_place(v.idx()), on_b});
+      const std::uint32_t id = add_node({vertex_place(0, v.idx()), on_b});
       out_.node_of_a_vertex[v.idx()] = id;
-      if (on_b.kind == MeshPlace::Kind::vertex) out_.node_of_b_vertex[on_b.element] = id;
+      if (on_b.kind == MeshPlace::Kind::vertex) out_.node_of_b_vertex[on_b.index] = id;
     }
     for (Vertex_index v : mesh(1).vertices()) {
       const MeshPlace on_a = place_of(0, tb.place_in_other[v.idx()]);
@@ -191,7 +183,7 @@ class Builder {
       if (on_a.kind == MeshPlace::Kind::vertex) {
         throw PreconditionError("overlay_planar: vertex location is not symmetric (inconsistent input)");
       }
-      out_.node_of_b_vertex[v.idx()] = add_node({on_a, vertex_place(v.idx())});
+      out_.node_of_b_vertex[v.idx()] = add_node({on_a, vertex_place(1, v.idx())});
     }
   }
 
@@ -200,7 +192,7 @@ class Builder {
     const std::uint64_t key = pair_key(mesh(0).edge(ha).idx(), mesh(1).edge(hb).idx());
     const auto [it, inserted] = crossing_of_.try_emplace(key, static_cast<std::uint32_t>(out_.nodes.size()));
     if (inserted) {
-      add_node({place_of(0, {Place::Kind::edge, ha.idx()}), place_of(1, {Place::Kind::edge, hb.idx()})});
+      add_node({place_of(0, {MeshElement::Kind::edge, ha.idx()}), place_of(1, {MeshElement::Kind::edge, hb.idx()})});
       ++out_.crossings;
     }
     return it->second;
@@ -224,7 +216,7 @@ class Builder {
           next = node_of_vertex(s, mesh(s).target(h).idx());
         } else {
           const TraceStation& st = traces.buffers.stations[k];
-          if (st.kind == Place::Kind::vertex) {
+          if (st.kind == MeshElement::Kind::vertex) {
             next = node_of_vertex(other, st.index);
           } else if (s == 0) {
             next = crossing_node(h, Halfedge_index(st.index));
@@ -256,7 +248,7 @@ class Builder {
     Piece& p = pieces_[it->second];
     const bool same_way = (p.from == from);
     p.along[s] = (same_way ? h : mesh(s).opposite(h)).idx();
-    if (piece.kind == Place::Kind::face) {
+    if (piece.kind == MeshElement::Kind::face) {
       p.inside[other] = piece.index;
     } else {
       const Halfedge_index g(piece.index);

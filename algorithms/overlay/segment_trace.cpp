@@ -63,16 +63,16 @@ class Walker {
   Walker(const Mesh& mesh, const std::vector<Point>& uv, const Point& p, const Point& q, TraceBuffers& out)
       : mesh_(mesh), uv_(uv), q_(q), geometry_(p, q), out_(out) {}
 
-  Place run(Place place) {
+  MeshElement run(MeshElement place) {
     // Each step strictly advances along the segment or moves from a vertex or edge
     // into a face: a valid triangulation is left after a bounded number of steps.
     const std::size_t limit = 4 * (mesh_.number_of_faces() + mesh_.number_of_vertices()) + 8;
     for (std::size_t step = 0; step < limit; ++step) {
       bool done = false;
       switch (place.kind) {
-        case Place::Kind::face: done = leave_face(place); break;
-        case Place::Kind::vertex: done = leave_vertex(place); break;
-        case Place::Kind::edge: done = leave_edge(place); break;
+        case MeshElement::Kind::face: done = leave_face(place); break;
+        case MeshElement::Kind::vertex: done = leave_vertex(place); break;
+        case MeshElement::Kind::edge: done = leave_edge(place); break;
       }
       if (done) return end_;
     }
@@ -84,8 +84,8 @@ class Walker {
   int along(const Point& a, const Point& b) const { return geometry_.along(a, b); }
   const Point& at(Vertex_index v) const { return uv_[v.idx()]; }
 
-  void add_piece(Place::Kind kind, std::uint32_t index) { out_.pieces.push_back({kind, index}); }
-  void add_station(Place::Kind kind, std::uint32_t index) { out_.stations.push_back({kind, index}); }
+  void add_piece(MeshElement::Kind kind, std::uint32_t index) { out_.pieces.push_back({kind, index}); }
+  void add_station(MeshElement::Kind kind, std::uint32_t index) { out_.stations.push_back({kind, index}); }
 
   Face_index face_beyond(Halfedge_index h) const {
     const Halfedge_index o = mesh_.opposite(h);
@@ -95,9 +95,9 @@ class Walker {
 
   // In the open face: find where the line leaves it (an edge from the segment's right
   // to its left side, or a vertex on the line that is not the entry).
-  bool leave_face(Place& place) {
+  bool leave_face(MeshElement& place) {
     const Face_index f(place.index);
-    add_piece(Place::Kind::face, place.index);
+    add_piece(MeshElement::Kind::face, place.index);
     const Halfedge_index first = mesh_.halfedge(f);
     std::array<Halfedge_index, 3> h{first, mesh_.next(first), mesh_.next(mesh_.next(first))};
     std::array<Orientation, 3> s{};  // side of the source of h[k]
@@ -109,17 +109,17 @@ class Walker {
       // from the right to the left side it is the exit, and c was the entry.
       if (s[n] == Orientation::zero) {
         if (s[(k + 2) % 3] == Orientation::negative && s[k] == Orientation::positive) continue;  // entry vertex
-        return reach_vertex(mesh_.source(h[n]), {Place::Kind::face, f.idx()}, place);
+        return reach_vertex(mesh_.source(h[n]), {MeshElement::Kind::face, f.idx()}, place);
       }
     }
     for (int k = 0; k < 3; ++k) {
       const int n = (k + 1) % 3;
       if (s[k] == Orientation::negative && s[n] == Orientation::positive) {  // exit edge h[k]
         const Orientation q_side = Geometry::orient(at(mesh_.source(h[k])), at(mesh_.target(h[k])), q_);
-        if (q_side == Orientation::positive) return end_at({Place::Kind::face, f.idx()});
-        if (q_side == Orientation::zero) return end_at({Place::Kind::edge, h[k].idx()});
-        add_station(Place::Kind::edge, h[k].idx());
-        place = {Place::Kind::face, face_beyond(h[k]).idx()};
+        if (q_side == Orientation::positive) return end_at({MeshElement::Kind::face, f.idx()});
+        if (q_side == Orientation::zero) return end_at({MeshElement::Kind::edge, h[k].idx()});
+        add_station(MeshElement::Kind::edge, h[k].idx());
+        place = {MeshElement::Kind::face, face_beyond(h[k]).idx()};
         return false;
       }
     }
@@ -128,7 +128,7 @@ class Walker {
 
   // At a vertex on the segment: continue along an edge that points forward, or into
   // the face whose wedge holds the direction (its first side right, its second left).
-  bool leave_vertex(Place& place) {
+  bool leave_vertex(MeshElement& place) {
     const Vertex_index v(place.index);
     const std::vector<Halfedge_index> out = outgoing_halfedges_ccw(mesh_, v);
     for (Halfedge_index h : out) {
@@ -142,7 +142,7 @@ class Walker {
       if (mesh_.is_border(h)) continue;  // no face on its left
       const Vertex_index a = mesh_.target(h), b = mesh_.target(out[(k + 1) % out.size()]);
       if (side(a) == Orientation::negative && side(b) == Orientation::positive) {
-        place = {Place::Kind::face, mesh_.face(h).idx()};
+        place = {MeshElement::Kind::face, mesh_.face(h).idx()};
         return false;
       }
     }
@@ -150,7 +150,7 @@ class Walker {
   }
 
   // Inside an edge (only where the segment starts): along it, or into a side face.
-  bool leave_edge(Place& place) {
+  bool leave_edge(MeshElement& place) {
     const Halfedge_index h(place.index);
     const Vertex_index a = mesh_.source(h), b = mesh_.target(h);
     if (side(a) == Orientation::zero && side(b) == Orientation::zero) {
@@ -159,29 +159,29 @@ class Walker {
     const Orientation q_side = Geometry::orient(at(a), at(b), q_);
     const Halfedge_index towards = (q_side == Orientation::positive) ? h : mesh_.opposite(h);
     if (mesh_.is_border(towards)) throw PreconditionError("trace_segment: the segment leaves the triangulated domain");
-    place = {Place::Kind::face, mesh_.face(towards).idx()};
+    place = {MeshElement::Kind::face, mesh_.face(towards).idx()};
     return false;
   }
 
   // Moves along halfedge h to its target w, which lies ahead on the segment's line:
   // the segment ends inside the edge, at w, or goes on from w.
-  bool along_edge_to_target(Halfedge_index h, Place& place) {
-    add_piece(Place::Kind::edge, h.idx());
-    return reach_vertex(mesh_.target(h), {Place::Kind::edge, h.idx()}, place);
+  bool along_edge_to_target(Halfedge_index h, MeshElement& place) {
+    add_piece(MeshElement::Kind::edge, h.idx());
+    return reach_vertex(mesh_.target(h), {MeshElement::Kind::edge, h.idx()}, place);
   }
 
   // Vertex c lies ahead on the segment's line: the segment ends in `before` (when q
   // comes first), at c, or passes c and goes on from it.
-  bool reach_vertex(Vertex_index c, const Place& before, Place& place) {
+  bool reach_vertex(Vertex_index c, const MeshElement& before, MeshElement& place) {
     const int compare = along(at(c), q_);
     if (compare > 0) return end_at(before);
-    if (compare == 0) return end_at({Place::Kind::vertex, c.idx()});
-    add_station(Place::Kind::vertex, c.idx());
-    place = {Place::Kind::vertex, c.idx()};
+    if (compare == 0) return end_at({MeshElement::Kind::vertex, c.idx()});
+    add_station(MeshElement::Kind::vertex, c.idx());
+    place = {MeshElement::Kind::vertex, c.idx()};
     return false;
   }
 
-  bool end_at(const Place& place) {
+  bool end_at(const MeshElement& place) {
     end_ = place;
     return true;
   }
@@ -191,31 +191,31 @@ class Walker {
   const Point q_;
   Geometry geometry_;
   TraceBuffers& out_;
-  Place end_;
+  MeshElement end_;
 };
 
 }  // namespace
 
-Place trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                    const Place& start, TraceBuffers& out) {
+MeshElement trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                          const MeshElement& start, TraceBuffers& out) {
   if (p == q) throw PreconditionError("trace_segment: the segment has zero length");
   return Walker<PlanarGeometry>(mesh, uv, p, q, out).run(start);
 }
 
-Place trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
-                const Place& start, TraceBuffers& out) {
+MeshElement trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
+                      const MeshElement& start, TraceBuffers& out) {
   if (CGAL::collinear(Point_3(CGAL::ORIGIN), p, q)) {
     throw PreconditionError("trace_arc: the endpoints are on one line through the centre (no unique minor arc)");
   }
   return Walker<SphereGeometry>(mesh, xyz, p, q, out).run(start);
 }
 
-Place locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p) {
+MeshElement locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p) {
   const auto same_ray = [&](const Point_3& a) {
     return a == p || (CGAL::collinear(Point_3(CGAL::ORIGIN), a, p) && CGAL::angle(a, Point_3(CGAL::ORIGIN), p) == CGAL::ACUTE);
   };
   for (Vertex_index v : mesh.vertices()) {
-    if (same_ray(xyz[v.idx()])) return {Place::Kind::vertex, v.idx()};
+    if (same_ray(xyz[v.idx()])) return {MeshElement::Kind::vertex, v.idx()};
   }
   for (Face_index f : mesh.faces()) {
     const auto c = face_corners(f, mesh);
@@ -224,26 +224,27 @@ Place locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz
     const int zeros = (s[0] == Orientation::zero) + (s[1] == Orientation::zero) + (s[2] == Orientation::zero);
     const bool no_negative = s[0] != Orientation::negative && s[1] != Orientation::negative && s[2] != Orientation::negative;
     if (!no_negative) continue;
-    if (zeros == 0) return {Place::Kind::face, f.idx()};
+    if (zeros == 0) return {MeshElement::Kind::face, f.idx()};
     if (zeros == 1) {  // inside the arc whose plane holds p
       for (int k = 0; k < 3; ++k) {
-        if (s[k] == Orientation::zero) return {Place::Kind::edge, CGAL::halfedge(c[k], c[(k + 1) % 3], mesh).first.idx()};
+        if (s[k] == Orientation::zero)
+          return {MeshElement::Kind::edge, CGAL::halfedge(c[k], c[(k + 1) % 3], mesh).first.idx()};
       }
     }
   }
   throw PreconditionError("locate_on_sphere_by_scan: no face holds the point (is the embedding valid?)");
 }
 
-Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {
+MeshElement locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {
   for (Vertex_index v : mesh.vertices()) {
-    if (uv[v.idx()] == p) return {Place::Kind::vertex, v.idx()};
+    if (uv[v.idx()] == p) return {MeshElement::Kind::vertex, v.idx()};
   }
   for (Edge_index e : mesh.edges()) {
     const Halfedge_index h = mesh.halfedge(e);
     const Point_2& a = uv[mesh.source(h).idx()];
     const Point_2& b = uv[mesh.target(h).idx()];
     if (orientation_2(a, b, p) == Orientation::zero && CGAL::collinear_are_strictly_ordered_along_line(a, p, b)) {
-      return {Place::Kind::edge, h.idx()};
+      return {MeshElement::Kind::edge, h.idx()};
     }
   }
   for (Face_index f : mesh.faces()) {
@@ -251,7 +252,7 @@ Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Poi
     if (orientation_2(uv[c[0].idx()], uv[c[1].idx()], p) == Orientation::positive &&
         orientation_2(uv[c[1].idx()], uv[c[2].idx()], p) == Orientation::positive &&
         orientation_2(uv[c[2].idx()], uv[c[0].idx()], p) == Orientation::positive) {
-      return {Place::Kind::face, f.idx()};
+      return {MeshElement::Kind::face, f.idx()};
     }
   }
   throw PreconditionError("locate_by_scan: the point lies outside the triangulation");

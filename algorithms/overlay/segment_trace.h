@@ -11,33 +11,19 @@
 
 #include "kernel/kernels.h"
 #include "kernel/mesh.h"
+#include "kernel/mesh_element.h"
 
 namespace ism {
-
-// A combinatorial place in the triangulation: a vertex, the open interior of an edge
-// (given by either of its halfedges) or the open interior of a face.
-struct Place {
-  enum class Kind : std::uint8_t { vertex, edge, face };
-  Kind kind = Kind::face;
-  std::uint32_t index = 0;
-  bool operator==(const Place& o) const { return kind == o.kind && index == o.index; }
-};
 
 // A point where the segment meets the triangulation's edges, strictly between its
 // endpoints: a vertex, or a crossing of an edge's interior. A crossed halfedge is
 // oriented from the segment's right side to its left side. Stations come in order
 // along the segment; their exact parameters are constructed by whoever needs them.
-struct TraceStation {
-  Place::Kind kind = Place::Kind::vertex;  // vertex or edge
-  std::uint32_t index = 0;                 // vertex index or crossed halfedge index
-};
+using TraceStation = MeshElement;  // vertex, or edge (the crossed halfedge)
 
 // The open part of the segment between two consecutive stations (or endpoints):
 // inside a face, or along an edge (the halfedge pointing the segment's way).
-struct TracePiece {
-  Place::Kind kind = Place::Kind::face;  // face or edge
-  std::uint32_t index = 0;
-};
+using TracePiece = MeshElement;  // face, or edge
 
 // Flat buffers that traces append to (one allocation for all the edges of a mesh).
 struct TraceBuffers {
@@ -50,19 +36,19 @@ struct TraceBuffers {
 // the stations) to `out`, and returns the place of q.
 // \pre the embedding is valid (every face strictly counterclockwise), p lies in
 //      `start`, p != q; \throw PreconditionError when the segment leaves the domain.
-Place trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                    const Place& start, TraceBuffers& out);
+MeshElement trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
+                          const MeshElement& start, TraceBuffers& out);
 
 // The place of p found by visiting every element (for seeding walks). \throw
 // PreconditionError when p is outside the triangulation.
-Place locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
+MeshElement locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
 
 // The same walk on the sphere: the minor great arc p -> q through a triangulation of
 // the sphere given by its vertices' rays xyz (faces counterclockwise seen from
 // outside, every face with det > 0). Points are rays: scaling one changes nothing.
 // \pre p and q are not on one ray.
-Place trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
-                const Place& start, TraceBuffers& out);
-Place locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p);
+MeshElement trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
+                      const MeshElement& start, TraceBuffers& out);
+MeshElement locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p);
 
 }  // namespace ism

@@ -20,23 +20,18 @@ std::vector<double> transfer_vertex_values(const InterSurfaceMap& map, MapSide f
     const MapPlace& there = from == MapSide::a ? node.on_b : node.on_a;
     const MapPlace& here = from == MapSide::a ? node.on_a : node.on_b;
     if (there.kind != MapPlace::Kind::vertex) continue;
-    std::array<std::uint32_t, 3> corners{here.ids[0], here.ids[1], 0};
-    int count = here.kind == MapPlace::Kind::vertex ? 1 : here.kind == MapPlace::Kind::edge ? 2 : 3;
-    if (here.kind == MapPlace::Kind::face) {
-      const Triangle& t = source.triangles.at(here.ids[0]);
-      corners = {t[0], t[1], t[2]};
-    }
+    const WeightedCorners c = weighted_corners(here, source.triangles);
     if (done[there.ids[0]]) throw PreconditionError("transfer_vertex_values: a target vertex is two nodes of the map");
     // Scaled by the largest weight first, so that huge or tiny homogeneous weights
     // neither overflow nor vanish.
     double largest = 0;
-    for (int k = 0; k < count; ++k) largest = std::max(largest, here.weights[k]);
+    for (int k = 0; k < c.count; ++k) largest = std::max(largest, c.weights[k]);
     double sum = 0;
-    for (int k = 0; k < count; ++k) sum += here.weights[k] / largest;
+    for (int k = 0; k < c.count; ++k) sum += c.weights[k] / largest;
     double* row = &out[stride * there.ids[0]];
-    for (int k = 0; k < count; ++k) {
-      const double w = here.weights[k] / largest / sum;
-      for (std::size_t c = 0; c < stride; ++c) row[c] += w * values[stride * corners[k] + c];
+    for (int k = 0; k < c.count; ++k) {
+      const double w = c.weights[k] / largest / sum;
+      for (std::size_t j = 0; j < stride; ++j) row[j] += w * values[stride * c.vertices[k] + j];
     }
     done[there.ids[0]] = 1;
   }

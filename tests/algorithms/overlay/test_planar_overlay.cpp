@@ -232,7 +232,7 @@ TEST_CASE("vertices are located exactly in the other mesh", "[algorithms][overla
     const Point_2& point = fine.uv[v];
     if (p.kind == ism::MeshPlace::Kind::vertex) {
       ++shared;
-      CHECK(coarse.uv[p.element] == point);
+      CHECK(coarse.uv[p.index] == point);
     } else if (p.kind == ism::MeshPlace::Kind::edge) {
       ++on_edges;
       // (1 - t) c0 + t c1 is the vertex, exactly.
