@@ -11,7 +11,13 @@ add_library(ism_algorithms STATIC
   map/stretch.cpp
   map/tile_map.cpp
   morph/interpolation_mesh.cpp
+  morph/arap_path.cpp
+  morph/frame_measures.cpp
   morph/morph.cpp
+  morph/morph_geometry.cpp
+  morph/polar_decomposition.cpp
+  morph/polar_path.cpp
+  morph/vertex_paths.cpp
   overlay/boundary_merge.cpp
   overlay/overlay.cpp
   overlay/segment_trace.cpp

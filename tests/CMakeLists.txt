@@ -26,6 +26,7 @@ add_executable(ism_tests
   algorithms/geodesic/test_shortest_path.cpp
   algorithms/transfer/test_transfer.cpp
   algorithms/morph/test_morph.cpp
+  algorithms/morph/test_vertex_paths.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE

@@ -1,7 +1,9 @@
-// `ism morph M.ismap --t 0.5 --out frame.obj` or `--frames N --out-dir D`: linear
-// vertex paths over Kanai's interpolation mesh (algorithms/morph/morph.h). t = 0 is A's
-// shape (every vertex of A present with its own coordinates, every other vertex the
-// exact point of A's surface rounded once), t = 1 is B's.
+// `ism morph M.ismap --t 0.5 --out frame.obj` or `--frames N --out-dir D`, with
+// `--paths linear|polar|arap` (algorithms/morph/vertex_paths.h) over Kanai's
+// interpolation mesh (algorithms/morph/morph.h). t = 0 is A's shape (every vertex of A
+// present with its own coordinates, every other vertex the exact point of A's surface
+// rounded once), t = 1 is B's, whatever the path. With --json each frame is measured
+// (area, volume, self-intersecting triangle pairs) beside the linear path's frame.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "algorithms/morph/frame_measures.h"
 #include "algorithms/morph/morph.h"
+#include "algorithms/morph/vertex_paths.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/count_option.h"
@@ -24,12 +28,39 @@ namespace ism::cli {
 namespace {
 
 struct MorphArgs {
-  std::string map, out, out_dir;
+  std::string map, out, out_dir, paths = "linear";
   double t = 0.5;
   int frames = 0;
   bool json = false;
 };
 
+
+nlohmann::ordered_json measures_json(const FrameMeasures& m) {
+  nlohmann::ordered_json j;
+  j["area"] = m.area;
+  if (m.closed) j["volume"] = m.volume;
+  j["self_intersections"] = m.self_intersections;
+  j["degenerate_triangles"] = m.degenerate_triangles;
+  return j;
+}
+
+// A frame's measures and, beside them, the linear path's frame at the same t and the
+// relative change of volume (closed shapes) or area against it.
+nlohmann::ordered_json frame_json(const MorphMesh& morph, const std::vector<Point_3>& frame, double t,
+                                  VertexPathKind kind) {
+  const FrameMeasures here = measure_frame(frame, morph.triangles, true);
+  nlohmann::ordered_json j;
+  j["t"] = t;
+  j["measures"] = measures_json(here);
+  if (kind != VertexPathKind::linear) {
+    const FrameMeasures linear = measure_frame(morph_frame(morph, t), morph.triangles, true);
+    j["linear"] = measures_json(linear);
+    const double mine = here.closed ? here.volume : here.area, theirs = here.closed ? linear.volume : linear.area;
+    j[here.closed ? "volume_change_vs_linear" : "area_change_vs_linear"] =
+        theirs != 0 ? (mine - theirs) / std::abs(theirs) : 0.0;
+  }
+  return j;
+}
 
 int run_morph(const MorphArgs& args, bool t_given) {
   const auto start = std::chrono::steady_clock::now();
@@ -39,17 +70,25 @@ int run_morph(const MorphArgs& args, bool t_given) {
   if (!(args.t >= 0.0 && args.t <= 1.0)) throw InputError(args.map, "--t must lie in [0, 1]");
   if (args.frames > 0 && !args.out.empty()) throw InputError(args.out, "--out is for --t; --frames writes into --out-dir");
   if (args.frames == 0 && !args.out_dir.empty()) throw InputError(args.out_dir, "--out-dir is for --frames");
+  const VertexPathKind kind = *parse_vertex_path(args.paths);  // CLI11 checked the name
   const InterSurfaceMap map = read_map(args.map);
   if (!certified_for_use(map, args.map)) return 1;
-  std::cerr << "morph: " << map.nodes.size() << " vertices, " << map.cell_count() << " cells\n";
+  std::cerr << "morph: " << map.nodes.size() << " vertices, " << map.cell_count() << " cells, " << args.paths
+            << " paths\n";
   const MorphMesh morph = morph_mesh(map);
-  nlohmann::ordered_json outputs = nlohmann::ordered_json::array();
+  const auto prepare_start = std::chrono::steady_clock::now();
+  const std::unique_ptr<VertexPaths> paths = make_vertex_paths(morph, kind);
+  const double prepare_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
+  nlohmann::ordered_json outputs = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
   const auto write_frame = [&](double t, const std::string& path) {
     refuse_overwriting(path, {args.map});
     std::ostringstream header;
-    header << "ism morph of " << args.map << " at t = " << exact_decimal(t);
-    write_obj(path, morph_frame(morph, t), morph.triangles, {header.str()});
+    header << "ism morph of " << args.map << " at t = " << exact_decimal(t) << ", " << args.paths << " paths";
+    const std::vector<Point_3> frame = paths->frame(t);
+    write_obj(path, frame, morph.triangles, {header.str()});
     outputs.push_back(path);
+    if (args.json) frames.push_back(frame_json(morph, frame, t, kind));
   };
   if (args.frames > 0) {
     std::error_code error;
@@ -73,9 +112,12 @@ int run_morph(const MorphArgs& args, bool t_given) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (args.json) {
     nlohmann::ordered_json j;
+    j["paths"] = args.paths;
     j["vertices"] = morph.on_a.size();
     j["triangles"] = morph.triangles.size();
     j["outputs"] = outputs;
+    j["frames"] = frames;
+    j["prepare_seconds"] = prepare_seconds;
     j["seconds"] = seconds;
     std::cout << j.dump(2) << "\n";
   } else {
@@ -89,13 +131,18 @@ int run_morph(const MorphArgs& args, bool t_given) {
 
 void add_morph_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<MorphArgs>();
-  CLI::App* cmd = app.add_subcommand("morph", "write morph frames of a map (linear vertex paths)");
+  CLI::App* cmd = app.add_subcommand("morph", "write morph frames of a map (linear, polar or as-rigid-as-possible paths)");
   cmd->add_option("MAP", args->map, "map file (.ismap) from `ism map`")->required();
   CLI::Option* t = cmd->add_option("--t", args->t, "time in [0, 1]: 0 is A's shape, 1 is B's")->capture_default_str();
   cmd->add_option("--out", args->out, "the frame at --t, as OBJ");
   cmd->add_option("--frames", args->frames, "write N frames at t = k / (N - 1) instead")->check(positive_count(1'000'000));
   cmd->add_option("--out-dir", args->out_dir, "folder for --frames (frame_00.obj ...)");
-  cmd->add_flag("--json", args->json, "print one JSON object");
+  cmd->add_option("--paths", args->paths,
+                  "vertex paths: linear ((1 - t) a + t b), polar (global rotation and stretch interpolated, "
+                  "then the linear residual) or arap (as-rigid-as-possible, per triangle)")
+      ->check(CLI::IsMember({"linear", "polar", "arap"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "print one JSON object, with each frame measured against the linear path");
   cmd->callback([&run, args, t] { run = [args, t] { return run_morph(*args, t->count() > 0); }; });
 }
 

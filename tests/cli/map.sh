@@ -96,6 +96,17 @@ check; ! contains_vertices "$e" "$tmp/t0.obj" || fail "the t = 0 frame should no
 "$ism" info --json "$tmp/frames/frame_01.obj" >"$tmp/info.json" 2>/dev/null
 check; grep -q '"manifold": true' "$tmp/info.json" && grep -q '"boundary_loops": 1,' "$tmp/info.json" || fail "the morph frame is not a manifold disk"
 check; "$ism" morph "$tmp/nb.ismap" --t 1.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--t outside [0, 1] should exit 2"
+# Every vertex path ends exactly on both shapes: its t = 0 and t = 1 frames have the
+# linear path's vertex lines; --json measures each frame beside the linear path.
+"$ism" morph "$tmp/se.ismap" --frames 3 --out-dir "$tmp/linear" >/dev/null 2>&1
+for paths in polar arap; do
+  check; "$ism" morph "$tmp/se.ismap" --paths $paths --frames 3 --out-dir "$tmp/$paths" --json >"$tmp/$paths.json" 2>/dev/null || fail "morph --paths $paths"
+  for k in 0 2; do
+    check; cmp -s <(grep '^v ' "$tmp/$paths/frame_0$k.obj") <(grep '^v ' "$tmp/linear/frame_0$k.obj") || fail "--paths $paths: frame $k is not the shape at its end"
+  done
+  check; grep -q "\"paths\": \"$paths\"" "$tmp/$paths.json" && [ "$(grep -c '"volume_change_vs_linear"' "$tmp/$paths.json")" -eq 3 ] && grep -q '"self_intersections"' "$tmp/$paths.json" || fail "morph --paths $paths --json lacks the frame measures"
+done
+check; "$ism" morph "$tmp/se.ismap" --paths spline --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "paths" "$tmp/err" || fail "an unknown --paths should exit 2 naming the option"
 
 # Transfer: every vertex of B gets a unit normal; colours from positions.
 check; "$ism" transfer "$tmp/se.ismap" --from a --attribute normals --out "$tmp/normals.obj" >/dev/null 2>&1 && [ "$(grep -c '^vn ' "$tmp/normals.obj")" -eq 162 ] || fail "transfer normals"

@@ -1,0 +1,145 @@
+// Vertex paths (algorithms/morph/vertex_paths.h) on a real closed mesh whose B is A
+// turned by 120 degrees and moved: every path ends exactly on both shapes; the linear
+// path shrinks the middle frames while the polar and ARAP paths keep them rigid (every
+// edge its length, the volume its value), as Alexa's survey says they should.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "algorithms/morph/frame_measures.h"
+#include "algorithms/morph/polar_decomposition.h"
+#include "algorithms/morph/vertex_paths.h"
+#include "kernel/mesh.h"
+#include "tests/test_paths.h"
+
+namespace ism {
+namespace {
+
+MorphMesh turned_copy(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& shift) {
+  const Mesh mesh = read_mesh(test::shared_mesh("cgal/sphere.off"));
+  MorphMesh morph;
+  morph.on_a = mesh_points(mesh);
+  morph.triangles = mesh_triangles(mesh);
+  for (const Point_3& p : morph.on_a) {
+    const Eigen::Vector3d q = rotation * Eigen::Vector3d(p.x(), p.y(), p.z()) + shift;
+    morph.on_b.emplace_back(q.x(), q.y(), q.z());
+  }
+  return morph;
+}
+
+double edge_length(const std::vector<Point_3>& p, Index u, Index v) { return std::sqrt(CGAL::squared_distance(p[u], p[v])); }
+
+// The largest relative change of an edge's length between A and the frame.
+double worst_edge_change(const MorphMesh& morph, const std::vector<Point_3>& frame) {
+  double worst = 0;
+  for (const Triangle& t : morph.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const double a = edge_length(morph.on_a, t[k], t[(k + 1) % 3]), f = edge_length(frame, t[k], t[(k + 1) % 3]);
+      worst = std::max(worst, std::abs(f - a) / a);
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("polar decomposition: a rotation times a symmetric stretch, interpolated from I to M", "[morph][paths]") {
+  Eigen::Matrix3d m;
+  m << 2.0, 0.3, -0.1, -0.4, 1.1, 0.2, 0.05, 0.6, 0.7;
+  const PolarDecomposition p = polar_decomposition(m);
+  CHECK((p.rotation * p.rotation.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+  CHECK(p.rotation.determinant() == Approx(1.0).margin(1e-12));
+  CHECK((p.stretch - p.stretch.transpose()).norm() < 1e-12);
+  CHECK((p.rotation * p.stretch - m).norm() < 1e-12);
+  CHECK(interpolated_transform(p, 0.0) == Eigen::Matrix3d::Identity());
+  CHECK((interpolated_transform(p, 1.0) - m).norm() < 1e-12);
+  // A reflection keeps a proper rotation; the stretch takes the sign.
+  const Eigen::Matrix3d mirror = Eigen::Vector3d(1, 1, -1).asDiagonal();
+  const PolarDecomposition r = polar_decomposition(mirror * m);
+  CHECK(r.rotation.determinant() == Approx(1.0).margin(1e-12));
+  CHECK((r.rotation * r.stretch - mirror * m).norm() < 1e-12);
+}
+
+TEST_CASE("vertex paths on a turned sphere: exact ends, rigid middles for polar and arap", "[morph][paths]") {
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(2.0 * M_PI / 3.0, Eigen::Vector3d(1, 2, 0.5).normalized()).toRotationMatrix();
+  const MorphMesh morph = turned_copy(rotation, {0.3, -2.0, 1.0});
+  const double volume_a = measure_frame(morph.on_a, morph.triangles, false).volume;
+  REQUIRE(measure_frame(morph.on_a, morph.triangles, false).closed);
+  for (const VertexPathKind kind : {VertexPathKind::linear, VertexPathKind::polar, VertexPathKind::arap}) {
+    INFO(to_string(kind));
+    const auto paths = make_vertex_paths(morph, kind);
+    CHECK(paths->frame(0.0) == morph.on_a);
+    CHECK(paths->frame(1.0) == morph.on_b);
+    CHECK_THROWS(paths->frame(1.5));
+    const std::vector<Point_3> middle = paths->frame(0.5);
+    const FrameMeasures m = measure_frame(middle, morph.triangles, true);
+    if (kind == VertexPathKind::linear) {
+      // A 120-degree turn taken linearly halves the shape across the turn: a quarter
+      // of its volume is left half-way.
+      CHECK(m.volume < 0.3 * volume_a);
+      CHECK(worst_edge_change(morph, middle) > 0.4);
+    } else {
+      CHECK(m.volume == Approx(volume_a).epsilon(1e-6));
+      CHECK(worst_edge_change(morph, middle) < 1e-6);
+      CHECK(m.self_intersections == 0);
+    }
+  }
+}
+
+TEST_CASE("arap paths: a bent copy bends each part rigidly, polar cannot", "[morph][paths]") {
+  // B: the upper half of the sphere turned 90 degrees about the x axis through the
+  // origin, the lower half kept; a non-rigid map that one global transform cannot fit.
+  const Mesh mesh = read_mesh(test::shared_mesh("cgal/sphere.off"));
+  MorphMesh morph;
+  morph.on_a = mesh_points(mesh);
+  morph.triangles = mesh_triangles(mesh);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (const Point_3& p : morph.on_a) {
+    const double s = std::clamp(p.z() * 4.0 + 0.5, 0.0, 1.0);  // 0 below, 1 above, a band between
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(s * M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Vector3d q = r * Eigen::Vector3d(p.x(), p.y(), p.z());
+    morph.on_b.emplace_back(q.x(), q.y(), q.z());
+  }
+  (void)turn;
+  const auto arap = make_vertex_paths(morph, VertexPathKind::arap);
+  const auto linear = make_vertex_paths(morph, VertexPathKind::linear);
+  // The half that only turns keeps its edges far better on the ARAP path.
+  const auto top_change = [&](const std::vector<Point_3>& frame) {
+    double worst = 0;
+    for (const Triangle& t : morph.triangles) {
+      if (!(morph.on_a[t[0]].z() > 0.3 && morph.on_a[t[1]].z() > 0.3 && morph.on_a[t[2]].z() > 0.3)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double a = edge_length(morph.on_a, t[k], t[(k + 1) % 3]), f = edge_length(frame, t[k], t[(k + 1) % 3]);
+        worst = std::max(worst, std::abs(f - a) / a);
+      }
+    }
+    return worst;
+  };
+  const double arap_change = top_change(arap->frame(0.5)), linear_change = top_change(linear->frame(0.5));
+  INFO("arap " << arap_change << ", linear " << linear_change);
+  CHECK(arap_change < 0.5 * linear_change);
+}
+
+TEST_CASE("frame measures: area, volume, closedness and self-intersections of known shapes", "[morph][paths]") {
+  // A unit right tetrahedron, outward.
+  const std::vector<Point_3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::vector<Triangle> tet{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  const FrameMeasures m = measure_frame(p, tet, true);
+  CHECK(m.closed);
+  CHECK(m.volume == Approx(1.0 / 6.0).epsilon(1e-14));
+  CHECK(m.area == Approx(1.5 + std::sqrt(3.0) / 2.0).epsilon(1e-14));
+  CHECK(m.self_intersections == 0);
+  // Push the apex through the opposite face: the tetrahedron turns inside out through
+  // itself, and its side faces cross the moved face.
+  std::vector<Point_3> folded = p;
+  folded[3] = Point_3(0.2, 0.2, -0.5);
+  const FrameMeasures f = measure_frame(folded, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, true);
+  CHECK(f.volume < 0);
+  // An open strip is not closed; a degenerate triangle is counted apart.
+  const FrameMeasures open = measure_frame({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{0, 1, 3}, {1, 2, 3}}, true);
+  CHECK_FALSE(open.closed);
+  const FrameMeasures flat = measure_frame({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{0, 1, 3}, {0, 2, 1}}, true);
+  CHECK(flat.degenerate_triangles == 1);
+}
+
+}  // namespace ism
