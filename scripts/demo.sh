@@ -17,6 +17,6 @@ b=$root/data/meshes/391.off
 "$build/ism" map "$a" "$b" --method ism --landmarks-a "$root/data/meshes/spot.pinned" \
   --landmarks-b "$root/data/meshes/391.vts" --out "$out/spot_391.ismap"
 "$build/ism" certify "$out/spot_391.ismap" "$a" "$b"
-"$build/ism" morph "$out/spot_391.ismap" --frames 11 --out-dir "$out/frames"
+"$build/ism" morph "$out/spot_391.ismap" --paths arap --frames 11 --out-dir "$out/frames" --gltf "$out/spot_391.glb"
 "$build/ism" transfer "$out/spot_391.ismap" --from b --attribute normals --out "$out/spot_with_391_normals.obj"
-echo "demo: the certified map is $out/spot_391.ismap; morph frames t = 0, 0.1, ..., 1 are in $out/frames/ (frame_00.obj is spot, frame_10.obj is 391)" >&2
+echo "demo: the certified map is $out/spot_391.ismap; as-rigid-as-possible morph frames t = 0, 0.1, ..., 1 are in $out/frames/ (frame_00.obj is spot, frame_10.obj is 391) and, animated in one file for Blender or a web viewer, in $out/spot_391.glb" >&2

@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev                        # benchmarks in experiments/
   libcli11-dev                            # command-line parsing with --help for every subcommand
   nlohmann-json3-dev                      # --json output and the experiment manifests
+  libtinygltf-dev                         # morphs as one glTF 2.0 file with morph targets (ism morph --gltf)
 )
 
 missing=()

@@ -7,6 +7,7 @@ add_executable(ism_tests
   kernel/test_mesh.cpp
   kernel/test_map_file.cpp
   kernel/test_map_place.cpp
+  kernel/test_write_gltf_morph.cpp
   algorithms/parameterization/test_disk_map.cpp
   algorithms/parameterization/test_sphere_map.cpp
   algorithms/parameterization/test_cgal_parameterization.cpp
@@ -28,7 +29,7 @@ add_executable(ism_tests
   algorithms/morph/test_morph.cpp
   algorithms/morph/test_vertex_paths.cpp
 )
-target_link_libraries(ism_tests PRIVATE ism_pipeline Catch2::Catch2WithMain ism_warnings)
+target_link_libraries(ism_tests PRIVATE ism_pipeline TinyGLTF::TinyGLTF Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
   ISM_SHARED_DIR="${ISM_SHARED_DIR}"
   ISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

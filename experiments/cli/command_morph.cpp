@@ -22,14 +22,15 @@
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
+#include "kernel/io/write_gltf_morph.h"
 #include "kernel/io/write_mesh.h"
 
 namespace ism::cli {
 namespace {
 
 struct MorphArgs {
-  std::string map, out, out_dir, paths = "linear";
-  double t = 0.5;
+  std::string map, out, out_dir, paths = "linear", gltf;
+  double t = 0.5, duration = 2.0;
   int frames = 0;
   bool json = false;
 };
@@ -65,12 +66,19 @@ nlohmann::ordered_json frame_json(const MorphMesh& morph, const std::vector<Poin
 int run_morph(const MorphArgs& args, bool t_given) {
   const auto start = std::chrono::steady_clock::now();
   if (args.frames > 0 && t_given) throw InputError(args.map, "--t and --frames exclude each other");
+  if (!args.gltf.empty() && args.frames < 2) throw InputError(args.gltf, "--gltf needs --frames N with N >= 2");
   if (args.frames == 0 && args.out.empty()) throw InputError(args.map, "--out is required with --t");
-  if (args.frames > 0 && args.out_dir.empty()) throw InputError(args.map, "--out-dir is required with --frames");
+  if (args.frames > 0 && args.out_dir.empty() && args.gltf.empty())
+    throw InputError(args.map, "--frames needs --out-dir, --gltf or both");
+  if (!(args.duration > 0.0 && std::isfinite(args.duration))) throw InputError(args.map, "--duration must be positive");
   if (!(args.t >= 0.0 && args.t <= 1.0)) throw InputError(args.map, "--t must lie in [0, 1]");
   if (args.frames > 0 && !args.out.empty()) throw InputError(args.out, "--out is for --t; --frames writes into --out-dir");
   if (args.frames == 0 && !args.out_dir.empty()) throw InputError(args.out_dir, "--out-dir is for --frames");
   const VertexPathKind kind = *parse_vertex_path(args.paths);  // CLI11 checked the name
+  if (!args.gltf.empty()) {
+    refuse_overwriting(args.gltf, {args.map});
+    require_writable_file(args.gltf);
+  }
   const InterSurfaceMap map = read_map(args.map);
   if (!certified_for_use(map, args.map)) return 1;
   std::cerr << "morph: " << map.nodes.size() << " vertices, " << map.cell_count() << " cells, " << args.paths
@@ -81,20 +89,32 @@ int run_morph(const MorphArgs& args, bool t_given) {
   const double prepare_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
   nlohmann::ordered_json outputs = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
-  const auto write_frame = [&](double t, const std::string& path) {
-    refuse_overwriting(path, {args.map});
-    std::ostringstream header;
-    header << "ism morph of " << args.map << " at t = " << exact_decimal(t) << ", " << args.paths << " paths";
+  std::vector<std::vector<Point_3>> gltf_frames;
+  std::vector<double> gltf_times;
+  // Writes the frame at t as OBJ to `path` (none when empty) and keeps it for --gltf.
+  const auto make_frame = [&](double t, const std::string& path) {
     const std::vector<Point_3> frame = paths->frame(t);
-    write_obj(path, frame, morph.triangles, {header.str()});
-    outputs.push_back(path);
+    if (!path.empty()) {
+      refuse_overwriting(path, {args.map});
+      std::ostringstream header;
+      header << "ism morph of " << args.map << " at t = " << exact_decimal(t) << ", " << args.paths << " paths";
+      write_obj(path, frame, morph.triangles, {header.str()});
+      outputs.push_back(path);
+    }
     if (args.json) frames.push_back(frame_json(morph, frame, t, kind));
+    if (!args.gltf.empty()) {
+      gltf_frames.push_back(frame);
+      gltf_times.push_back(t * args.duration);
+    }
   };
   if (args.frames > 0) {
-    std::error_code error;
-    std::filesystem::create_directories(args.out_dir, error);
-    if (error || !std::filesystem::is_directory(args.out_dir))
-      throw InputError(args.out_dir, "cannot be created as a folder" + (error ? ": " + error.message() : std::string()));
+    if (!args.out_dir.empty()) {
+      std::error_code error;
+      std::filesystem::create_directories(args.out_dir, error);
+      if (error || !std::filesystem::is_directory(args.out_dir))
+        throw InputError(args.out_dir,
+                         "cannot be created as a folder" + (error ? ": " + error.message() : std::string()));
+    }
     // At least two digits, so frame_00 ... sort and the docs' names hold for any N.
     const int digits = std::max<int>(2, static_cast<int>(std::to_string(args.frames - 1).size()));
     for (int k = 0; k < args.frames; ++k) {
@@ -102,12 +122,17 @@ int run_morph(const MorphArgs& args, bool t_given) {
       const double t = args.frames == 1 ? 0.0 : static_cast<double>(k) / (args.frames - 1);
       std::ostringstream name;
       name << "frame_" << std::setw(digits) << std::setfill('0') << k << ".obj";
-      write_frame(t, (std::filesystem::path(args.out_dir) / name.str()).string());
+      make_frame(t, args.out_dir.empty() ? std::string() : (std::filesystem::path(args.out_dir) / name.str()).string());
       std::cerr << "\rmorph: frame " << k + 1 << "/" << args.frames << std::flush;
     }
     std::cerr << "\n";
+    if (!args.gltf.empty()) {
+      write_gltf_morph(args.gltf, gltf_frames, morph.triangles, gltf_times,
+                       "ism morph (" + args.paths + " paths) of " + args.map);
+      outputs.push_back(args.gltf);
+    }
   } else {
-    write_frame(args.t, args.out);
+    make_frame(args.t, args.out);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (args.json) {
@@ -121,8 +146,10 @@ int run_morph(const MorphArgs& args, bool t_given) {
     j["seconds"] = seconds;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "wrote " << outputs.size() << " frame" << (outputs.size() == 1 ? "" : "s") << ": "
-              << (args.frames > 0 ? args.out_dir : args.out) << "\n";
+    if (!args.out_dir.empty() || !args.out.empty())
+      std::cout << "wrote " << (args.frames > 0 ? args.frames : 1) << " frame" << (args.frames > 1 ? "s" : "") << ": "
+                << (args.frames > 0 ? args.out_dir : args.out) << "\n";
+    if (!args.gltf.empty()) std::cout << "wrote the animated morph (" << args.frames << " frames): " << args.gltf << "\n";
   }
   return 0;
 }
@@ -137,6 +164,11 @@ void add_morph_command(CLI::App& app, Action& run) {
   cmd->add_option("--out", args->out, "the frame at --t, as OBJ");
   cmd->add_option("--frames", args->frames, "write N frames at t = k / (N - 1) instead")->check(positive_count(1'000'000));
   cmd->add_option("--out-dir", args->out_dir, "folder for --frames (frame_00.obj ...)");
+  cmd->add_option("--gltf", args->gltf,
+                  "with --frames: also write all frames as one glTF 2.0 binary file (.glb) with morph targets and "
+                  "an animation, for Blender or a web viewer");
+  cmd->add_option("--duration", args->duration, "seconds the --gltf animation takes from A to B")
+      ->capture_default_str();
   cmd->add_option("--paths", args->paths,
                   "vertex paths: linear ((1 - t) a + t b), polar (global rotation and stretch interpolated, "
                   "then the linear residual) or arap (as-rigid-as-possible, per triangle)")

@@ -106,6 +106,10 @@ for paths in polar arap; do
   done
   check; grep -q "\"paths\": \"$paths\"" "$tmp/$paths.json" && [ "$(grep -c '"volume_change_vs_linear"' "$tmp/$paths.json")" -eq 3 ] && grep -q '"self_intersections"' "$tmp/$paths.json" || fail "morph --paths $paths --json lacks the frame measures"
 done
+# --gltf: all frames in one binary glTF (magic "glTF", version 2); it needs --frames.
+check; "$ism" morph "$tmp/se.ismap" --paths arap --frames 4 --gltf "$tmp/se.glb" >/dev/null 2>&1 && [ "$(head -c 4 "$tmp/se.glb")" = "glTF" ] || fail "morph --gltf"
+check; "$ism" morph "$tmp/se.ismap" --gltf "$tmp/x.glb" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "needs --frames" "$tmp/err" || fail "--gltf without --frames should exit 2"
+check; "$ism" morph "$tmp/se.ismap" --frames 3 --gltf "$tmp/no/such/dir/x.glb" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--gltf into a missing folder should exit 2 before any work"
 check; "$ism" morph "$tmp/se.ismap" --paths spline --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "paths" "$tmp/err" || fail "an unknown --paths should exit 2 naming the option"
 
 # Transfer: every vertex of B gets a unit normal; colours from positions.
