@@ -15,6 +15,7 @@ add_executable(ism
   cli/command_morph.cpp
   cli/command_certify.cpp
   cli/command_transfer.cpp
+  cli/command_convert.cpp
 )
 target_link_libraries(ism PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.
@@ -39,7 +40,8 @@ if(ISM_BUILD_BENCHMARKS)
   add_executable(ism_bench_overlay bench/bench_overlay.cpp)
   add_executable(ism_bench_certify bench/bench_certify.cpp)
   add_executable(ism_bench_ism bench/bench_ism.cpp)
-  foreach(bench ism_bench_param ism_bench_overlay ism_bench_certify ism_bench_ism)
+  add_executable(ism_bench_map_file bench/bench_map_file.cpp)
+  foreach(bench ism_bench_param ism_bench_overlay ism_bench_certify ism_bench_ism ism_bench_map_file)
     target_link_libraries(${bench} PRIVATE ism_pipeline benchmark::benchmark ism_warnings)
     target_compile_definitions(${bench} PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -10,6 +10,7 @@ add_library(ism_kernel STATIC
   boundary_loops.cpp
   mesh_hash.cpp
   io/map_file.cpp
+  io/map_file_binary.cpp
   face_barycentric.cpp
   io/read_file.cpp
   io/read_mesh.cpp

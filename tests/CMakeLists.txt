@@ -6,6 +6,7 @@ add_executable(ism_tests
   kernel/test_manifest.cpp
   kernel/test_mesh.cpp
   kernel/test_map_file.cpp
+  kernel/test_map_file_binary.cpp
   kernel/test_map_place.cpp
   kernel/test_write_gltf_morph.cpp
   algorithms/parameterization/test_disk_map.cpp
@@ -50,6 +51,10 @@ if(TARGET ism_bench_param)
   # Keeps the benchmark building and running; it asserts nothing about speed.
   add_test(NAME bench.param_smoke
     COMMAND ism_bench_param --benchmark_filter=alligator --benchmark_min_time=0.01)
+endif()
+if(TARGET ism_bench_map_file)
+  add_test(NAME bench.map_file_smoke
+    COMMAND ism_bench_map_file --benchmark_filter=grid --benchmark_min_time=0.01)
 endif()
 if(TARGET ism_bench_certify)
   add_test(NAME bench.certify_smoke

@@ -19,5 +19,6 @@ void add_map_command(CLI::App& app, Action& run);
 void add_certify_command(CLI::App& app, Action& run);
 void add_morph_command(CLI::App& app, Action& run);
 void add_transfer_command(CLI::App& app, Action& run);
+void add_convert_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "kernel/error.h"
+#include "kernel/io/map_file_binary.h"
 #include "kernel/io/read_file.h"
 #include "kernel/io/text_scanner.h"
 #include "kernel/io/write_mesh.h"
@@ -194,16 +195,20 @@ void read_partition(MapReader& in, InterSurfaceMap& map) {
 
 }  // namespace
 
+std::string stored_options(const std::string& options_json) {
+  // '#' starts a comment in the text form; inside JSON it can only be in a string, where
+  // the escape \u0023 means the same character.
+  std::string options = options_json.empty() ? std::string("{}") : options_json;
+  for (std::size_t at = options.find('#'); at != std::string::npos; at = options.find('#', at))
+    options.replace(at, 1, "\\u0023");
+  return options;
+}
+
 std::string format_map(const InterSurfaceMap& map) {
   std::string out;
   out.reserve(64 * (map.nodes.size() + map.cell_count() + map.mesh_a.points.size() + map.mesh_b.points.size()));
   out += "ismap 1\n";
-  // '#' starts a comment in this format; inside JSON it can only be in a string, where
-  // the escape \u0023 means the same character.
-  std::string options = map.options_json.empty() ? std::string("{}") : map.options_json;
-  for (std::size_t at = options.find('#'); at != std::string::npos; at = options.find('#', at))
-    options.replace(at, 1, "\\u0023");
-  out += "options " + options + "\n";
+  out += "options " + stored_options(map.options_json) + "\n";
   append_mesh(out, 'a', map.mesh_a);
   append_mesh(out, 'b', map.mesh_b);
   out += "nodes " + std::to_string(map.nodes.size()) + "\n";
@@ -241,9 +246,10 @@ std::string format_map(const InterSurfaceMap& map) {
 }
 
 void write_map(const std::string& path, const InterSurfaceMap& map) {
+  const bool binary = path.size() >= 7 && path.compare(path.size() - 7, 7, ".ismapb") == 0;
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path, "cannot be opened for writing");
-  out << format_map(map);
+  out << (binary ? format_map_binary(map) : format_map(map));
   out.flush();
   if (!out) throw InputError(path, "write error");
 }
@@ -312,7 +318,8 @@ InterSurfaceMap parse_map(const std::string& text, const std::string& name) {
 }
 
 InterSurfaceMap read_map(const std::string& path) {
-  return parse_map(io::read_file(path, "map file"), path);
+  const std::string bytes = io::read_file(path, "map file");
+  return is_binary_map(bytes) ? parse_map_binary(bytes, path) : parse_map(bytes, path);
 }
 
 }  // namespace ism

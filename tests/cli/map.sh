@@ -106,6 +106,13 @@ for paths in polar arap; do
   done
   check; grep -q "\"paths\": \"$paths\"" "$tmp/$paths.json" && [ "$(grep -c '"volume_change_vs_linear"' "$tmp/$paths.json")" -eq 3 ] && grep -q '"self_intersections"' "$tmp/$paths.json" || fail "morph --paths $paths --json lacks the frame measures"
 done
+# convert: text -> binary -> text gives the same bytes; every command reads either form.
+check; "$ism" convert "$tmp/nb.ismap" "$tmp/nb.ismapb" >/dev/null 2>&1 && "$ism" convert "$tmp/nb.ismapb" "$tmp/nb_back.ismap" >/dev/null 2>&1 && cmp -s "$tmp/nb.ismap" "$tmp/nb_back.ismap" || fail "convert text -> binary -> text is not byte-identical"
+check; [ "$(head -c 6 "$tmp/nb.ismapb")" = "ismapb" ] && [ "$(stat -c %s "$tmp/nb.ismapb")" -lt "$(stat -c %s "$tmp/nb.ismap")" ] || fail "convert to .ismapb did not write the smaller binary form"
+check; "$ism" certify "$tmp/nb.ismapb" "$n" "$b" >/dev/null 2>&1 || fail "certify of a binary map"
+check; "$ism" convert "$tmp/nb.ismap" "$tmp/nb.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "overwrite" "$tmp/err" || fail "convert onto its input should exit 2"
+head -c 100 "$tmp/nb.ismapb" >"$tmp/cut.ismapb"
+check; "$ism" certify "$tmp/cut.ismapb" "$n" "$b" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*cut.ismapb: .*byte" "$tmp/err" || fail "a truncated binary map should exit 2 naming the byte"
 # --gltf: all frames in one binary glTF (magic "glTF", version 2); it needs --frames.
 check; "$ism" morph "$tmp/se.ismap" --paths arap --frames 4 --gltf "$tmp/se.glb" >/dev/null 2>&1 && [ "$(head -c 4 "$tmp/se.glb")" = "glTF" ] || fail "morph --gltf"
 check; "$ism" morph "$tmp/se.ismap" --gltf "$tmp/x.glb" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "needs --frames" "$tmp/err" || fail "--gltf without --frames should exit 2"
