@@ -21,15 +21,26 @@ target_link_libraries(ism PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohm
 # `B/ism` for any build folder B.
 set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The version the results record: `git describe`, regenerated at every build.
+set(ISM_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(ism_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${ISM_GENERATED_DIR}/ism_version.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/ism_version.cmake
+  BYPRODUCTS ${ISM_GENERATED_DIR}/ism_version.h
+  COMMENT "ISM version from git describe")
+
 # `ism_experiments MANIFEST --out DIR`: one results table over many pairs (docs/experiments.md).
 add_executable(ism_experiments
   runner/main.cpp
   runner/manifest.cpp
   runner/landmark_error.cpp
+  runner/provenance.cpp
   runner/results.cpp
 )
+add_dependencies(ism_experiments ism_version_header)
+target_include_directories(ism_experiments PRIVATE ${ISM_GENERATED_DIR})
 target_link_libraries(ism_experiments PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
-target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
+target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 set_target_properties(ism_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Benchmarks (Google Benchmark): ratios against CGAL measured in one run.

@@ -19,12 +19,11 @@ class Fnv1a {
     add_u64(bits);
   }
   std::uint64_t value() const { return state_; }
-
- private:
   void add_byte(std::uint8_t byte) {
     state_ ^= byte;
     state_ *= 0x100000001b3ULL;
   }
+ private:
   std::uint64_t state_ = 0xcbf29ce484222325ULL;
 };
 
@@ -41,6 +40,12 @@ std::uint64_t mesh_hash(const std::vector<Point_3>& points, const std::vector<Tr
   hash.add_u64(triangles.size());
   for (const Triangle& t : triangles)
     for (Index corner : t) hash.add_u32(corner);
+  return hash.value();
+}
+
+std::uint64_t bytes_hash(std::string_view bytes) {
+  Fnv1a hash;
+  for (char c : bytes) hash.add_byte(static_cast<std::uint8_t>(c));
   return hash.value();
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "kernel/triangle_soup.h"
@@ -15,6 +16,10 @@
 namespace ism {
 
 std::uint64_t mesh_hash(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles);
+
+// FNV-1a (64 bit) of raw bytes: the fingerprint of an input file as read, for the
+// provenance records of experiments.
+std::uint64_t bytes_hash(std::string_view bytes);
 
 // The hash as 16 lowercase hex digits, as map files and JSON reports write it.
 std::string hash_hex(std::uint64_t hash);

@@ -1,7 +1,8 @@
 // ism_experiments MANIFEST --out DIR [--json] [--shared DIR]: for every mesh pair of the
 // manifest, build a map (algorithms/pipeline/map_pipeline.h), certify it exactly, measure
-// its symmetric L2 stretch, and write DIR/results.csv, DIR/results.md (deterministic)
-// and DIR/timings.csv (per-stage seconds). See docs/experiments.md.
+// its symmetric L2 stretch, and write DIR/results.csv, DIR/results.md (deterministic),
+// DIR/results.json (the rows with the build and machine that made them) and
+// DIR/timings.csv (per-stage seconds). See docs/experiments.md.
 //
 // Exit status: 0 when every pair is certified, 1 when a pair failed or was not
 // certified (the run goes on and records it), 2 for an unusable manifest or --out.
@@ -15,6 +16,7 @@
 #include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/runner/landmark_error.h"
 #include "experiments/runner/manifest.h"
+#include "experiments/runner/provenance.h"
 #include "experiments/runner/results.h"
 #include "kernel/error.h"
 #include "kernel/io/write_mesh.h"
@@ -32,7 +34,9 @@ const std::vector<std::string> columns = {
     "inserted_features", "patches", "nodes",   "cells",             "crossings",      "certified",
     "failed_check", "stretch_symmetric", "stretch_a_to_b", "stretch_b_to_a", "landmarks_given",
     "heldout_mean_ab", "heldout_max_ab", "heldout_mean_ba", "heldout_max_ba", "nearest_mean", "nearest_max",
-    "hash_a",  "hash_b", "status"};
+    "hash_a",  "hash_b", "status",
+    // Provenance of the row (options last: its JSON holds commas, quoted in the CSV).
+    "file_hash_a", "file_hash_b", "file_hash_features", "options"};
 
 struct PairResult {
   Json row;
@@ -48,6 +52,12 @@ PairResult run_pair(const PairSpec& pair) {
   row["method"] = pair.method;
   const Stopwatch total;
   try {
+    row["file_hash_a"] = file_hash(pair.mesh_a);
+    row["file_hash_b"] = file_hash(pair.mesh_b);
+    // One fingerprint for the correspondence, whichever form it came in.
+    row["file_hash_features"] = !pair.features.empty()     ? file_hash(pair.features)
+                                : !pair.landmarks_a.empty() ? file_hash(pair.landmarks_a) + "+" + file_hash(pair.landmarks_b)
+                                                            : "";
     Stopwatch stage;
     const Mesh mesh_a = read_mesh_to_map(pair.mesh_a);
     const Mesh mesh_b = read_mesh_to_map(pair.mesh_b);
@@ -83,6 +93,7 @@ PairResult run_pair(const PairSpec& pair) {
     row["nodes"] = map.nodes.size();
     row["cells"] = map.cell_count();
     row["crossings"] = build.crossings;
+    row["options"] = map.options_json;
     row["hash_a"] = hash_hex(map.mesh_a.hash);
     row["hash_b"] = hash_hex(map.mesh_b.hash);
     const MapCertificate& certificate = build.certificate;
@@ -153,18 +164,30 @@ int run(const std::string& manifest, const std::string& out, const std::string& 
   write_text((dir / "results.csv").string(), to_csv(table));
   write_text((dir / "results.md").string(), to_markdown(table));
   write_text((dir / "timings.csv").string(), to_csv(timings));
+  // results.json: the same rows, each with the build and machine that produced it.
+  const Json provenance = build_provenance();
+  Json record;
+  record["manifest"] = manifest;
+  record["manifest_hash"] = file_hash(manifest);
+  record["provenance"] = provenance;
+  record["rows"] = Json::array();
+  for (Json row : rows) {
+    row["provenance"] = provenance;
+    record["rows"].push_back(std::move(row));
+  }
+  write_text((dir / "results.json").string(), record.dump(2) + "\n");
   if (json) {
     Json j;
     j["manifest"] = manifest;
     j["pairs"] = pairs.size();
     j["certified"] = certified;
-    j["results"] = {(dir / "results.csv").string(), (dir / "results.md").string()};
+    j["results"] = {(dir / "results.csv").string(), (dir / "results.md").string(), (dir / "results.json").string()};
     j["timings"] = (dir / "timings.csv").string();
     j["rows"] = rows;
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << certified << " of " << pairs.size() << " pairs certified; wrote " << (dir / "results.csv").string()
-              << ", results.md and timings.csv\n";
+              << ", results.md, results.json and timings.csv\n";
   }
   return certified == pairs.size() ? 0 : 1;
 }
@@ -177,7 +200,7 @@ int main(int argc, char** argv) {
   std::string manifest, out, shared = ISM_SHARED_DIR;
   bool json = false;
   app.add_option("MANIFEST", manifest, "pairs, one per line (docs/experiments.md)")->required();
-  app.add_option("--out", out, "folder for results.csv, results.md and timings.csv")->required();
+  app.add_option("--out", out, "folder for results.csv, results.md, results.json and timings.csv")->required();
   app.add_option("--shared", shared, "the shared data folder that 'shared:' paths name")->capture_default_str();
   app.add_flag("--json", json, "print the rows as one JSON object");
   try {

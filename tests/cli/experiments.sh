@@ -24,11 +24,16 @@ check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/two" --shared "$shared" -
 for file in results.csv results.md timings.csv; do
   check; [ -s "$tmp/one/$file" ] || fail "no $file"
 done
-for file in results.csv results.md; do
+for file in results.csv results.md results.json; do
   check; cmp -s "$tmp/one/$file" "$tmp/two/$file" || fail "$file differs between two runs"
 done
+# results.json: every row with the build and machine that made it (the CSV's rows name
+# their input files by content hash and record the options of their map: see below).
+check; [ "$(grep -c '"ism_version": ' "$tmp/one/results.json")" -eq 5 ] && grep -q '"cgal": "5\.' "$tmp/one/results.json" &&
+  grep -q '"cores": [1-9]' "$tmp/one/results.json" && grep -q '"manifest_hash": "[0-9a-f]\{16\}"' "$tmp/one/results.json" ||
+  fail "results.json lacks the provenance of each row"
 check; grep -q '"rows": \[' "$tmp/two.json" || fail "--json lacks rows"
-header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,landmarks_given,heldout_mean_ab,heldout_max_ab,heldout_mean_ba,heldout_max_ba,nearest_mean,nearest_max,hash_a,hash_b,status
+header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,landmarks_given,heldout_mean_ab,heldout_max_ab,heldout_mean_ba,heldout_max_ba,nearest_mean,nearest_max,hash_a,hash_b,status,file_hash_a,file_hash_b,file_hash_features,options
 check; [ "$(head -1 "$tmp/one/results.csv")" = "$header" ] || fail "header: $(head -1 "$tmp/one/results.csv")"
 check; [ "$(wc -l <"$tmp/one/results.csv")" -eq 5 ] || fail "want 4 rows"
 # By column name: certified true and status ok on every row.
@@ -45,6 +50,10 @@ check; [ "$(column landmarks_given | grep sphere_self_ism)" = "sphere_self_ism 5
 check; [ "$(column heldout_max_ab | grep sphere_self_ism)" = "sphere_self_ism 0" ] && [ "$(column heldout_max_ba | grep sphere_self_ism)" = "sphere_self_ism 0" ] ||
   fail "held-out landmarks of the identity map moved: $(column heldout_max_ab | grep sphere_self_ism)"
 check; grep -q '^sphere_self,certify,' "$tmp/one/timings.csv" || fail "timings.csv lacks sphere_self,certify"
+check; [ "$(column file_hash_a | awk '$1 == "sphere_self" { print $2 }')" = "$(column file_hash_b | awk '$1 == "sphere_self" { print $2 }')" ] &&
+  [ "$(column file_hash_a | awk '$1 == "sphere_self" { print $2 }')" != "$(column file_hash_a | awk '$1 == "nefertiti_blob" { print $2 }')" ] &&
+  column file_hash_a | awk '{ if (length($2) != 16 || $2 !~ /^[0-9a-f]+$/) exit 1 }' || fail "file hashes: $(column file_hash_a)"
+check; grep '^nefertiti_blob,' "$tmp/one/results.csv" | grep -q '"{""method"":""kanai""' || fail "the options of the map are not in its row"
 check; ! grep -qi seconds "$tmp/one/results.csv" || fail "results.csv holds timings"
 
 expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exit 2
@@ -65,6 +74,6 @@ check; "$experiments" "$tmp/none.manifest" --out "$tmp/bad" >/dev/null 2>"$tmp/e
 printf '0 0\n0 40\n' >"$tmp/repeat.pairs"
 { echo "broken kanai $meshes/sphere.off $meshes/sphere.off features repeat.pairs"; sed -n 2p "$tmp/tiny.manifest"; } >"$tmp/partly.manifest"
 check; "$experiments" "$tmp/partly.manifest" --out "$tmp/partly" --shared "$shared" >/dev/null 2>&1; [ $? -eq 1 ] || fail "a failed pair should exit 1"
-check; grep -q '^broken,kanai,.*,"\?failed: ' "$tmp/partly/results.csv" && grep -q '^sphere_ellipsoid,sphere,.*,ok$' "$tmp/partly/results.csv" ||
+check; grep -q '^broken,kanai,.*,"\?failed: ' "$tmp/partly/results.csv" && grep -q '^sphere_ellipsoid,sphere,.*,ok,' "$tmp/partly/results.csv" ||
   fail "failed row: $(cat "$tmp/partly/results.csv")"
 finish
