@@ -52,6 +52,10 @@ if(TARGET ism_bench_param)
   add_test(NAME bench.param_smoke
     COMMAND ism_bench_param --benchmark_filter=alligator --benchmark_min_time=0.01)
 endif()
+if(TARGET ism_bench_geodesic)
+  add_test(NAME bench.geodesic_smoke
+    COMMAND ism_bench_geodesic --benchmark_filter=bunny --benchmark_min_time=0.01)
+endif()
 if(TARGET ism_bench_map_file)
   add_test(NAME bench.map_file_smoke
     COMMAND ism_bench_map_file --benchmark_filter=grid --benchmark_min_time=0.01)
