@@ -17,6 +17,7 @@ add_library(ism_algorithms STATIC
   morph/morph_geometry.cpp
   morph/polar_decomposition.cpp
   morph/polar_path.cpp
+  morph/shape_space.cpp
   morph/vertex_paths.cpp
   overlay/boundary_merge.cpp
   overlay/overlay.cpp

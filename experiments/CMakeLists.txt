@@ -16,6 +16,7 @@ add_executable(ism
   cli/command_certify.cpp
   cli/command_transfer.cpp
   cli/command_convert.cpp
+  cli/command_space.cpp
 )
 target_link_libraries(ism PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.

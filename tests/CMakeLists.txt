@@ -29,6 +29,7 @@ add_executable(ism_tests
   algorithms/transfer/test_transfer.cpp
   algorithms/morph/test_morph.cpp
   algorithms/morph/test_vertex_paths.cpp
+  algorithms/morph/test_shape_space.cpp
 )
 target_link_libraries(ism_tests PRIVATE ism_pipeline TinyGLTF::TinyGLTF Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
@@ -45,6 +46,8 @@ add_test(NAME cli.malformed_inputs
 add_test(NAME cli.info_and_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_and_help.sh $<TARGET_FILE:ism>
           ${PROJECT_SOURCE_DIR}/data/meshes)
+add_test(NAME cli.space
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/space.sh $<TARGET_FILE:ism> ${PROJECT_SOURCE_DIR}/data/meshes)
 add_test(NAME cli.param
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/param.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})
 if(TARGET ism_bench_param)

@@ -20,5 +20,7 @@ void add_certify_command(CLI::App& app, Action& run);
 void add_morph_command(CLI::App& app, Action& run);
 void add_transfer_command(CLI::App& app, Action& run);
 void add_convert_command(CLI::App& app, Action& run);
+void add_space_command(CLI::App& app, Action& run);
+void add_blend_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli
