@@ -11,6 +11,7 @@ add_library(ism_algorithms STATIC
   map/stretch.cpp
   map/tile_map.cpp
   morph/interpolation_mesh.cpp
+  morph/laplacian_path.cpp
   morph/arap_path.cpp
   morph/frame_measures.cpp
   morph/morph.cpp

@@ -7,6 +7,7 @@ add_executable(ism
   cli/certificate_json.cpp
   cli/feature_options.cpp
   cli/output_guard.cpp
+  cli/value_rows.cpp
   cli/command_info.cpp
   cli/command_overlay.cpp
   cli/command_param.cpp

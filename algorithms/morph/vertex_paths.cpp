@@ -1,6 +1,7 @@
 #include "algorithms/morph/vertex_paths.h"
 
 #include "algorithms/morph/arap_path.h"
+#include "algorithms/morph/laplacian_path.h"
 #include "algorithms/morph/polar_path.h"
 #include "kernel/error.h"
 
@@ -10,6 +11,7 @@ std::optional<VertexPathKind> parse_vertex_path(const std::string& name) {
   if (name == "linear") return VertexPathKind::linear;
   if (name == "polar") return VertexPathKind::polar;
   if (name == "arap") return VertexPathKind::arap;
+  if (name == "laplacian") return VertexPathKind::laplacian;
   return std::nullopt;
 }
 
@@ -18,6 +20,7 @@ const char* to_string(VertexPathKind kind) {
     case VertexPathKind::linear: return "linear";
     case VertexPathKind::polar: return "polar";
     case VertexPathKind::arap: return "arap";
+    case VertexPathKind::laplacian: return "laplacian";
   }
   return "unknown";
 }
@@ -46,6 +49,7 @@ std::unique_ptr<VertexPaths> make_vertex_paths(const MorphMesh& morph, VertexPat
     case VertexPathKind::linear: return std::make_unique<LinearPaths>(morph);
     case VertexPathKind::polar: return make_polar_paths(morph);
     case VertexPathKind::arap: return make_arap_paths(morph);
+    case VertexPathKind::laplacian: return make_laplacian_paths(morph, uniform_times(morph.on_a.size()));
   }
   throw PreconditionError("make_vertex_paths: unknown path kind");
 }

@@ -7,6 +7,9 @@
 //  - arap: as-rigid-as-possible (section 5.3; Alexa, Cohen-Or and Levin 2000) adapted to
 //    surfaces: every triangle's ideal transform is interpolated by its polar
 //    decomposition and the frame is the least-squares fit of all of them.
+//  - laplacian: Laplacian coordinates interpolated per vertex by its own transition
+//    times (section 5.7.1), for local morphs (algorithms/morph/laplacian_path.h); with
+//    every vertex on [0, 1], as make_vertex_paths builds it, it is the linear path.
 //
 // Every path gives A's shape at t = 0 and B's at t = 1 bit for bit (morph.on_a and
 // morph.on_b themselves); in between a path is a deterministic function of t.
@@ -21,7 +24,7 @@
 
 namespace ism {
 
-enum class VertexPathKind { linear, polar, arap };
+enum class VertexPathKind { linear, polar, arap, laplacian };
 
 std::optional<VertexPathKind> parse_vertex_path(const std::string& name);
 const char* to_string(VertexPathKind kind);

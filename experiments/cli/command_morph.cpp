@@ -1,5 +1,5 @@
 // `ism morph M.ismap --t 0.5 --out frame.obj` or `--frames N --out-dir D`, with
-// `--paths linear|polar|arap` (algorithms/morph/vertex_paths.h) over Kanai's
+// `--paths linear|polar|arap|laplacian [--schedule F]` (algorithms/morph/vertex_paths.h) over Kanai's
 // interpolation mesh (algorithms/morph/morph.h). t = 0 is A's shape (every vertex of A
 // present with its own coordinates, every other vertex the exact point of A's surface
 // rounded once), t = 1 is B's, whatever the path. With --json each frame is measured
@@ -14,12 +14,14 @@
 #include <sstream>
 
 #include "algorithms/morph/frame_measures.h"
+#include "algorithms/morph/laplacian_path.h"
 #include "algorithms/morph/morph.h"
 #include "algorithms/morph/vertex_paths.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/count_option.h"
 #include "experiments/cli/output_guard.h"
+#include "experiments/cli/value_rows.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/write_gltf_morph.h"
@@ -29,12 +31,27 @@ namespace ism::cli {
 namespace {
 
 struct MorphArgs {
-  std::string map, out, out_dir, paths = "linear", gltf;
+  std::string map, out, out_dir, paths = "linear", gltf, schedule;
   double t = 0.5, duration = 2.0;
   int frames = 0;
   bool json = false;
 };
 
+
+// A schedule file: one row `start end` per vertex of A (0 <= start <= end <= 1).
+TransitionTimes read_schedule(const std::string& path, const InterSurfaceMap& map) {
+  std::size_t stride = 2;
+  const std::vector<double> rows = read_value_rows(path, map.mesh_a.points.size(), stride, "mesh A of the map");
+  std::vector<double> start, end;
+  for (std::size_t v = 0; v < map.mesh_a.points.size(); ++v) {
+    start.push_back(rows[2 * v]);
+    end.push_back(rows[2 * v + 1]);
+    if (!(0.0 <= start.back() && start.back() <= end.back() && end.back() <= 1.0))
+      throw InputError(path, "vertex " + std::to_string(v) + " needs 0 <= start <= end <= 1",
+                       "row " + std::to_string(v + 1));
+  }
+  return times_from_mesh_a(map, start, end);
+}
 
 nlohmann::ordered_json measures_json(const FrameMeasures& m) {
   nlohmann::ordered_json j;
@@ -75,6 +92,8 @@ int run_morph(const MorphArgs& args, bool t_given) {
   if (args.frames > 0 && !args.out.empty()) throw InputError(args.out, "--out is for --t; --frames writes into --out-dir");
   if (args.frames == 0 && !args.out_dir.empty()) throw InputError(args.out_dir, "--out-dir is for --frames");
   const VertexPathKind kind = *parse_vertex_path(args.paths);  // CLI11 checked the name
+  if (!args.schedule.empty() && kind != VertexPathKind::laplacian)
+    throw InputError(args.schedule, "--schedule is for --paths laplacian");
   if (!args.gltf.empty()) {
     refuse_overwriting(args.gltf, {args.map});
     require_writable_file(args.gltf);
@@ -85,7 +104,8 @@ int run_morph(const MorphArgs& args, bool t_given) {
             << " paths\n";
   const MorphMesh morph = morph_mesh(map);
   const auto prepare_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<VertexPaths> paths = make_vertex_paths(morph, kind);
+  const std::unique_ptr<VertexPaths> paths = args.schedule.empty() ? make_vertex_paths(morph, kind)
+                                                                    : make_laplacian_paths(morph, read_schedule(args.schedule, map));
   const double prepare_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
   nlohmann::ordered_json outputs = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
@@ -171,9 +191,13 @@ void add_morph_command(CLI::App& app, Action& run) {
       ->capture_default_str();
   cmd->add_option("--paths", args->paths,
                   "vertex paths: linear ((1 - t) a + t b), polar (global rotation and stretch interpolated, "
-                  "then the linear residual) or arap (as-rigid-as-possible, per triangle)")
-      ->check(CLI::IsMember({"linear", "polar", "arap"}))
+                  "then the linear residual), arap (as-rigid-as-possible, per triangle) or laplacian "
+                  "(Laplacian coordinates on per-vertex schedules, --schedule)")
+      ->check(CLI::IsMember({"linear", "polar", "arap", "laplacian"}))
       ->capture_default_str();
+  cmd->add_option("--schedule", args->schedule,
+                  "with --paths laplacian: one row 'start end' per vertex of A (times in [0, 1]) when each part "
+                  "changes; without it every vertex changes from 0 to 1 (the linear path)");
   cmd->add_flag("--json", args->json, "print one JSON object, with each frame measured against the linear path");
   cmd->callback([&run, args, t] { run = [args, t] { return run_morph(*args, t->count() > 0); }; });
 }

@@ -17,10 +17,9 @@
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/output_guard.h"
+#include "experiments/cli/value_rows.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
-#include "kernel/io/read_file.h"
-#include "kernel/io/text_scanner.h"
 #include "kernel/io/write_mesh.h"
 
 namespace ism::cli {
@@ -30,29 +29,6 @@ struct TransferArgs {
   std::string map, from = "a", attribute = "normals", values, out;
   bool json = false;
 };
-
-// Rows of numbers, one per vertex, all of one length (or `stride` when non-zero).
-std::vector<double> read_values(const std::string& path, std::size_t rows, std::size_t& stride) {
-  const std::string content = io::read_file(path, "values file");
-  io::reject_binary_bytes(content, path);
-  io::LineScanner lines(content, '#');
-  std::vector<double> values;
-  std::string_view line;
-  std::size_t count = 0;
-  while (lines.next_nonblank(line)) {
-    std::size_t here = 0;
-    for (std::string_view token = io::next_token(line); !token.empty(); token = io::next_token(line), ++here)
-      values.push_back(io::parse_finite_double(token, path, lines.where()));
-    if (stride == 0) stride = here;
-    if (here != stride)
-      throw InputError(path, "row has " + std::to_string(here) + " numbers, expected " + std::to_string(stride),
-                       lines.where());
-    ++count;
-  }
-  if (count != rows)
-    throw InputError(path, "has " + std::to_string(count) + " rows, the source mesh has " + std::to_string(rows) + " vertices");
-  return values;
-}
 
 int run_transfer(const TransferArgs& args) {
   refuse_overwriting(args.out, {args.map, args.values});
@@ -74,7 +50,7 @@ int run_transfer(const TransferArgs& args) {
   } else {
     if (args.values.empty()) throw InputError(args.map, "--attribute " + args.attribute + " needs --values FILE");
     stride = args.attribute == "uv" ? 2 : args.attribute == "colors" ? 3 : 0;
-    values = read_values(args.values, source.points.size(), stride);
+    values = read_value_rows(args.values, source.points.size(), stride, "the source mesh");
   }
   std::cerr << "transfer: " << args.attribute << " from mesh " << args.from << " (" << source.points.size()
             << " vertices) to " << target.points.size() << " vertices\n";

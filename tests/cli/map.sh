@@ -117,6 +117,16 @@ check; "$ism" certify "$tmp/cut.ismapb" "$n" "$b" >/dev/null 2>"$tmp/err"; [ $? 
 check; "$ism" morph "$tmp/se.ismap" --paths arap --frames 4 --gltf "$tmp/se.glb" >/dev/null 2>&1 && [ "$(head -c 4 "$tmp/se.glb")" = "glTF" ] || fail "morph --gltf"
 check; "$ism" morph "$tmp/se.ismap" --gltf "$tmp/x.glb" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "needs --frames" "$tmp/err" || fail "--gltf without --frames should exit 2"
 check; "$ism" morph "$tmp/se.ismap" --frames 3 --gltf "$tmp/no/such/dir/x.glb" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--gltf into a missing folder should exit 2 before any work"
+# --paths laplacian --schedule: one row "start end" per vertex of A (the sphere, 162).
+awk 'NR > 2 && NF == 3 { print ($1 < 0 ? "0 0.5" : "0.5 1") }' "$s" | head -162 >"$tmp/schedule.txt"
+check; [ "$(wc -l <"$tmp/schedule.txt")" -eq 162 ] || fail "schedule fixture: $(wc -l <"$tmp/schedule.txt") rows"
+check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule "$tmp/schedule.txt" --frames 3 --out-dir "$tmp/laplacian" >/dev/null 2>&1 &&
+  cmp -s <(grep '^v ' "$tmp/laplacian/frame_02.obj") <(grep '^v ' "$tmp/linear/frame_02.obj") || fail "morph --paths laplacian --schedule"
+head -100 "$tmp/schedule.txt" >"$tmp/short.txt"
+check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule "$tmp/short.txt" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "short.txt: has 100 rows" "$tmp/err" || fail "a short schedule should exit 2: $(cat "$tmp/err")"
+{ echo "0.7 0.2"; tail -161 "$tmp/schedule.txt"; } >"$tmp/backwards.txt"
+check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule "$tmp/backwards.txt" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "start <= end" "$tmp/err" || fail "start after end should exit 2: $(cat "$tmp/err")"
+check; "$ism" morph "$tmp/se.ismap" --paths arap --schedule "$tmp/schedule.txt" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--schedule without --paths laplacian should exit 2"
 check; "$ism" morph "$tmp/se.ismap" --paths spline --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "paths" "$tmp/err" || fail "an unknown --paths should exit 2 naming the option"
 
 # Transfer: every vertex of B gets a unit normal; colours from positions.

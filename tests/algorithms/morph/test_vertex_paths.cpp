@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "algorithms/morph/frame_measures.h"
+#include "algorithms/morph/laplacian_path.h"
+#include "kernel/error.h"
 #include "algorithms/morph/polar_decomposition.h"
 #include "algorithms/morph/vertex_paths.h"
 #include "kernel/mesh.h"
@@ -140,6 +142,69 @@ TEST_CASE("frame measures: area, volume, closedness and self-intersections of kn
   CHECK_FALSE(open.closed);
   const FrameMeasures flat = measure_frame({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{0, 1, 3}, {0, 2, 1}}, true);
   CHECK(flat.degenerate_triangles == 1);
+}
+
+}  // namespace ism
+
+namespace ism {
+
+TEST_CASE("laplacian paths: one schedule for all is the linear path; staggered schedules change parts in turn",
+          "[morph][paths]") {
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const MorphMesh turned = turned_copy(rotation, {0.5, 0.0, 0.0});
+  const auto uniform = make_vertex_paths(turned, VertexPathKind::laplacian);
+  const std::vector<Point_3> linear = morph_frame(turned, 0.3), mine = uniform->frame(0.3);
+  for (std::size_t v = 0; v < linear.size(); ++v) CHECK(std::sqrt(CGAL::squared_distance(linear[v], mine[v])) < 1e-9);
+  // B: both ends of the sphere (|x| > 0.2 r) swell to 1.6 times their size, smoothly.
+  MorphMesh morph = turned_copy(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  const std::size_t n = morph.on_a.size();
+  double r = 0;
+  for (const Point_3& p : morph.on_a) r = std::max(r, std::abs(p.x()));
+  for (std::size_t v = 0; v < n; ++v) {
+    const Point_3& p = morph.on_a[v];
+    const double w = std::clamp((std::abs(p.x()) - 0.2 * r) / (0.4 * r), 0.0, 1.0);
+    const double scale = 1.0 + 0.6 * w;
+    morph.on_b[v] = Point_3(scale * p.x(), scale * p.y(), scale * p.z());
+  }
+  // The side x < -0.2 r changes during [0, 0.5], the side x > 0.2 r during [0.5, 1], the
+  // band between over the whole morph: at t = 0.5 the first side is (nearly) B, the other A.
+  TransitionTimes times;
+  for (const Point_3& p : morph.on_a) {
+    times.start.push_back(p.x() < -0.2 * r ? 0.0 : p.x() > 0.2 * r ? 0.5 : 0.0);
+    times.end.push_back(p.x() < -0.2 * r ? 0.5 : p.x() > 0.2 * r ? 1.0 : 1.0);
+  }
+  const auto staggered = make_laplacian_paths(morph, times);
+  CHECK(staggered->frame(0.0) == morph.on_a);
+  CHECK(staggered->frame(1.0) == morph.on_b);
+  // Laplacian coordinates fix a shape up to translation, so compare edge vectors: deep
+  // on the left they are B's, deep on the right A's (the linear path has neither).
+  const auto edge_error = [&](const std::vector<Point_3>& frame, bool left_side) {
+    const std::vector<Point_3>& want = left_side ? morph.on_b : morph.on_a;
+    double error = 0, length = 0;
+    for (const Triangle& t : morph.triangles) {
+      bool inside = true;
+      for (Index v : t) inside = inside && (left_side ? morph.on_a[v].x() < -0.6 * r : morph.on_a[v].x() > 0.6 * r);
+      if (!inside) continue;
+      for (int k = 0; k < 3; ++k) {
+        const Vector_3 e = frame[t[(k + 1) % 3]] - frame[t[k]], w = want[t[(k + 1) % 3]] - want[t[k]];
+        error += std::sqrt((e - w).squared_length());
+        length += std::sqrt(w.squared_length());
+      }
+    }
+    REQUIRE(length > 0);
+    return error / length;
+  };
+  const std::vector<Point_3> half = staggered->frame(0.5), straight = morph_frame(morph, 0.5);
+  INFO("edge error left " << edge_error(half, true) << " right " << edge_error(half, false) << "; linear "
+                          << edge_error(straight, true) << " / " << edge_error(straight, false));
+  CHECK(edge_error(half, true) < 0.2 * edge_error(straight, true));
+  CHECK(edge_error(half, false) < 0.2 * edge_error(straight, false));
+  // Bad schedules are refused.
+  TransitionTimes reversed = times;
+  std::swap(reversed.start[0], reversed.end[0]);
+  reversed.start[0] = 0.9, reversed.end[0] = 0.1;
+  CHECK_THROWS_AS(make_laplacian_paths(morph, reversed), PreconditionError);
+  CHECK_THROWS_AS(make_laplacian_paths(morph, uniform_times(n - 1)), PreconditionError);
 }
 
 }  // namespace ism
