@@ -2,7 +2,11 @@
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <set>
 
 #include "algorithms/morph/morph_geometry.h"
@@ -142,6 +146,48 @@ TransitionTimes times_from_mesh_a(const InterSurfaceMap& map, const std::vector<
     out.end.push_back(std::clamp(std::max(e, s), 0.0, 1.0));
   }
   return out;
+}
+
+std::pair<std::vector<double>, std::vector<double>> schedule_grown_from(const MapMesh& a,
+                                                                        const std::vector<Index>& seeds,
+                                                                        double window) {
+  const std::size_t n = a.points.size();
+  if (!(window > 0.0 && window <= 1.0)) throw PreconditionError("schedule_grown_from: the window must lie in (0, 1]");
+  if (seeds.empty()) throw PreconditionError("schedule_grown_from: no seed vertex");
+  std::vector<std::vector<std::pair<Index, double>>> next(n);
+  for (const Triangle& t : a.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Index u = t[k], v = t[(k + 1) % 3];
+      const double length = std::sqrt(CGAL::squared_distance(a.points[u], a.points[v]));
+      next[u].emplace_back(v, length);
+      next[v].emplace_back(u, length);
+    }
+  // Dijkstra from all seeds at once; lengths only order the spread, they decide nothing.
+  const double unreached = std::numeric_limits<double>::infinity();
+  std::vector<double> distance(n, unreached);
+  std::priority_queue<std::pair<double, Index>, std::vector<std::pair<double, Index>>, std::greater<>> queue;
+  for (Index s : seeds) {
+    if (s >= n) throw PreconditionError("schedule_grown_from: seed " + std::to_string(s) + " is not a vertex of A");
+    distance[s] = 0.0;
+    queue.push({0.0, s});
+  }
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > distance[u]) continue;
+    for (const auto& [v, length] : next[u])
+      if (d + length < distance[v]) queue.push({distance[v] = d + length, v});
+  }
+  double farthest = 0;
+  for (double d : distance)
+    if (d != unreached) farthest = std::max(farthest, d);
+  std::vector<double> start(n), end(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    const double f = distance[v] == unreached ? 1.0 : farthest > 0 ? distance[v] / farthest : 0.0;
+    start[v] = (1.0 - window) * f;
+    end[v] = std::min(1.0, start[v] + window);
+  }
+  return {start, end};
 }
 
 std::unique_ptr<VertexPaths> make_laplacian_paths(const MorphMesh& morph, TransitionTimes times) {

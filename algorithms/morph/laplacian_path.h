@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "algorithms/morph/vertex_paths.h"
@@ -27,6 +28,15 @@ TransitionTimes uniform_times(std::size_t vertices);
 // by the weights of its place on A. \pre one entry per vertex of A, 0 <= start <= end <= 1.
 TransitionTimes times_from_mesh_a(const InterSurfaceMap& map, const std::vector<double>& start,
                                   const std::vector<double>& end);
+
+// A schedule per vertex of A that grows from `seeds` (vertices of A): a vertex at
+// shortest edge-path distance d from the nearest seed (edge lengths on A; d_max the
+// largest) changes during [start, start + window] with start = (1 - window) d / d_max,
+// so the change spreads over the surface from the seeds. Vertices no seed reaches change
+// last. \pre 0 < window <= 1; every seed a vertex of A. Returns {start, end}.
+std::pair<std::vector<double>, std::vector<double>> schedule_grown_from(const MapMesh& a,
+                                                                        const std::vector<Index>& seeds,
+                                                                        double window);
 
 // \throw PreconditionError when the times are not one valid pair per vertex.
 std::unique_ptr<VertexPaths> make_laplacian_paths(const MorphMesh& morph, TransitionTimes times);

@@ -32,7 +32,8 @@ namespace {
 
 struct MorphArgs {
   std::string map, out, out_dir, paths = "linear", gltf, schedule;
-  double t = 0.5, duration = 2.0;
+  std::vector<Index> schedule_from;
+  double t = 0.5, duration = 2.0, window = 0.5;
   int frames = 0;
   bool json = false;
 };
@@ -92,8 +93,11 @@ int run_morph(const MorphArgs& args, bool t_given) {
   if (args.frames > 0 && !args.out.empty()) throw InputError(args.out, "--out is for --t; --frames writes into --out-dir");
   if (args.frames == 0 && !args.out_dir.empty()) throw InputError(args.out_dir, "--out-dir is for --frames");
   const VertexPathKind kind = *parse_vertex_path(args.paths);  // CLI11 checked the name
-  if (!args.schedule.empty() && kind != VertexPathKind::laplacian)
-    throw InputError(args.schedule, "--schedule is for --paths laplacian");
+  if ((!args.schedule.empty() || !args.schedule_from.empty()) && kind != VertexPathKind::laplacian)
+    throw InputError(args.map, "--schedule and --schedule-from are for --paths laplacian");
+  if (!args.schedule.empty() && !args.schedule_from.empty())
+    throw InputError(args.schedule, "--schedule and --schedule-from exclude each other");
+  if (!(args.window > 0.0 && args.window <= 1.0)) throw InputError(args.map, "--window must lie in (0, 1]");
   if (!args.gltf.empty()) {
     refuse_overwriting(args.gltf, {args.map});
     require_writable_file(args.gltf);
@@ -104,8 +108,19 @@ int run_morph(const MorphArgs& args, bool t_given) {
             << " paths\n";
   const MorphMesh morph = morph_mesh(map);
   const auto prepare_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<VertexPaths> paths = args.schedule.empty() ? make_vertex_paths(morph, kind)
-                                                                    : make_laplacian_paths(morph, read_schedule(args.schedule, map));
+  std::unique_ptr<VertexPaths> paths;
+  if (!args.schedule.empty()) {
+    paths = make_laplacian_paths(morph, read_schedule(args.schedule, map));
+  } else if (!args.schedule_from.empty()) {
+    for (Index v : args.schedule_from)
+      if (v >= map.mesh_a.points.size())
+        throw InputError(args.map, "--schedule-from vertex " + std::to_string(v) + " is not a vertex of A (it has " +
+                                       std::to_string(map.mesh_a.points.size()) + ")");
+    const auto [start, end] = schedule_grown_from(map.mesh_a, args.schedule_from, args.window);
+    paths = make_laplacian_paths(morph, times_from_mesh_a(map, start, end));
+  } else {
+    paths = make_vertex_paths(morph, kind);
+  }
   const double prepare_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - prepare_start).count();
   nlohmann::ordered_json outputs = nlohmann::ordered_json::array(), frames = nlohmann::ordered_json::array();
@@ -198,6 +213,11 @@ void add_morph_command(CLI::App& app, Action& run) {
   cmd->add_option("--schedule", args->schedule,
                   "with --paths laplacian: one row 'start end' per vertex of A (times in [0, 1]) when each part "
                   "changes; without it every vertex changes from 0 to 1 (the linear path)");
+  cmd->add_option("--schedule-from", args->schedule_from,
+                  "with --paths laplacian: vertices of A the change grows from, over the surface (instead of "
+                  "--schedule)");
+  cmd->add_option("--window", args->window, "with --schedule-from: the time each vertex takes to change, in (0, 1]")
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object, with each frame measured against the linear path");
   cmd->callback([&run, args, t] { run = [args, t] { return run_morph(*args, t->count() > 0); }; });
 }

@@ -126,6 +126,9 @@ head -100 "$tmp/schedule.txt" >"$tmp/short.txt"
 check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule "$tmp/short.txt" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "short.txt: has 100 rows" "$tmp/err" || fail "a short schedule should exit 2: $(cat "$tmp/err")"
 { echo "0.7 0.2"; tail -161 "$tmp/schedule.txt"; } >"$tmp/backwards.txt"
 check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule "$tmp/backwards.txt" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "start <= end" "$tmp/err" || fail "start after end should exit 2: $(cat "$tmp/err")"
+check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule-from 0 5 --window 0.3 --frames 3 --out-dir "$tmp/grown" >/dev/null 2>&1 &&
+  cmp -s <(grep '^v ' "$tmp/grown/frame_02.obj") <(grep '^v ' "$tmp/linear/frame_02.obj") || fail "morph --schedule-from"
+check; "$ism" morph "$tmp/se.ismap" --paths laplacian --schedule-from 100000 --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "vertex 100000 is not a vertex of A" "$tmp/err" || fail "a seed outside A should exit 2: $(cat "$tmp/err")"
 check; "$ism" morph "$tmp/se.ismap" --paths arap --schedule "$tmp/schedule.txt" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "--schedule without --paths laplacian should exit 2"
 check; "$ism" morph "$tmp/se.ismap" --paths spline --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "paths" "$tmp/err" || fail "an unknown --paths should exit 2 naming the option"
 

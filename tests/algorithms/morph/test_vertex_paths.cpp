@@ -208,3 +208,31 @@ TEST_CASE("laplacian paths: one schedule for all is the linear path; staggered s
 }
 
 }  // namespace ism
+
+namespace ism {
+
+TEST_CASE("schedules grown from seed vertices start at the seeds and end at the farthest vertex", "[morph][paths]") {
+  const Mesh mesh = read_mesh(test::shared_mesh("cgal/sphere.off"));
+  MapMesh a;
+  a.points = mesh_points(mesh);
+  a.triangles = mesh_triangles(mesh);
+  const auto [start, end] = schedule_grown_from(a, {0}, 0.25);
+  REQUIRE(start.size() == a.points.size());
+  CHECK(start[0] == 0.0);
+  CHECK(end[0] == 0.25);
+  double latest = 0;
+  for (std::size_t v = 0; v < start.size(); ++v) {
+    CHECK(start[v] >= 0.0);
+    CHECK(end[v] == Approx(start[v] + 0.25).margin(1e-15));
+    latest = std::max(latest, start[v]);
+  }
+  CHECK(latest == Approx(0.75).margin(1e-15));
+  // A neighbour of the seed starts before the vertex farthest from it.
+  const Vertex_index neighbour = mesh.target(mesh.halfedge(Vertex_index(0)));
+  CHECK(start[neighbour.idx()] < 0.2);
+  CHECK_THROWS_AS(schedule_grown_from(a, {0}, 0.0), PreconditionError);
+  CHECK_THROWS_AS(schedule_grown_from(a, {static_cast<Index>(a.points.size())}, 0.5), PreconditionError);
+  CHECK_THROWS_AS(schedule_grown_from(a, {}, 0.5), PreconditionError);
+}
+
+}  // namespace ism
