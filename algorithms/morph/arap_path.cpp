@@ -5,7 +5,6 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "algorithms/morph/morph_geometry.h"
 #include "algorithms/morph/polar_decomposition.h"
@@ -23,11 +22,6 @@ struct ArapFace {
   PolarDecomposition ideal;                 // of the transform from A's triangle to B's
 };
 
-std::size_t find_root(std::vector<std::size_t>& parent, std::size_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 class ArapPaths : public VertexPaths {
  public:
   explicit ArapPaths(const MorphMesh& morph) : VertexPaths(morph) {
@@ -36,35 +30,20 @@ class ArapPaths : public VertexPaths {
       std::optional<ArapFace> face = make_face(t);
       if (face) faces_.push_back(std::move(*face));
     }
-    // One pinned vertex per component of the triangles that carry energy (its lowest
-    // index), and every vertex on none.
-    std::vector<std::size_t> parent(n);
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<char> touched(n, 0);
-    for (const ArapFace& f : faces_) {
-      for (Index v : f.corners) touched[v] = 1;
-      for (int k = 1; k < 3; ++k) {
-        const std::size_t r0 = find_root(parent, f.corners[0]), rk = find_root(parent, f.corners[k]);
-        if (r0 != rk) parent[std::max(r0, rk)] = std::min(r0, rk);
-      }
-    }
-    row_.assign(n, -1);
-    for (std::size_t v = 0; v < n; ++v) {
-      const bool pinned = !touched[v] || find_root(parent, v) == v;
-      if (pinned) {
-        pinned_.push_back(static_cast<Index>(v));
-      } else {
-        row_[v] = static_cast<long>(free_count_++);
-      }
-    }
+    // One pinned vertex per component of the triangles that carry energy, and every
+    // vertex on none.
+    std::vector<std::pair<Index, Index>> links;
+    for (const ArapFace& f : faces_)
+      for (int k = 1; k < 3; ++k) links.emplace_back(f.corners[0], f.corners[k]);
+    free_ = pin_one_per_component(n, links);
     std::vector<Eigen::Triplet<double>> free_free, free_pinned;
     for (const ArapFace& f : faces_) {
       for (int i = 0; i < 3; ++i) {
-        const long r = row_[f.corners[i]];
+        const long r = free_.row[f.corners[i]];
         if (r < 0) continue;
         for (int k = 0; k < 3; ++k) {
           const double value = f.area * f.gradient[i].dot(f.gradient[k]);
-          const long c = row_[f.corners[k]];
+          const long c = free_.row[f.corners[k]];
           if (c >= 0) {
             free_free.emplace_back(r, c, value);
           } else {
@@ -73,12 +52,12 @@ class ArapPaths : public VertexPaths {
         }
       }
     }
-    const auto size = static_cast<Eigen::Index>(free_count_);
+    const auto size = static_cast<Eigen::Index>(free_.count);
     Eigen::SparseMatrix<double> laplacian(size, size);
     laplacian.setFromTriplets(free_free.begin(), free_free.end());
     coupling_.resize(size, static_cast<Eigen::Index>(n));
     coupling_.setFromTriplets(free_pinned.begin(), free_pinned.end());
-    if (free_count_ > 0) {
+    if (free_.count > 0) {
       solver_.compute(laplacian);
       if (solver_.info() != Eigen::Success)
         throw PreconditionError("arap vertex paths: the cotangent Laplacian of A's shape cannot be factorized");
@@ -93,26 +72,20 @@ class ArapPaths : public VertexPaths {
       return (1.0 - t) * to_eigen(morph_.on_a[v]) + t * to_eigen(morph_.on_b[v]);
     };
     std::vector<Point_3> frame(n);
-    Eigen::MatrixXd pinned = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 3);
-    for (Index v : pinned_) {
-      const Eigen::Vector3d x = linear(v);
-      pinned.row(v) = x.transpose();
-      frame[v] = to_point(x);
-    }
-    if (free_count_ == 0) return frame;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free_count_), 3);
+    const Eigen::MatrixXd pinned = place_pinned(free_, linear, frame);
+    if (free_.count == 0) return frame;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(free_.count), 3);
     for (const ArapFace& f : faces_) {
       const Eigen::Matrix3d transform = interpolated_transform(f.ideal, t);
       for (int k = 0; k < 3; ++k) {
-        const long r = row_[f.corners[k]];
+        const long r = free_.row[f.corners[k]];
         if (r >= 0) rhs.row(r) += (f.area * (transform * f.gradient[k])).transpose();
       }
     }
     rhs -= coupling_ * pinned;
     const Eigen::MatrixXd x = solver_.solve(rhs);
     if (solver_.info() != Eigen::Success) throw PreconditionError("arap vertex paths: the solve failed");
-    for (std::size_t v = 0; v < n; ++v)
-      if (row_[v] >= 0) frame[v] = to_point(x.row(row_[v]).transpose());
+    place_free(free_, x, frame);
     return frame;
   }
 
@@ -144,9 +117,7 @@ class ArapPaths : public VertexPaths {
   }
 
   std::vector<ArapFace> faces_;
-  std::vector<Index> pinned_;
-  std::vector<long> row_;  // per vertex: its row among the free vertices, or -1
-  std::size_t free_count_ = 0;
+  FreeVertices free_;
   Eigen::SparseMatrix<double> coupling_;  // free rows x all vertices (pinned columns only)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
 };

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <numeric>
 #include <queue>
 #include <set>
 
@@ -23,33 +22,12 @@ class LaplacianPaths : public VertexPaths {
     for (const Triangle& t : morph.triangles)
       for (int k = 0; k < 3; ++k) edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
     edges_.assign(edges.begin(), edges.end());
-    // One pinned vertex per connected component (its lowest index), and every vertex
-    // on no edge.
-    std::vector<Index> parent(n);
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&parent](Index x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    std::vector<char> touched(n, 0);
-    for (const auto& [u, v] : edges_) {
-      touched[u] = touched[v] = 1;
-      const Index ru = root(u), rv = root(v);
-      if (ru != rv) parent[std::max(ru, rv)] = std::min(ru, rv);
-    }
-    row_.assign(n, -1);
-    for (Index v = 0; v < n; ++v) {
-      if (!touched[v] || root(v) == v) {
-        pinned_.push_back(v);
-      } else {
-        row_[v] = static_cast<long>(free_count_++);
-      }
-    }
+    free_ = pin_one_per_component(n, edges_);
     // L split by columns: L_f (the free vertices) and L_p (the pinned ones), every row.
     std::vector<Eigen::Triplet<double>> to_free, to_pinned;
     const auto add = [&](Index r, Index c, double value) {
-      if (row_[c] >= 0) {
-        to_free.emplace_back(static_cast<long>(r), row_[c], value);
+      if (free_.row[c] >= 0) {
+        to_free.emplace_back(static_cast<long>(r), free_.row[c], value);
       } else {
         to_pinned.emplace_back(static_cast<long>(r), static_cast<long>(c), value);
       }
@@ -60,12 +38,12 @@ class LaplacianPaths : public VertexPaths {
       add(u, v, -1.0);
       add(v, u, -1.0);
     }
-    const auto rows = static_cast<Eigen::Index>(n), size = static_cast<Eigen::Index>(free_count_);
+    const auto rows = static_cast<Eigen::Index>(n), size = static_cast<Eigen::Index>(free_.count);
     free_columns_.resize(rows, size);
     free_columns_.setFromTriplets(to_free.begin(), to_free.end());
     pinned_columns_.resize(rows, rows);
     pinned_columns_.setFromTriplets(to_pinned.begin(), to_pinned.end());
-    if (free_count_ > 0) {
+    if (free_.count > 0) {
       // Least squares: interpolated coordinates of vertices on different schedules are
       // not the coordinates of any shape, and an exact solve would pile the mismatch
       // onto the pinned vertices.
@@ -90,13 +68,8 @@ class LaplacianPaths : public VertexPaths {
       return (1.0 - s[v]) * to_eigen(morph_.on_a[v]) + s[v] * to_eigen(morph_.on_b[v]);
     };
     std::vector<Point_3> frame(n);
-    Eigen::MatrixXd pinned = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 3);
-    for (Index v : pinned_) {
-      const Eigen::Vector3d x = local(v);
-      pinned.row(v) = x.transpose();
-      frame[v] = to_point(x);
-    }
-    if (free_count_ == 0) return frame;
+    const Eigen::MatrixXd pinned = place_pinned(free_, local, frame);
+    if (free_.count == 0) return frame;
     Eigen::MatrixXd coordinates = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 3);
     for (const auto& [u, v] : edges_) {
       // d_u gains (x_u - x_v) at u's time, d_v gains (x_v - x_u) at v's time.
@@ -108,17 +81,14 @@ class LaplacianPaths : public VertexPaths {
     const Eigen::MatrixXd rhs = free_columns_.transpose() * (coordinates - pinned_columns_ * pinned);
     const Eigen::MatrixXd x = solver_.solve(rhs);
     if (solver_.info() != Eigen::Success) throw PreconditionError("laplacian vertex paths: the solve failed");
-    for (std::size_t v = 0; v < n; ++v)
-      if (row_[v] >= 0) frame[v] = to_point(x.row(row_[v]).transpose());
+    place_free(free_, x, frame);
     return frame;
   }
 
  private:
   TransitionTimes times_;
   std::vector<std::pair<Index, Index>> edges_;
-  std::vector<Index> pinned_;
-  std::vector<long> row_;
-  std::size_t free_count_ = 0;
+  FreeVertices free_;
   Eigen::SparseMatrix<double> free_columns_, pinned_columns_;  // L = [L_f L_p] by columns
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
 };
