@@ -206,8 +206,16 @@ InsertedPath insert_path(RefinedMesh& r, const Mesh& original, const TracedPath&
   for (Face_index f : path.faces) {
     if (f != Face_index()) ins.region_faces[f.idx()] = {f};
   }
-  // Steiner points grouped by edge, in order along halfedge(edge).
-  std::map<std::uint32_t, std::vector<std::pair<double, std::size_t>>> on_edge;
+  // Steiner points grouped by edge, ordered along halfedge(edge) by their exact
+  // parameter there (1 - t of a point given on the opposite halfedge is exact here; in
+  // doubles two points could swap, or meet).
+  struct EdgePoint {
+    Exact_rational along;  // parameter along halfedge(edge)
+    double t;              // as given, along the point's own halfedge
+    bool reversed;         // given on the opposite halfedge
+    std::size_t index;     // in the path
+  };
+  std::map<std::uint32_t, std::vector<EdgePoint>> on_edge;
   std::vector<Vertex_index> vertex_of(path.points.size());
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const SurfacePoint& p = path.points[i];
@@ -215,21 +223,27 @@ InsertedPath insert_path(RefinedMesh& r, const Mesh& original, const TracedPath&
       vertex_of[i] = v->vertex;
     } else if (const auto* e = std::get_if<SurfacePoint::OnEdge>(&p.where)) {
       const Edge_index ed = m.edge(e->halfedge);
-      const double t = m.halfedge(ed) == e->halfedge ? e->t : 1.0 - e->t;
-      on_edge[ed.idx()].push_back({t, i});
+      const bool reversed = m.halfedge(ed) != e->halfedge;
+      on_edge[ed.idx()].push_back({reversed ? Exact_rational(1) - e->t : Exact_rational(e->t), e->t, reversed, i});
     } else {
       out.failure = "a path point inside a face";
       return out;
     }
   }
   for (auto& [edge, points] : on_edge) {
-    std::sort(points.begin(), points.end());
+    std::sort(points.begin(), points.end(), [](const EdgePoint& x, const EdgePoint& y) {
+      return x.along < y.along || (x.along == y.along && x.index < y.index);
+    });
     Halfedge_index h = m.halfedge(Edge_index(edge));
     const SurfacePoint pu = r.place[m.source(h).idx()], pw = r.place[m.target(h).idx()];
     Face_index hint = m.face(h) != Face_index() ? m.face(h) : m.face(m.opposite(h));
     const Face_index original_hint(r.face_original[hint.idx()]);
-    for (const auto& [t, index] : points) {
-      const SurfacePoint place = interpolate_place(pu, pw, t, original_hint, original);
+    for (const EdgePoint& point : points) {
+      const std::size_t index = point.index;
+      // Interpolated from the end the point's own parameter starts at, so that its
+      // given double is used as it is.
+      const SurfacePoint place = point.reversed ? interpolate_place(pw, pu, point.t, original_hint, original)
+                                                : interpolate_place(pu, pw, point.t, original_hint, original);
       vertex_of[index] = ins.split(h, place);
       // The rounded split point may lie off the edge's line, or out of order along it:
       // then a face around it folds, and the path is refused rather than inserted.
