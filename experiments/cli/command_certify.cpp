@@ -70,7 +70,7 @@ int run_certify(const CertifyArgs& args) {
 void add_certify_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<CertifyArgs>();
   CLI::App* cmd = app.add_subcommand("certify", "prove exactly that a saved map is a bijection between two meshes");
-  cmd->add_option("MAP", args->map, "map file (.ismap)")->required();
+  cmd->add_option("MAP", args->map, "map file (.ismap or .ismapb)")->required();
   cmd->add_option("A", args->a, "the map's first mesh")->required();
   cmd->add_option("B", args->b, "the map's second mesh")->required();
   add_feature_options(*cmd, args->features);

@@ -151,7 +151,7 @@ void add_map_command(CLI::App& app, Action& run) {
       ->capture_default_str()->check(positive_count(1'000'000'000'000ull));
   cmd->add_option("--threads", args->threads, "ism: patches optimized at once in global passes (the map is the same for any count)")
       ->capture_default_str()->check(positive_count(256));
-  cmd->add_option("--out", args->out, "the map file to write (.ismap, docs/map-format.md)")->required();
+  cmd->add_option("--out", args->out, "the map file to write: binary when it ends in .ismapb, text otherwise (docs/map-format.md)")->required();
   cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_map(*args); }; });

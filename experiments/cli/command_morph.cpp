@@ -193,8 +193,8 @@ int run_morph(const MorphArgs& args, bool t_given) {
 
 void add_morph_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<MorphArgs>();
-  CLI::App* cmd = app.add_subcommand("morph", "write morph frames of a map (linear, polar or as-rigid-as-possible paths)");
-  cmd->add_option("MAP", args->map, "map file (.ismap) from `ism map`")->required();
+  CLI::App* cmd = app.add_subcommand("morph", "write morph frames of a map (linear, polar, as-rigid-as-possible or Laplacian paths)");
+  cmd->add_option("MAP", args->map, "map file (.ismap or .ismapb) from `ism map`")->required();
   CLI::Option* t = cmd->add_option("--t", args->t, "time in [0, 1]: 0 is A's shape, 1 is B's")->capture_default_str();
   cmd->add_option("--out", args->out, "the frame at --t, as OBJ");
   cmd->add_option("--frames", args->frames, "write N frames at t = k / (N - 1) instead")->check(positive_count(1'000'000));

@@ -105,7 +105,7 @@ int run_transfer(const TransferArgs& args) {
 void add_transfer_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<TransferArgs>();
   CLI::App* cmd = app.add_subcommand("transfer", "carry per-vertex attributes from one mesh of a map to the other");
-  cmd->add_option("MAP", args->map, "map file (.ismap)")->required();
+  cmd->add_option("MAP", args->map, "map file (.ismap or .ismapb)")->required();
   cmd->add_option("--from", args->from, "source mesh: a or b")->capture_default_str()->check(CLI::IsMember({"a", "b"}));
   cmd->add_option("--attribute", args->attribute, "normals, colors, uv or values")
       ->capture_default_str()->check(CLI::IsMember({"normals", "colors", "uv", "values"}));
