@@ -158,6 +158,23 @@ struct Box {
   void grow(const Box& b) { x0 = std::min(x0, b.x0), x1 = std::max(x1, b.x1), y0 = std::min(y0, b.y0), y1 = std::max(y1, b.y1); }
 };
 
+// Golden-section search for the least of f on [a, b] with `evaluations` evaluations
+// (at least two): the best point seen and its value.
+template <class F>
+std::pair<double, double> golden_section(double a, double b, int evaluations, F&& f) {
+  const double ratio = 0.6180339887498949;
+  double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  for (int e = 2; e < evaluations; ++e) {
+    if (f1 < f2) {
+      b = x2, x2 = x1, f2 = f1, x1 = b - ratio * (b - a), f1 = f(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, x2 = a + ratio * (b - a), f2 = f(x2);
+    }
+  }
+  return f1 < f2 ? std::make_pair(x1, f1) : std::make_pair(x2, f2);
+}
+
 // Boxes that share no point of positive area: pieces inside them overlap in no area.
 bool disjoint(const Box& a, const Box& b) { return a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0; }
 
@@ -203,6 +220,8 @@ class Drawing {
     vertex_path_.assign(n, -1);
     fraction_.assign(n, 0.0);
     vertex_patch_.assign(n, -1);
+    chain_index_.assign(n, 0);
+    chains_ = &part.path_vertices;
     for (std::size_t p = 0; p < part.path_vertices.size(); ++p) {
       const std::vector<std::uint32_t>& chain = part.path_vertices[p];
       // Arc-length fractions of the tile layout, so the final tiles see the same points.
@@ -210,33 +229,26 @@ class Drawing {
       for (std::size_t k = 1; k + 1 < chain.size(); ++k) {
         vertex_path_[chain[k]] = static_cast<int>(p);
         fraction_[chain[k]] = s[k];
+        chain_index_[chain[k]] = k;
       }
     }
+    recorded_fraction_ = fraction_;
     alive_on_path_.resize(part.path_vertices.size());
+    alive_index_.resize(part.path_vertices.size());
     for (std::uint32_t v = 0; v < n; ++v)
-      if (vertex_path_[v] >= 0 && level_.vertex_alive(v))
+      if (vertex_path_[v] >= 0 && level_.vertex_alive(v)) {
         alive_on_path_[static_cast<std::size_t>(vertex_path_[v])].insert({fraction_[v], v});
+        alive_index_[static_cast<std::size_t>(vertex_path_[v])].insert(chain_index_[v]);
+      }
     for (std::uint32_t f = 0; f < s_.pm.faces.size(); ++f)
       for (const std::uint32_t v : s_.pm.faces[f])
         if (is_patch_vertex(v)) vertex_patch_[v] = s_.face_patch[f];
-    // Features and path vertices never move: their place in each chart that holds them,
-    // computed once (a feature at its corner, a path vertex at its fraction of a side).
+    // Features never move and path vertices move along their path only: their place in
+    // each chart that holds them (a feature at its corner, a path vertex at its
+    // fraction of a side), computed when the fraction changes.
     fixed_position_.resize(n);
-    for (std::uint32_t v = 0; v < n; ++v) {
-      if (is_patch_vertex(v)) continue;
-      for (std::size_t p = 0; p < frames.size(); ++p)
-        for (int k = 0; k < 3; ++k) {
-          const PatchFrame& frame = frames[p];
-          if (s_.vertex_feature[v] >= 0 && frame.corner[k] == static_cast<std::uint32_t>(s_.vertex_feature[v])) {
-            fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, 0.0));
-            break;
-          }
-          if (vertex_path_[v] >= 0 && frame.path[k] == static_cast<std::uint32_t>(vertex_path_[v])) {
-            fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v]));
-            break;
-          }
-        }
-    }
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (!is_patch_vertex(v)) place_on_sides(v);
     patch_epoch_.assign(frames.size(), 1);
     drawn_.resize(s_.pm.faces.size());
     boundary_.resize(s_.pm.faces.size());
@@ -312,11 +324,17 @@ class Drawing {
     face_range_[f] = {0, -1, 0, -1};
   }
 
-  // Applies the next vertex split; the new vertex, if a patch vertex, at its place.
+  // Applies the next vertex split; the new vertex, if a patch vertex, at its place, if a
+  // path vertex, at its recorded fraction of the path edge it splits.
   std::uint32_t split(const VertexSplit& vs) {
     const std::uint32_t u = vs.removed;
     if (is_patch_vertex(u)) chart_[u] = place_position(vs.place);  // on the coarser level, before the split
-    if (vertex_path_[u] >= 0) alive_on_path_[static_cast<std::size_t>(vertex_path_[u])].insert({fraction_[u], u});
+    if (vertex_path_[u] >= 0) {
+      const std::size_t path = static_cast<std::size_t>(vertex_path_[u]);
+      set_fraction(u, split_fraction(u));
+      alive_on_path_[path].insert({fraction_[u], u});
+      alive_index_[path].insert(chain_index_[u]);
+    }
     for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
       unregister_face(c.face);
       total_area_ -= area_3(c.face);
@@ -346,6 +364,88 @@ class Drawing {
     for (const std::uint32_t f : level_.incident_faces(u)) unregister_face(f);
     chart_[u] = x;
     for (const std::uint32_t f : level_.incident_faces(u)) register_face(f);
+  }
+
+  // The fractions of the alive neighbours of path vertex u along its path (the
+  // features at its ends count 0 and 1): u may slide strictly between them.
+  std::pair<double, double> slide_range(std::uint32_t u) const {
+    const std::size_t path = static_cast<std::size_t>(vertex_path_[u]), i = chain_index_[u];
+    const std::set<std::size_t>& alive = alive_index_[path];
+    const auto below = alive.lower_bound(i), above = alive.upper_bound(i);
+    const std::size_t last = (*chains_)[path].size() - 1;
+    return {below == alive.begin() ? fraction_at(path, 0) : fraction_at(path, *std::prev(below)),
+            fraction_at(path, above == alive.end() ? last : *above)};
+  }
+
+  // Slides alive path vertex u to `fraction` of its path, keeping the grid current; the
+  // other mesh's faces that hold u's point on their sides must then be redrawn
+  // (redraw). \pre fraction strictly inside slide_range(u).
+  void slide(std::uint32_t u, double fraction) {
+    const std::size_t path = static_cast<std::size_t>(vertex_path_[u]);
+    for (const std::uint32_t f : level_.incident_faces(u)) unregister_face(f);
+    alive_on_path_[path].erase({fraction_[u], u});
+    set_fraction(u, fraction);
+    alive_on_path_[path].insert({fraction_[u], u});
+    // The fractions of the face's path edges changed: its boundary is recomputed.
+    for (const std::uint32_t f : level_.incident_faces(u)) boundary_[f].epoch = 0;
+    for (const std::uint32_t f : level_.incident_faces(u)) register_face(f);
+  }
+  double fraction(std::uint32_t v) const { return fraction_[v]; }
+
+  // The other mesh's path points on the sides of these faces moved: they are drawn
+  // anew when next read.
+  void redraw(const std::vector<std::uint32_t>& faces) {
+    for (const std::uint32_t f : faces) {
+      boundary_[f].epoch = 0;
+      drawn_[f].valid = false;
+    }
+  }
+
+  // The alive faces with an edge on `path` whose fractions span a point of [lo, hi],
+  // sorted: those whose drawing changes while a point of the other mesh moves along
+  // the path inside [lo, hi]. Empty when this mesh has no alive vertex on the path
+  // (then the faces are not found from it).
+  std::vector<std::uint32_t> faces_along_path(std::uint32_t path, double lo, double hi) const {
+    const auto& points = alive_on_path_[path];
+    std::vector<std::uint32_t> near;
+    auto it = points.lower_bound({lo, 0u});
+    if (it != points.begin()) near.push_back(std::prev(it)->second);
+    for (; it != points.end() && it->first <= hi; ++it) near.push_back(it->second);
+    if (it != points.end()) near.push_back(it->second);
+    std::vector<std::uint32_t> out;
+    for (const std::uint32_t v : near)
+      for (const std::uint32_t f : level_.incident_faces(v)) {
+        const FaceCorners& c = level_.faces()[f];
+        for (int k = 0; k < 3; ++k) {
+          const auto ends = boundary_edge_fractions(c[k], c[(k + 1) % 3], f, patch_of_face(f));
+          if (!ends) continue;
+          const auto& [side, fa, fb] = *ends;
+          const PatchFrame& frame = (*frames_)[static_cast<std::size_t>(patch_of_face(f))];
+          if (frame.path[side] != path) continue;
+          const double pa = frame.reversed[side] ? 1.0 - fa : fa, pb = frame.reversed[side] ? 1.0 - fb : fb;
+          if (std::max(pa, pb) >= lo && std::min(pa, pb) <= hi) out.push_back(f);
+        }
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  // The fractions of this mesh's alive vertices on `path` strictly inside (lo, hi).
+  std::vector<double> fractions_on_path(std::uint32_t path, double lo, double hi) const {
+    std::vector<double> out;
+    const auto& points = alive_on_path_[path];
+    for (auto it = points.upper_bound({lo, 0xffffffffu}); it != points.end() && it->first < hi; ++it)
+      out.push_back(it->first);
+    return out;
+  }
+
+  // By path: the fraction of every vertex of its refined chain (PathFractions).
+  std::vector<std::vector<double>> path_fractions() const {
+    std::vector<std::vector<double>> out(chains_->size());
+    for (std::size_t p = 0; p < chains_->size(); ++p)
+      for (std::size_t k = 0; k < (*chains_)[p].size(); ++k) out[p].push_back(fraction_at(p, k));
+    return out;
   }
 
   // The face as the tile layout will draw it: its triangle, and where an edge lies on
@@ -525,6 +625,58 @@ class Drawing {
 
   static Point_2 on_circle(int k, double fraction) { return tile_boundary_point(static_cast<std::size_t>(k), fraction, 3); }
 
+  // The fraction of chain entry k of path p: its ends, the features, at 0 and 1.
+  double fraction_at(std::size_t p, std::size_t k) const {
+    const std::vector<std::uint32_t>& chain = (*chains_)[p];
+    if (k == 0) return 0.0;
+    if (k + 1 == chain.size()) return 1.0;
+    return fraction_[chain[k]];
+  }
+
+  void set_fraction(std::uint32_t v, double fraction) {
+    fraction_[v] = fraction;
+    place_on_sides(v);
+  }
+
+  // Where feature or path vertex v sits in each chart that holds it.
+  void place_on_sides(std::uint32_t v) {
+    fixed_position_[v].clear();
+    for (std::size_t p = 0; p < frames_->size(); ++p)
+      for (int k = 0; k < 3; ++k) {
+        const PatchFrame& frame = (*frames_)[p];
+        if (s_.vertex_feature[v] >= 0 && frame.corner[k] == static_cast<std::uint32_t>(s_.vertex_feature[v])) {
+          fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, 0.0));
+          break;
+        }
+        if (vertex_path_[v] >= 0 && frame.path[k] == static_cast<std::uint32_t>(vertex_path_[v])) {
+          fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v]));
+          break;
+        }
+      }
+  }
+
+  // Where a split puts path vertex u (not yet alive) between its alive neighbours: at
+  // its recorded arc-length fraction while they sit at theirs (so a map without slides
+  // is the tile layout's), else at the same proportion of the edge they now span, as the
+  // seed places a new vertex from its recorded place on the coarser edge.
+  double split_fraction(std::uint32_t u) const {
+    const std::size_t path = static_cast<std::size_t>(vertex_path_[u]), i = chain_index_[u];
+    const std::set<std::size_t>& alive = alive_index_[path];
+    const auto above = alive.upper_bound(i);
+    const std::size_t last = (*chains_)[path].size() - 1;
+    const std::size_t a = above == alive.begin() ? 0 : *std::prev(above), b = above == alive.end() ? last : *above;
+    auto recorded = [&](std::size_t k) {
+      return k == 0 ? 0.0 : k == last ? 1.0 : recorded_fraction_[(*chains_)[path][k]];
+    };
+    const double fa = fraction_at(path, a), fb = fraction_at(path, b);
+    const double ra = recorded(a), rb = recorded(b);
+    if (fa == ra && fb == rb) return recorded_fraction_[u];
+    const double lambda = (recorded_fraction_[u] - ra) / (rb - ra);
+    for (const double f : {fa + lambda * (fb - fa), fa + 0.5 * (fb - fa)})
+      if (fa < f && f < fb && 1.0 - f < 1.0 - fa && 1.0 - f > 1.0 - fb) return f;
+    throw PreconditionError("ISM: no room on a path for a split between two fractions");
+  }
+
   const ConstrainedSimplification& s_;
   const std::vector<PatchFrame>* frames_;
   MeshLevel level_;
@@ -535,6 +687,10 @@ class Drawing {
   std::vector<FaceGrid> grids_;
   std::vector<std::array<int, 4>> face_range_;
   std::vector<std::set<std::pair<double, std::uint32_t>>> alive_on_path_;  // by path: (fraction, vertex)
+  std::vector<std::set<std::size_t>> alive_index_;                        // by path: alive chain entries
+  const std::vector<std::vector<std::uint32_t>>* chains_ = nullptr;       // by path: the refined chain
+  std::vector<std::size_t> chain_index_;                                  // by path vertex: its chain entry
+  std::vector<double> recorded_fraction_;                                 // by path vertex: its arc-length fraction
   std::vector<std::vector<std::pair<int, Point_2>>> fixed_position_;  // by vertex: (patch, chart point)
   std::vector<std::uint64_t> patch_epoch_;                           // by patch: bumped by the other's path points
   mutable std::vector<DrawnFace> drawn_;                             // by face
@@ -603,8 +759,12 @@ class CoarseToFine {
       out.steps_certified += l.steps_certified;
       out.certification_failures += l.certification_failures;
       out.repairs += l.repairs;
+      out.path_moves_accepted += l.path_moves_accepted;
     }
-    for (int s = 0; s < 2; ++s) out.chart[s] = drawing_[s]->charts();
+    for (int s = 0; s < 2; ++s) {
+      out.chart[s] = drawing_[s]->charts();
+      out.path_fractions[s] = drawing_[s]->path_fractions();
+    }
     out.stretch_final = stretch();
     if (!optimize_) out.stretch_unoptimized = out.stretch_final;
     return std::move(out);
@@ -655,18 +815,28 @@ class CoarseToFine {
           if (!repaired) d.move(u, before);
         }
       }
-      // Then a growing neighbourhood re-embedded with the rest of its patch fixed.
+      // A path vertex may slide instead: the first fraction, from the middle of its
+      // range outwards, where its faces in both charts are valid.
+      if (!repaired && d.vertex_path(u) >= 0 && options_.slide_path_vertices) repaired = slide_into_place(side, u, level);
+      // Then a growing neighbourhood re-embedded with the rest of its patch fixed (the
+      // neighbourhood of a path vertex, in each of its two patches).
       std::vector<std::uint32_t> region = patch_neighbours(side, {u});
       for (int rings = 1; !repaired && rings <= 8 && !region.empty(); ++rings) {
         if (d.is_patch_vertex(u)) region.push_back(u);
         std::sort(region.begin(), region.end());
         region.erase(std::unique(region.begin(), region.end()), region.end());
         // Only vertices of one patch move together.
-        std::vector<std::uint32_t> same;
-        const int patch = d.patch_of_vertex(region.front());
-        for (const std::uint32_t v : region)
-          if (d.patch_of_vertex(v) == patch) same.push_back(v);
-        repaired = tutte_patch(side, patch, Weights::mean_value, level, &same) && valid_star(side, u, level);
+        std::vector<int> patches;
+        for (const std::uint32_t v : region) patches.push_back(d.patch_of_vertex(v));
+        std::sort(patches.begin(), patches.end());
+        patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
+        for (const int patch : patches) {
+          std::vector<std::uint32_t> same;
+          for (const std::uint32_t v : region)
+            if (d.patch_of_vertex(v) == patch) same.push_back(v);
+          tutte_patch(side, patch, Weights::mean_value, level, &same);
+        }
+        repaired = valid_star(side, u, level);
         region = patch_neighbours(side, region, region);
       }
       if (!repaired) {
@@ -684,6 +854,7 @@ class CoarseToFine {
     }
     if (!optimize_) return;
     if (d.is_patch_vertex(u)) optimize_vertex(side, u, level);
+    else if (d.vertex_path(u) >= 0) optimize_path_vertex(side, u, level);
     // Then its neighbours. A path vertex appears at its final place on the chart's
     // boundary, possibly far from the vertex it was collapsed into: its faces can be
     // badly shaped, so its two-ring is relaxed twice.
@@ -906,7 +1077,9 @@ class CoarseToFine {
 
   // The energy of the cells between `faces` of `side` and the other side's faces, both
   // as drawn (pieces), so that the parts of boundary faces beyond their chords count.
-  double cell_energy(int side, const std::vector<std::uint32_t>& faces, IsmMetric metric) {
+  // With `skip` (sorted faces of the other side), the cells with those are left out.
+  double cell_energy(int side, const std::vector<std::uint32_t>& faces, IsmMetric metric,
+                     const std::vector<std::uint32_t>* skip = nullptr) {
     const Drawing& d = *drawing_[side];
     const Drawing& o = *drawing_[1 - side];
     const double ta = drawing_[0]->total_area(), tb = drawing_[1]->total_area(), scale = ta / tb;
@@ -925,6 +1098,7 @@ class CoarseToFine {
       grid.query(grid.range(ours.bounds), [&](std::uint32_t g) {
         if (stamp_[1 - side][g] == query) return;
         stamp_[1 - side][g] = query;
+        if (skip && std::binary_search(skip->begin(), skip->end(), g)) return;
         const DrawnFace& theirs = o.drawn(g);
         if (disjoint(ours.box, theirs.box)) return;
         for (std::size_t i = 0; i < ours.pieces.size(); ++i) {
@@ -1028,18 +1202,7 @@ class CoarseToFine {
         d.move(u, Point_2(origin.x() + t * dx, origin.y() + t * dy));
         return local_energy(side, u);
       };
-      // Golden-section search on [lo, hi].
-      const double ratio = 0.6180339887498949;
-      double a = lo, b = hi, x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
-      double f1 = energy_at(x1), f2 = energy_at(x2);
-      for (int e = 2; e < options_.line_evaluations; ++e) {
-        if (f1 < f2) {
-          b = x2, x2 = x1, f2 = f1, x1 = b - ratio * (b - a), f1 = energy_at(x1);
-        } else {
-          a = x1, x1 = x2, f1 = f2, x2 = a + ratio * (b - a), f2 = energy_at(x2);
-        }
-      }
-      const double t = f1 < f2 ? x1 : x2, f = std::min(f1, f2);
+      const auto [t, f] = golden_section(lo, hi, options_.line_evaluations, energy_at);
       if (f < best_energy) {
         best_energy = f;
         best = Point_2(origin.x() + t * dx, origin.y() + t * dy);
@@ -1057,6 +1220,97 @@ class CoarseToFine {
     } else {
       d.move(u, start);  // undone, counted
       ++level.moves_rejected;
+    }
+  }
+
+  // Slides path vertex u along its path (one golden-section search strictly between
+  // its alive neighbours' fractions) to lower the energy of every cell whose drawing
+  // the slide changes: those of u's faces on both sides of the path, and those of the
+  // other mesh's faces that hold u's point on their path side. The seed lets vertices
+  // cross paths; this is the part of that freedom that keeps the partition: the
+  // correspondence along a path is optimized instead of fixed by arc length. A kept
+  // slide is certified like a move (u's faces strictly counterclockwise in both charts).
+  void optimize_path_vertex(int side, std::uint32_t u, CoarseToFineLevel& level) {
+    if (!options_.slide_path_vertices) return;
+    Drawing& d = *drawing_[side];
+    Drawing& o = *drawing_[1 - side];
+    const std::uint32_t path = static_cast<std::uint32_t>(d.vertex_path(u));
+    const auto [lo, hi] = d.slide_range(u);
+    const double start = d.fraction(u);
+    // The other mesh's faces u's point can land on while it stays inside (lo, hi).
+    const std::vector<std::uint32_t> theirs = o.faces_along_path(path, lo, hi);
+    if (theirs.empty()) return;  // the other mesh has no vertex on this path yet
+    auto energy_at = [&](double fraction) {
+      if (fraction != d.fraction(u)) {
+        d.slide(u, fraction);
+        o.redraw(theirs);  // every face u's point can leave or land on
+      }
+      std::vector<std::uint32_t> ours = d.level().incident_faces(u);
+      std::sort(ours.begin(), ours.end());
+      return cell_energy(side, ours, options_.metric) + cell_energy(1 - side, theirs, options_.metric, &ours);
+    };
+    const double start_energy = energy_at(start);
+    if (!std::isfinite(start_energy)) return;
+    // On the interval shrunk towards u as for a move.
+    auto [best, best_energy] =
+        golden_section(start - 0.95 * (start - lo), start + 0.95 * (hi - start), options_.line_evaluations, energy_at);
+    // The energy is often least where u meets a vertex of the other mesh on the path, and
+    // a search that stops a few ulps away leaves cells too thin for the map's rounded
+    // places (two nodes rounding to one place fail the certificate): the other mesh's
+    // vertices in the range are candidates of their own, and a point that close snaps.
+    for (const double q : o.fractions_on_path(path, lo, hi)) {
+      if (std::abs(best - q) <= 1e-9 * (hi - lo)) best = q, best_energy = energy_at(q);
+      const double e = q == best ? best_energy : energy_at(q);
+      if (e < best_energy) best = q, best_energy = e;
+    }
+    // Kept only strictly inside the range, as rounded in both directions a side is drawn.
+    const bool ordered = lo < best && best < hi && 1.0 - best < 1.0 - lo && 1.0 - best > 1.0 - hi;
+    if (!(best_energy < start_energy) || !ordered) {
+      energy_at(start);
+      return;
+    }
+    energy_at(best);
+    const std::vector<Triangle_2> star = star_triangles(side, u);
+    const bool ok = options_.validate == IsmValidation::every_step && options_.certify_region ? certify(star, level)
+                                                                                           : positive_exactly(star);
+    if (ok) {
+      ++level.moves_accepted;
+      ++level.path_moves_accepted;
+    } else {
+      energy_at(start);  // undone, counted
+      ++level.moves_rejected;
+    }
+  }
+
+  // A split path vertex whose faces are not all valid where it was placed: tried at
+  // fractions k / 8 of its range, from the middle outwards, kept at the first where its
+  // faces in both charts are (through the validation layer when every step is).
+  bool slide_into_place(int side, std::uint32_t u, CoarseToFineLevel& level) {
+    Drawing& d = *drawing_[side];
+    Drawing& o = *drawing_[1 - side];
+    const std::uint32_t path = static_cast<std::uint32_t>(d.vertex_path(u));
+    const auto [lo, hi] = d.slide_range(u);
+    const std::vector<std::uint32_t> theirs = o.faces_along_path(path, lo, hi);
+    const double start = d.fraction(u);
+    for (const int k : {4, 3, 5, 2, 6, 1, 7}) {
+      const double f = lo + (hi - lo) * k / 8.0;
+      if (!(lo < f && f < hi && 1.0 - f < 1.0 - lo && 1.0 - f > 1.0 - hi) || f == start) continue;
+      d.slide(u, f);
+      o.redraw(theirs);
+      if (positive_exactly(star_triangles(side, u)) && valid_star(side, u, level)) return true;
+    }
+    d.slide(u, start);
+    o.redraw(theirs);
+    return false;
+  }
+
+  // Every alive path vertex of A, then of B, in increasing id, on one thread (a slide
+  // changes the drawings of two patches on both meshes); once per level.
+  void slide_pass(CoarseToFineLevel& level) {
+    for (int side = 0; side < 2; ++side) {
+      const Drawing& d = *drawing_[side];
+      for (std::uint32_t v = 0; v < d.charts().size(); ++v)
+        if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) optimize_path_vertex(side, v, level);
     }
   }
 
@@ -1111,6 +1365,7 @@ class CoarseToFine {
     for (std::size_t p = 0; p < patches; ++p) {
       if (errors[p]) std::rethrow_exception(errors[p]);
       level.moves_accepted += parts[p].moves_accepted;
+      level.path_moves_accepted += parts[p].path_moves_accepted;
       level.moves_rejected += parts[p].moves_rejected;
       level.steps_certified += parts[p].steps_certified;
       level.certification_failures += parts[p].certification_failures;
@@ -1130,6 +1385,7 @@ class CoarseToFine {
     level.stretch_before_sweep = stretch();
     try_reembedding(level);
     for (int k = 0; k < sweeps; ++k) sweep(level);
+    slide_pass(level);
     level.stretch_after_sweep = stretch();
     if (options_.validate == IsmValidation::levels) {
       for (int side = 0; side < 2; ++side) {

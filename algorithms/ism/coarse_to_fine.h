@@ -22,8 +22,9 @@
 // charts separately).
 //
 // WARNING (a deviation, on purpose for now): features are hard and paths stay where the
-// partition put them (their vertices keep their arc-length fraction), so a vertex moves
-// inside its patch only; the seed lets vertices cross paths and can treat features as
+// partition put them, so a patch vertex moves inside its patch and a path vertex slides
+// along its path only (the correspondence along each path is optimized, its place on
+// the surface is not); the seed lets vertices cross paths and can treat features as
 // soft (slide 13). Energies and line searches run in doubles; every split and accepted
 // move is certified exactly through `certify_region` (the validation layer, wired by
 // the pipeline): the changed triangles strictly counterclockwise in the chart, hence
@@ -62,6 +63,12 @@ struct CoarseToFineOptions {
   int line_evaluations = 9;  // golden-section evaluations per line search
   int final_sweeps = 4;      // global passes at full resolution
   int threads = 2;           // patches optimized at once in global passes (results do not depend on it)
+  // Path vertices slide along their paths (after each split of one, and once per level
+  // after its global passes): the correspondence along the paths is optimized instead
+  // of fixed by arc length. Off: the paths keep the tile layout's arc-length
+  // correspondence. (A slide pass in each of the four final passes lowered spot/391's
+  // stretch by 2 % more for 50 % more time.)
+  bool slide_path_vertices = true;
   // The validation layer: true when every triangle is strictly counterclockwise
   // (validation/chart_certificate.h). Unset: nothing is certified (steps_certified = 0).
   std::function<bool(const std::vector<std::array<Point_2, 3>>&)> certify_region;
@@ -71,6 +78,7 @@ struct CoarseToFineOptions {
 struct CoarseToFineLevel {
   std::size_t vertices_a = 0, vertices_b = 0;
   std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, repairs = 0;
+  std::size_t path_moves_accepted = 0;     // ... of the accepted moves, slides of path vertices
   std::size_t certification_failures = 0;  // steps the certificate refused (undone or repaired)
   std::size_t reembeddings = 0;     // patches whose mean-value re-embedding lowered the energy
   std::size_t patch_repairs = 0;    // splits repaired by re-embedding their patch (mean-value weights)
@@ -82,8 +90,11 @@ struct CoarseToFineResult {
   // By side and refined vertex: the position in its patch's chart (patch vertices;
   // network vertices sit on the chart's boundary, computed by the tile layout).
   std::array<std::vector<Point_2>, 2> chart;
+  // By side and path: each refined chain vertex's fraction along its path, for the
+  // tile layout (TileMapOptions::path_fractions).
+  std::array<std::vector<std::vector<double>>, 2> path_fractions;
   std::vector<CoarseToFineLevel> levels;  // one per global pass, the last at full resolution
-  std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0;
+  std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, path_moves_accepted = 0;
   std::size_t certification_failures = 0;  // steps the certificate refused (undone or repaired)
   std::size_t repairs = 0;                 // splits placed by kernel search or a patch re-embedding
   double stretch_unoptimized = 0;          // full resolution with the recorded places, no moves

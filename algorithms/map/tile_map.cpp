@@ -58,12 +58,21 @@ ExactSurfacePoint::InFace place_on_segment(const ExactSurfacePoint::InFace& u, c
 std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t path,
                                    const std::array<std::vector<ExactSurfacePoint::InFace>, 2>& refined_place,
                                    const std::array<const std::vector<Triangle>*, 2>& triangles,
-                                   const std::array<const Mesh*, 2>& original) {
+                                   const std::array<const Mesh*, 2>& original, const PathFractions* given) {
   std::array<std::vector<double>, 2> s;
   std::array<const std::vector<std::uint32_t>*, 2> chain{};
   for (int side = 0; side < 2; ++side) {
     chain[side] = &partition.side[side].path_vertices.at(path);
-    s[side] = arc_fractions(partition.side[side].refined, *chain[side]);
+    if (!given) {
+      s[side] = arc_fractions(partition.side[side].refined, *chain[side]);
+      continue;
+    }
+    s[side] = (*given)[static_cast<std::size_t>(side)].at(path);
+    if (s[side].size() != chain[side]->size())
+      throw PreconditionError("map_tiles: path " + std::to_string(path) + " of mesh " + (side == 0 ? "A" : "B") +
+                              " has " + std::to_string(chain[side]->size()) + " vertices but " +
+                              std::to_string(s[side].size()) + " fractions");
+    check_fractions(s[side]);
   }
   std::vector<PathSample> out;
   std::array<std::size_t, 2> next{0, 0};
@@ -315,12 +324,18 @@ std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint3
   if (!(total > 0)) throw PreconditionError("map_tiles: a path has zero length");
   for (double& x : s) x /= total;
   s.back() = 1.0;
+  check_fractions(s);
+  return s;
+}
+
+void check_fractions(const std::vector<double>& s) {
+  if (s.size() < 2 || s.front() != 0.0 || s.back() != 1.0)
+    throw PreconditionError("map_tiles: a path's fractions must run from exactly 0 to exactly 1");
   // Matching the two meshes' samples needs distinct fractions along each path, and a
   // tile that draws the path reversed uses 1 - s (rounded): distinct too.
   for (std::size_t k = 1; k < s.size(); ++k)
     if (!(s[k] > s[k - 1]) || !(1.0 - s[k] < 1.0 - s[k - 1]))
-      throw PreconditionError("map_tiles: a path has a step too short for its arc-length fractions");
-  return s;
+      throw PreconditionError("map_tiles: a path has a step too short for its fractions (or they do not increase)");
 }
 
 Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n) {
@@ -354,7 +369,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   }
   std::vector<std::vector<PathSample>> samples;
   for (std::size_t p = 0; p < partition.paths.size(); ++p)
-    samples.push_back(match_path(partition, p, refined_place, triangles, original));
+    samples.push_back(match_path(partition, p, refined_place, triangles, original, options.path_fractions));
 
   TileMapResult result;
   std::size_t cells = 0;

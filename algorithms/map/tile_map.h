@@ -21,6 +21,7 @@
 // are overlaid exactly and their cells added to one MapBuilder with the patch as tag.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,6 +45,10 @@ struct TileEmbeddingInput {
   const std::vector<Point_2>* boundary = nullptr;
 };
 
+// By side and path: the fraction of each vertex of the path's refined chain (0 first,
+// exactly 1 last, strictly increasing, and 1 - s strictly decreasing as rounded).
+using PathFractions = std::array<std::vector<std::vector<double>>, 2>;
+
 struct TileMapOptions {
   DiskMethod method = DiskMethod::eck;  // Kanai's harmonic map
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
@@ -63,6 +68,10 @@ struct TileMapOptions {
   // tiles are only checked to be strictly counterclockwise (and the final map by its
   // certificate).
   std::function<std::string(const Mesh&, const std::vector<Point_2>&)> certify_embedding;
+  // When set, where each path vertex sits along its path instead of its arc-length
+  // fraction (ISM slides path vertices along their paths): the boundary correspondence
+  // of both tiles of every path. Checked as PathFractions requires (PreconditionError).
+  const PathFractions* path_fractions = nullptr;
 };
 
 struct TileMapResult {
@@ -81,6 +90,8 @@ struct TileMapResult {
 // fractions, s or 1 - s as rounded, the two directions a side is drawn in), and the point at `fraction` of side k of an n-sided tile on the unit
 // circle (corner k at fraction 0).
 std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain);
+// PreconditionError unless s is what PathFractions requires of one path.
+void check_fractions(const std::vector<double>& s);
 Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n);
 
 // \pre partition.legal() (certified); original_a and original_b are the meshes it was computed on.

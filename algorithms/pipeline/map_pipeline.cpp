@@ -136,6 +136,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   c2f.metric = options.metric;
   c2f.validate = options.ism_validate;
   c2f.threads = options.threads;
+  c2f.slide_path_vertices = options.slide_path_vertices;
   c2f.certify_region = [](const std::vector<std::array<Point_2, 3>>& triangles) {
     return certify_chart_region(triangles).valid;
   };
@@ -152,12 +153,14 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   nlohmann::ordered_json recorded;
   recorded["method"] = "ism";
   recorded["metric"] = options.metric == IsmMetric::stretch ? "stretch" : "conformal";
+  recorded["path_vertices"] = options.slide_path_vertices ? "slide" : "fixed";
   recorded["features"] = pairs.size();
   recorded["inserted_features"] = partition.inserted_features;
   TileMapOptions tile_options = tile_options_of(options);
   tile_options.embed = [&optimized](const TileEmbeddingInput& in) {
     return chart_embedding(in, optimized.chart[static_cast<std::size_t>(in.side)]);
   };
+  tile_options.path_fractions = &optimized.path_fractions;
   report(options, "overlaying the optimized charts of " + std::to_string(partition.patches.size()) + " patches");
   try {
     TileMapResult tiles = map_tiles(partition, a, b, recorded.dump(), tile_options);

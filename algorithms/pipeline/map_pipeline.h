@@ -53,6 +53,7 @@ struct MapPipelineOptions {
   IsmValidation ism_validate = IsmValidation::every_step;  // ism: certify every split and move
   std::size_t max_cells = 10'000'000;                      // kanai: refuse larger maps
   int threads = 2;                                         // ism: patches optimized at once (same result for any count)
+  bool slide_path_vertices = true;                         // ism: path vertices slide along their paths
   std::function<void(const std::string&)> progress;        // one line per event, may be empty
 };
 

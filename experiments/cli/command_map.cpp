@@ -28,6 +28,7 @@ struct MapArgs {
   int threads = 2;
   std::string validate;  // empty: every-step for ism, end for kanai
   std::string metric = "stretch";
+  std::string path_vertices = "slide";
 };
 
 nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
@@ -37,6 +38,7 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
   const CoarseToFineResult& o = r.optimization;
   j["splits"] = o.splits;
   j["moves_accepted"] = o.moves_accepted;
+  j["path_moves_accepted"] = o.path_moves_accepted;
   j["moves_rejected"] = o.moves_rejected;
   j["steps_certified"] = o.steps_certified;
   j["certification_failures"] = o.certification_failures;
@@ -47,7 +49,8 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
   nlohmann::ordered_json levels = nlohmann::ordered_json::array();
   for (const CoarseToFineLevel& l : o.levels)
     levels.push_back({{"vertices_a", l.vertices_a}, {"vertices_b", l.vertices_b}, {"splits", l.splits},
-                      {"moves_accepted", l.moves_accepted}, {"moves_rejected", l.moves_rejected},
+                      {"moves_accepted", l.moves_accepted}, {"path_moves_accepted", l.path_moves_accepted},
+                      {"moves_rejected", l.moves_rejected},
                       {"steps_certified", l.steps_certified}, {"repairs", l.repairs},
                       {"stretch_before", l.stretch_before_sweep}, {"stretch_after", l.stretch_after_sweep}});
   j["levels"] = levels;
@@ -70,6 +73,7 @@ int run_map(const MapArgs& args) {
   options.validate = args.validate == "every-step" ? StepValidation::every_step : StepValidation::end;
   options.metric = args.metric == "conformal" ? IsmMetric::conformal : IsmMetric::stretch;
   options.threads = args.threads;
+  options.slide_path_vertices = args.path_vertices == "slide";
   options.ism_validate = args.validate == "end"      ? IsmValidation::end
                          : args.validate == "levels" ? IsmValidation::levels
                                                      : IsmValidation::every_step;
@@ -137,6 +141,10 @@ void add_map_command(CLI::App& app, Action& run) {
       ->capture_default_str()->check(CLI::IsMember({"ism", "kanai", "sphere"}));
   cmd->add_option("--metric", args->metric, "ism: the energy optimized, stretch (symmetric L2) or conformal")
       ->capture_default_str()->check(CLI::IsMember({"stretch", "conformal"}));
+  cmd->add_option("--path-vertices", args->path_vertices,
+                  "ism: path vertices slide along their paths to lower the energy (slide) or keep their "
+                  "arc-length fraction (fixed)")
+      ->capture_default_str()->check(CLI::IsMember({"slide", "fixed"}));
   add_feature_options(*cmd, args->features);
   cmd->add_option("--disk-method", args->disk_method, "tile embedding: eck, tutte, floater, harmonic, meanvalue, area")
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "algorithms/map/stretch.h"
+#include "algorithms/map/tile_map.h"
 #include "algorithms/morph/morph.h"
 #include "algorithms/partition/feature_input.h"
 #include "algorithms/pipeline/map_pipeline.h"
@@ -35,9 +36,10 @@ double stretch_of(const InterSurfaceMap& map) {
 }
 
 MapPipelineResult run(const Pair& p, MapMethod method, IsmValidation validate = IsmValidation::every_step,
-                      IsmMetric metric = IsmMetric::stretch, int threads = 2) {
+                      IsmMetric metric = IsmMetric::stretch, int threads = 2, bool slide = true) {
   MapPipelineOptions options;
   options.threads = threads;
+  options.slide_path_vertices = slide;
   options.method = method;
   options.ism_validate = validate;
   options.metric = metric;
@@ -65,6 +67,16 @@ void check_against_kanai(const Pair& p) {
   CHECK(ism_stretch < kanai_stretch);
   // Size: the mutual tessellation stays linear in the inputs.
   CHECK(ism.map.cell_count() <= 10 * (p.a.number_of_faces() + p.b.number_of_faces()));
+  // Path vertices slid along their paths, staying in order in both directions a side is
+  // drawn, and that lowered the stretch against the arc-length correspondence.
+  CHECK(o.path_moves_accepted > 0);
+  for (const auto& side : o.path_fractions)
+    for (const std::vector<double>& s : side) CHECK_NOTHROW(check_fractions(s));
+  const MapPipelineResult fixed = run(p, MapMethod::ism, IsmValidation::every_step, IsmMetric::stretch, 2, false);
+  REQUIRE(fixed.certificate.valid);
+  CHECK(fixed.ism->optimization.path_moves_accepted == 0);
+  INFO("sliding " << ism_stretch << ", fixed " << stretch_of(fixed.map));
+  CHECK(ism_stretch < stretch_of(fixed.map));
   // Hard features: each feature's node is its vertex on both meshes.
   REQUIRE(ism.map.has_partition);
   for (std::size_t f = 0; f < p.features.size(); ++f) {

@@ -4,6 +4,8 @@
 // and whose morph end frames reproduce both inputs.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "algorithms/map/tile_map.h"
 #include "algorithms/morph/morph.h"
 #include "algorithms/partition/consistent_partition.h"
@@ -105,6 +107,48 @@ TEST_CASE("each tile embedding goes through the validation layer before its over
   options.certify_embedding = [](const Mesh&, const std::vector<Point_2>&) { return std::string("refused by the test"); };
   REQUIRE_THROWS_WITH(map_tiles(partition, a, b, "{}", options),
                       Catch::Contains("patch 0 on mesh A does not certify: refused by the test"));
+}
+
+TEST_CASE("tile maps take given path fractions: arc length reproduces the map, others move it, bad ones are refused",
+          "[tile_map]") {
+  const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off")), b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
+  const FeaturePairs pairs{{0, 0}, {10, 10}, {50, 50}, {100, 100}, {150, 150}};
+  PartitionOptions partition_options;
+  partition_options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+  const MeshPartition partition = partition_consistently(a, b, pairs, partition_options);
+  REQUIRE(partition.legal());
+  PathFractions fractions;
+  for (int side = 0; side < 2; ++side)
+    for (const std::vector<std::uint32_t>& chain : partition.side[side].path_vertices)
+      fractions[static_cast<std::size_t>(side)].push_back(arc_fractions(partition.side[side].refined, chain));
+  TileMapOptions options;
+  options.path_fractions = &fractions;
+  const std::string reference = format_map(map_tiles(partition, a, b, "{}").map);
+  CHECK(format_map(map_tiles(partition, a, b, "{}", options).map) == reference);
+  // Squeezing A's path vertices towards the start of their paths changes the boundary
+  // correspondence, and the map still certifies.
+  PathFractions squeezed = fractions;
+  std::size_t moved = 0;
+  for (std::vector<double>& s : squeezed[0])
+    for (std::size_t k = 1; k + 1 < s.size(); ++k, ++moved) s[k] = s[k] * s[k];
+  REQUIRE(moved > 0);
+  options.path_fractions = &squeezed;
+  const TileMapResult other = map_tiles(partition, a, b, "{}", options);
+  CHECK(format_map(other.map) != reference);
+  CHECK(certify_map(other.map).valid);
+  // Fractions out of order, not ending at exactly 1, or one too few are refused.
+  PathFractions bad = fractions;
+  std::vector<double>& s = bad[1].front();
+  REQUIRE(s.size() >= 3);
+  std::swap(s[1], s[2]);
+  options.path_fractions = &bad;
+  REQUIRE_THROWS_WITH(map_tiles(partition, a, b, "{}", options), Catch::Contains("do not increase"));
+  bad = fractions;
+  bad[1].front().back() = std::nextafter(1.0, 0.0);
+  REQUIRE_THROWS_WITH(map_tiles(partition, a, b, "{}", options), Catch::Contains("exactly 0 to exactly 1"));
+  bad = fractions;
+  bad[0].back().pop_back();
+  REQUIRE_THROWS_WITH(map_tiles(partition, a, b, "{}", options), Catch::Contains("fractions"));
 }
 
 TEST_CASE("tile maps certify on shared pairs: genus 0, genus 1, genus 2, boundary", "[tile_map]") {
