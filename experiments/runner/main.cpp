@@ -1,14 +1,19 @@
-// ism_experiments MANIFEST --out DIR [--json] [--shared DIR]: for every mesh pair of the
+// ism_experiments MANIFEST --out DIR [--json] [--shared DIR] [--only NAME | --assemble
+// DIR] [--list]: for every mesh pair of the
 // manifest, build a map (algorithms/pipeline/map_pipeline.h), certify it exactly, measure
 // its symmetric L2 stretch, and write DIR/results.csv, DIR/results.md (deterministic),
 // DIR/results.json (the rows with the build and machine that made them) and
-// DIR/timings.csv (per-stage seconds). See docs/experiments.md.
+// DIR/timings.csv (per-stage seconds). `--only` runs one pair and `--assemble` builds the
+// tables from such runs, byte for byte those of one run (experiments/workflow/Snakefile
+// runs one job per pair). See docs/experiments.md.
 //
 // Exit status: 0 when every pair is certified, 1 when a pair failed or was not
 // certified (the run goes on and records it), 2 for an unusable manifest or --out.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "algorithms/map/stretch.h"
@@ -19,6 +24,7 @@
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/results.h"
 #include "kernel/error.h"
+#include "kernel/io/read_file.h"
 #include "kernel/io/write_mesh.h"
 #include "kernel/mesh_hash.h"
 #include "kernel/stopwatch.h"
@@ -138,8 +144,49 @@ std::string cell(const Json& value) {
   return value.dump();  // integers and booleans
 }
 
-int run(const std::string& manifest, const std::string& out, const std::string& shared, bool json) {
-  const std::vector<PairSpec> pairs = read_manifest(manifest, shared);
+// What a run writes for one pair: its row, its timing rows and whether it certified.
+struct Recorded {
+  Json row;
+  std::vector<std::vector<std::string>> timings;  // name, stage, seconds
+  bool certified = false;
+};
+
+Recorded record_pair(const PairSpec& pair) {
+  const PairResult result = run_pair(pair);
+  Recorded out{result.row, {}, result.certified};
+  for (const auto& [stage, seconds] : result.seconds) out.timings.push_back({pair.name, stage, exact_decimal(seconds)});
+  return out;
+}
+
+// A pair's row and timings from the folder a run with --only wrote (the workflow's jobs).
+Recorded read_recorded(const PairSpec& pair, const std::filesystem::path& dir) {
+  const std::string json_path = (dir / "results.json").string(), timings_path = (dir / "timings.csv").string();
+  Json record;
+  try {
+    record = Json::parse(io::read_file(json_path, "results.json"));
+  } catch (const Json::exception& e) {
+    throw InputError(json_path, std::string("is not a results.json: ") + e.what());
+  }
+  if (!record.contains("rows") || !record["rows"].is_array() || record["rows"].size() != 1 ||
+      record["rows"][0].value("name", Json()) != pair.name)
+    throw InputError(json_path, "does not hold exactly the row of pair " + pair.name);
+  Recorded out;
+  out.row = record["rows"][0];
+  out.row.erase("provenance");
+  out.certified = out.row.value("certified", Json()) == true;
+  std::istringstream lines(io::read_file(timings_path, "timings.csv"));
+  std::string line;
+  std::getline(lines, line);  // header
+  while (std::getline(lines, line)) {
+    const std::size_t last = line.rfind(','), middle = last == std::string::npos ? last : line.rfind(',', last - 1);
+    if (middle == std::string::npos) throw InputError(timings_path, "has a line that is not name,stage,seconds");
+    out.timings.push_back({line.substr(0, middle), line.substr(middle + 1, last - middle - 1), line.substr(last + 1)});
+  }
+  return out;
+}
+
+int write_results(const std::string& manifest, const std::string& out, std::size_t pairs,
+                  const std::vector<Recorded>& recorded, bool json) {
   std::error_code error;
   std::filesystem::create_directories(out, error);
   if (!std::filesystem::is_directory(out)) throw InputError(out, "cannot create the output folder");
@@ -147,18 +194,13 @@ int run(const std::string& manifest, const std::string& out, const std::string& 
   Table timings{{"name", "stage", "seconds"}, {}};
   Json rows = Json::array();
   std::size_t certified = 0;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const PairSpec& pair = pairs[i];
-    std::cerr << "experiments: [" << i + 1 << "/" << pairs.size() << "] " << pair.name << " (" << pair.method
-              << ", line " << pair.line << ")\n";
-    const PairResult result = run_pair(pair);
+  for (const Recorded& r : recorded) {
     std::vector<std::string> cells;
-    for (const std::string& column : columns) cells.push_back(cell(result.row[column]));
+    for (const std::string& column : columns) cells.push_back(cell(r.row.value(column, Json())));
     table.rows.push_back(std::move(cells));
-    for (const auto& [stage, seconds] : result.seconds) timings.rows.push_back({pair.name, stage, exact_decimal(seconds)});
-    certified += result.certified;
-    std::cerr << "experiments: " << pair.name << ": " << result.row["status"].get<std::string>() << "\n";
-    rows.push_back(result.row);
+    timings.rows.insert(timings.rows.end(), r.timings.begin(), r.timings.end());
+    certified += r.certified;
+    rows.push_back(r.row);
   }
   const std::filesystem::path dir(out);
   write_text((dir / "results.csv").string(), to_csv(table));
@@ -179,17 +221,48 @@ int run(const std::string& manifest, const std::string& out, const std::string& 
   if (json) {
     Json j;
     j["manifest"] = manifest;
-    j["pairs"] = pairs.size();
+    j["pairs"] = pairs;
     j["certified"] = certified;
     j["results"] = {(dir / "results.csv").string(), (dir / "results.md").string(), (dir / "results.json").string()};
     j["timings"] = (dir / "timings.csv").string();
     j["rows"] = rows;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << certified << " of " << pairs.size() << " pairs certified; wrote " << (dir / "results.csv").string()
+    std::cout << certified << " of " << pairs << " pairs certified; wrote " << (dir / "results.csv").string()
               << ", results.md, results.json and timings.csv\n";
   }
-  return certified == pairs.size() ? 0 : 1;
+  return certified == pairs ? 0 : 1;
+}
+
+struct RunOptions {
+  std::string manifest, out, shared, only, assemble;
+  bool json = false, list = false;
+};
+
+int run(const RunOptions& o) {
+  std::vector<PairSpec> pairs = read_manifest(o.manifest, o.shared);
+  if (o.list) {
+    for (const PairSpec& pair : pairs) std::cout << pair.name << "\n";
+    return 0;
+  }
+  if (!o.only.empty()) {
+    const auto it = std::find_if(pairs.begin(), pairs.end(), [&](const PairSpec& p) { return p.name == o.only; });
+    if (it == pairs.end()) throw InputError(o.manifest, "has no pair named " + o.only);
+    pairs = {*it};
+  }
+  std::vector<Recorded> recorded;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const PairSpec& pair = pairs[i];
+    if (!o.assemble.empty()) {
+      recorded.push_back(read_recorded(pair, std::filesystem::path(o.assemble) / pair.name));
+      continue;
+    }
+    std::cerr << "experiments: [" << i + 1 << "/" << pairs.size() << "] " << pair.name << " (" << pair.method
+              << ", line " << pair.line << ")\n";
+    recorded.push_back(record_pair(pair));
+    std::cerr << "experiments: " << pair.name << ": " << recorded.back().row["status"].get<std::string>() << "\n";
+  }
+  return write_results(o.manifest, o.out, pairs.size(), recorded, o.json);
 }
 
 }  // namespace
@@ -197,21 +270,28 @@ int run(const std::string& manifest, const std::string& out, const std::string& 
 
 int main(int argc, char** argv) {
   CLI::App app{"ism_experiments: build, certify and measure maps for every pair of a manifest"};
-  std::string manifest, out, shared = ISM_SHARED_DIR;
-  bool json = false;
-  app.add_option("MANIFEST", manifest, "pairs, one per line (docs/experiments.md)")->required();
-  app.add_option("--out", out, "folder for results.csv, results.md, results.json and timings.csv")->required();
-  app.add_option("--shared", shared, "the shared data folder that 'shared:' paths name")->capture_default_str();
-  app.add_flag("--json", json, "print the rows as one JSON object");
+  ism::experiments::RunOptions o;
+  o.shared = ISM_SHARED_DIR;
+  app.add_option("MANIFEST", o.manifest, "pairs, one per line (docs/experiments.md)")->required();
+  app.add_option("--out", o.out, "folder for results.csv, results.md, results.json and timings.csv (required unless --list)");
+  app.add_option("--shared", o.shared, "the shared data folder that 'shared:' paths name")->capture_default_str();
+  app.add_flag("--json", o.json, "print the rows as one JSON object");
+  app.add_flag("--list", o.list, "print the names of the manifest's pairs, one per line, and stop");
+  auto* only = app.add_option("--only", o.only, "run only the pair of this name (one job of a workflow)");
+  app.add_option("--assemble", o.assemble,
+                 "run nothing: build the tables from DIR/NAME/results.json and timings.csv that runs with --only "
+                 "wrote for every pair, in manifest order (experiments/workflow/Snakefile)")
+      ->excludes(only);
   try {
     app.parse(argc, argv);
+    if (!o.list && o.out.empty()) throw CLI::RequiredError("--out");
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "error: " << e.what() << " (see ism_experiments --help)\n";
     return 2;
   }
   try {
-    return ism::experiments::run(manifest, out, shared, json);
+    return ism::experiments::run(o);
   } catch (const ism::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
