@@ -25,6 +25,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(TinyGLTF 2.7 REQUIRED)
+find_package(PNG REQUIRED)
 
 # Real meshes for tests and benchmarks live beside the checkout, never in it.
 set(ISM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with data/meshes and papers")

@@ -1,6 +1,12 @@
 # experiments: the `ism` command-line driver, benchmarks and experiment runners.
 # Nothing here feeds back into the libraries.
 
+# Pictures of maps and morphs (ism picture, the demo): a small software rasterizer.
+add_library(ism_picture STATIC
+  picture/render_mesh.cpp
+  picture/map_picture.cpp
+)
+target_link_libraries(ism_picture PUBLIC ism_pipeline PRIVATE ism_warnings)
 
 add_executable(ism
   cli/main.cpp
@@ -18,8 +24,9 @@ add_executable(ism
   cli/command_transfer.cpp
   cli/command_convert.cpp
   cli/command_space.cpp
+  cli/command_picture.cpp
 )
-target_link_libraries(ism PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
+target_link_libraries(ism PRIVATE ism_pipeline ism_picture CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.
 set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

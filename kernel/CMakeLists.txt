@@ -16,6 +16,7 @@ add_library(ism_kernel STATIC
   io/read_mesh.cpp
   io/write_mesh.cpp
   io/write_gltf_morph.cpp
+  io/write_png.cpp
   io/read_obj.cpp
   io/read_off.cpp
   io/read_ply.cpp
@@ -24,4 +25,4 @@ add_library(ism_kernel STATIC
   io/text_scanner.cpp
 )
 target_include_directories(ism_kernel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ism_kernel PUBLIC CGAL::CGAL PRIVATE TinyGLTF::TinyGLTF ism_warnings)
+target_link_libraries(ism_kernel PUBLIC CGAL::CGAL PRIVATE TinyGLTF::TinyGLTF PNG::PNG ism_warnings)

@@ -14,6 +14,8 @@ packages=(
   libcli11-dev                            # command-line parsing with --help for every subcommand
   nlohmann-json3-dev                      # --json output and the experiment manifests
   libtinygltf-dev                         # morphs as one glTF 2.0 file with morph targets (ism morph --gltf)
+  libpng-dev                              # ism picture: a PNG of a map and its morph
+  snakemake                               # experiments/workflow: one job per pair, locally or on a cluster
 )
 
 missing=()

@@ -30,8 +30,9 @@ add_executable(ism_tests
   algorithms/morph/test_morph.cpp
   algorithms/morph/test_vertex_paths.cpp
   algorithms/morph/test_shape_space.cpp
+  experiments/test_map_picture.cpp
 )
-target_link_libraries(ism_tests PRIVATE ism_pipeline TinyGLTF::TinyGLTF Catch2::Catch2WithMain ism_warnings)
+target_link_libraries(ism_tests PRIVATE ism_pipeline ism_picture TinyGLTF::TinyGLTF PNG::PNG Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
   ISM_SHARED_DIR="${ISM_SHARED_DIR}"
   ISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -72,10 +73,22 @@ add_test(NAME cli.overlay
 add_test(NAME cli.partition
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partition.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.picture
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/picture.sh $<TARGET_FILE:ism> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.map
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 if(TARGET ism_experiments)
   add_test(NAME cli.experiments
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiments.sh $<TARGET_FILE:ism_experiments> ${ISM_SHARED_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/data/meshes)
+  # The Snakemake workflow (scripts/install-deps.sh installs Debian's snakemake).
+  find_program(SNAKEMAKE snakemake)
+  if(SNAKEMAKE)
+    add_test(NAME cli.workflow
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/workflow.sh $<TARGET_FILE:ism_experiments> ${ISM_SHARED_DIR}
+              ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/data/meshes
+              ${PROJECT_SOURCE_DIR}/experiments/workflow/Snakefile ${PROJECT_SOURCE_DIR}/experiments/pairs.manifest)
+  else()
+    message(WARNING "snakemake not found: the workflow test cli.workflow is not built (run scripts/install-deps.sh)")
+  endif()
 endif()

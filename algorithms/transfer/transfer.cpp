@@ -59,7 +59,9 @@ std::vector<double> vertex_normals(const MapMesh& mesh) {
   return n;
 }
 
-std::vector<double> position_colors(const MapMesh& mesh) {
+std::vector<double> position_colors(const MapMesh& mesh) { return position_colors(mesh, mesh.points); }
+
+std::vector<double> position_colors(const MapMesh& mesh, const std::vector<Point_3>& points) {
   std::array<double, 3> low{0, 0, 0}, high{0, 0, 0};
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
     for (int c = 0; c < 3; ++c) {
@@ -68,8 +70,8 @@ std::vector<double> position_colors(const MapMesh& mesh) {
       high[c] = v == 0 ? x : std::max(high[c], x);
     }
   std::vector<double> colors;
-  colors.reserve(3 * mesh.points.size());
-  for (const Point_3& p : mesh.points)
+  colors.reserve(3 * points.size());
+  for (const Point_3& p : points)
     for (int c = 0; c < 3; ++c) colors.push_back(high[c] > low[c] ? (p[c] - low[c]) / (high[c] - low[c]) : 0.5);
   return colors;
 }

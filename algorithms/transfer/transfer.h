@@ -28,5 +28,8 @@ std::vector<double> vertex_normals(const MapMesh& mesh);
 // Each coordinate scaled to [0, 1] over the mesh's bounding box, 3 numbers per vertex:
 // the usual "position as colour" that makes a correspondence visible.
 std::vector<double> position_colors(const MapMesh& mesh);
+// The same colours of other points (e.g. points on the mesh that are not vertices),
+// still scaled over the mesh's bounding box.
+std::vector<double> position_colors(const MapMesh& mesh, const std::vector<Point_3>& points);
 
 }  // namespace ism

@@ -22,5 +22,6 @@ void add_transfer_command(CLI::App& app, Action& run);
 void add_convert_command(CLI::App& app, Action& run);
 void add_space_command(CLI::App& app, Action& run);
 void add_blend_command(CLI::App& app, Action& run);
+void add_picture_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli
