@@ -45,11 +45,13 @@ add_executable(ism_experiments
   runner/landmark_error.cpp
   runner/provenance.cpp
   runner/results.cpp
+  runner/plots.cpp
 )
 add_dependencies(ism_experiments ism_version_header)
 target_include_directories(ism_experiments PRIVATE ${ISM_GENERATED_DIR})
 target_link_libraries(ism_experiments PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
-target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                          ISM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/experiments/plots/plot_results.py")
 set_target_properties(ism_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Benchmarks (Google Benchmark): ratios against CGAL measured in one run.

@@ -16,6 +16,7 @@ packages=(
   libtinygltf-dev                         # morphs as one glTF 2.0 file with morph targets (ism morph --gltf)
   libpng-dev                              # ism picture: a PNG of a map and its morph
   snakemake                               # experiments/workflow: one job per pair, locally or on a cluster
+  python3-matplotlib                      # experiments/plots: the runner's plots of a results table
 )
 
 missing=()

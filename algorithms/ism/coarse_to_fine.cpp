@@ -326,12 +326,22 @@ class Drawing {
 
   // Applies the next vertex split; the new vertex, if a patch vertex, at its place, if a
   // path vertex, at its recorded fraction of the path edge it splits.
-  std::uint32_t split(const VertexSplit& vs) {
+  // With `snap`, a path vertex that lands a hair from a vertex of the other mesh on the
+  // path (split_fraction can reproduce a partner's fraction but for the last bits) is
+  // put exactly on it: two points a few ulps apart on a side round to one chart point,
+  // or to one 1 - s, and the tile layout could not tell them apart.
+  std::uint32_t split(const VertexSplit& vs, bool snap) {
     const std::uint32_t u = vs.removed;
     if (is_patch_vertex(u)) chart_[u] = place_position(vs.place);  // on the coarser level, before the split
     if (vertex_path_[u] >= 0) {
       const std::size_t path = static_cast<std::size_t>(vertex_path_[u]);
-      set_fraction(u, split_fraction(u));
+      double f = split_fraction(u);
+      if (snap && other_) {
+        const auto [lo, hi] = slide_range(u);
+        for (const double q : other_->fractions_on_path(static_cast<std::uint32_t>(path), lo, hi))
+          if (std::abs(f - q) <= 1e-9 * (hi - lo)) f = q;
+      }
+      set_fraction(u, f);
       alive_on_path_[path].insert({fraction_[u], u});
       alive_index_[path].insert(chain_index_[u]);
     }
@@ -801,7 +811,7 @@ class CoarseToFine {
   // A split is always made valid: placement, then kernel search, then re-embedding.
   void split(int side, const VertexSplit& vs, CoarseToFineLevel& level) {
     Drawing& d = *drawing_[side];
-    const std::uint32_t u = d.split(vs);
+    const std::uint32_t u = d.split(vs, options_.slide_path_vertices);
     if (d.vertex_path(u) >= 0) drawing_[1 - side]->other_added_path_point(static_cast<std::uint32_t>(d.vertex_path(u)));
     ++level.splits;
     if (!valid_star(side, u, level)) {
@@ -853,8 +863,11 @@ class CoarseToFine {
       }
     }
     if (!optimize_) return;
+    // A new path vertex is not slid here: until its partner on the other mesh is split
+    // too the two levels differ, and a slide made then is a drift the later passes do
+    // not fully undo (a mesh mapped onto itself ended at stretch 1.00006 instead of the
+    // identity; cat/horse from 6 landmarks gained 3 % of stretch from it).
     if (d.is_patch_vertex(u)) optimize_vertex(side, u, level);
-    else if (d.vertex_path(u) >= 0) optimize_path_vertex(side, u, level);
     // Then its neighbours. A path vertex appears at its final place on the chart's
     // boundary, possibly far from the vertex it was collapsed into: its faces can be
     // badly shaped, so its two-ring is relaxed twice.
@@ -1265,7 +1278,9 @@ class CoarseToFine {
     }
     // Kept only strictly inside the range, as rounded in both directions a side is drawn.
     const bool ordered = lo < best && best < hi && 1.0 - best < 1.0 - lo && 1.0 - best > 1.0 - hi;
-    if (!(best_energy < start_energy) || !ordered) {
+    // A gain within rounding noise is none: on a map that is already an isometry along
+    // the path (a mesh onto itself), the exact minimum stays where it is.
+    if (!(best_energy < start_energy - 1e-12 * std::abs(start_energy)) || !ordered) {
       energy_at(start);
       return;
     }

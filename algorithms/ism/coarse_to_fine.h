@@ -63,9 +63,9 @@ struct CoarseToFineOptions {
   int line_evaluations = 9;  // golden-section evaluations per line search
   int final_sweeps = 4;      // global passes at full resolution
   int threads = 2;           // patches optimized at once in global passes (results do not depend on it)
-  // Path vertices slide along their paths (after each split of one, and once per level
-  // after its global passes): the correspondence along the paths is optimized instead
-  // of fixed by arc length. Off: the paths keep the tile layout's arc-length
+  // Path vertices slide along their paths (once per level, after its global passes,
+  // and to repair a split): the correspondence along the paths is optimized instead of
+  // fixed by arc length. Off: the paths keep the tile layout's arc-length
   // correspondence. (A slide pass in each of the four final passes lowered spot/391's
   // stretch by 2 % more for 50 % more time.)
   bool slide_path_vertices = true;

@@ -21,6 +21,7 @@
 #include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/runner/landmark_error.h"
 #include "experiments/runner/manifest.h"
+#include "experiments/runner/plots.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/results.h"
 #include "kernel/error.h"
@@ -236,7 +237,7 @@ int write_results(const std::string& manifest, const std::string& out, std::size
 
 struct RunOptions {
   std::string manifest, out, shared, only, assemble;
-  bool json = false, list = false;
+  bool json = false, list = false, plots = true;
 };
 
 int run(const RunOptions& o) {
@@ -262,7 +263,10 @@ int run(const RunOptions& o) {
     recorded.push_back(record_pair(pair));
     std::cerr << "experiments: " << pair.name << ": " << recorded.back().row["status"].get<std::string>() << "\n";
   }
-  return write_results(o.manifest, o.out, pairs.size(), recorded, o.json);
+  const int status = write_results(o.manifest, o.out, pairs.size(), recorded, o.json);
+  // One pair's job in a workflow draws nothing: its table is assembled later.
+  if (o.plots && o.only.empty()) draw_plots(o.out);
+  return status;
 }
 
 }  // namespace
@@ -276,6 +280,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "folder for results.csv, results.md, results.json and timings.csv (required unless --list)");
   app.add_option("--shared", o.shared, "the shared data folder that 'shared:' paths name")->capture_default_str();
   app.add_flag("--json", o.json, "print the rows as one JSON object");
+  app.add_flag("!--no-plots", o.plots, "do not draw DIR/plots/*.png (drawn when python3 with matplotlib is installed)");
   app.add_flag("--list", o.list, "print the names of the manifest's pairs, one per line, and stop");
   auto* only = app.add_option("--only", o.only, "run only the pair of this name (one job of a workflow)");
   app.add_option("--assemble", o.assemble,

@@ -55,6 +55,19 @@ check; [ "$(column file_hash_a | awk '$1 == "sphere_self" { print $2 }')" = "$(c
   column file_hash_a | awk '{ if (length($2) != 16 || $2 !~ /^[0-9a-f]+$/) exit 1 }' || fail "file hashes: $(column file_hash_a)"
 check; grep '^nefertiti_blob,' "$tmp/one/results.csv" | grep -q '"{""method"":""kanai""' || fail "the options of the map are not in its row"
 check; ! grep -qi seconds "$tmp/one/results.csv" || fail "results.csv holds timings"
+# Plots: four 640 x 480 PNGs when python3 with matplotlib is installed, else a note.
+if python3 -c 'import matplotlib' 2>/dev/null || /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  for plot in time_vs_faces stretch landmark_error success_by_genus; do
+    file=$tmp/one/plots/$plot.png
+    check; [ "$(od -An -tx1 -N8 "$file" 2>/dev/null | tr -d ' ')" = "89504e470d0a1a0a" ] &&
+      [ "$(be32 "$file" 16)" -eq 640 ] && [ "$(be32 "$file" 20)" -eq 480 ] || fail "$plot.png is not a 640 x 480 PNG"
+  done
+else
+  check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/three" --shared "$shared" 2>&1 >/dev/null |
+    grep -q '^experiments: plots skipped: ' || fail "no note that the plots were skipped"
+fi
+check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/plain" --shared "$shared" --no-plots >/dev/null 2>&1
+[ -s "$tmp/plain/results.csv" ] && [ ! -e "$tmp/plain/plots" ] || fail "--no-plots drew plots"
 
 expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exit 2
   check

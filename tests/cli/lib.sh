@@ -10,3 +10,6 @@ finish() {
   echo "$((checked - failures)) passed, $failures failed"
   [ "$failures" -eq 0 ]
 }
+# The big-endian 32-bit number at byte offset $2 of file $1 (a PNG's width is at 16,
+# its height at 20).
+be32() { od -An -tu1 -j "$2" -N4 "$1" | awk '{ print (($1 * 256 + $2) * 256 + $3) * 256 + $4 }'; }

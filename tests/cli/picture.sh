@@ -7,8 +7,6 @@ ism=$1
 data=$2  # tests/data
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 map=$data/fuzz/octahedra.ismap
-# The big-endian 32-bit number at byte offset $2 of file $1.
-be32() { od -An -tu1 -j "$2" -N4 "$1" | awk '{ print (($1 * 256 + $2) * 256 + $3) * 256 + $4 }'; }
 
 check; "$ism" picture --help >/dev/null || fail "--help"
 check; "$ism" picture "$map" --out "$tmp/one.png" --panel 48 >/dev/null 2>&1 || fail "picture exit $?"
