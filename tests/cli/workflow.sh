@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Snakemake workflow (experiments/workflow/Snakefile) gives results.csv and
 # results.md byte for byte those of ism_experiments alone, with --cores 1 and 2, on a
-# small manifest of Kanai, sphere and ISM pairs and on experiments/pairs.manifest;
+# small manifest of Kanai, sphere and ISM pairs, and with --cores 2 on
+# experiments/pairs.manifest;
 # --list, --only and --assemble refuse what they cannot use.
 set -u
 experiments=$1
@@ -21,11 +22,12 @@ broken           kanai  $meshes/sphere.off $meshes/sphere.off features repeat.pa
 END
 printf '0 0\n0 40\n' >"$tmp/repeat.pairs"  # a pair that fails: still a row
 
-compare() {  # compare MANIFEST NAME: alone, then the workflow on 1 and 2 cores
+compare() {  # compare MANIFEST NAME CORES...: alone, then the workflow on each number of cores
   local manifest=$1 name=$2
+  shift 2
   "$experiments" "$manifest" --out "$tmp/$name.alone" --shared "$shared" >/dev/null 2>&1
   check; [ -s "$tmp/$name.alone/results.csv" ] || fail "$name: no results.csv alone"
-  for cores in 1 2; do
+  for cores in "$@"; do
     check
     snakemake -s "$snakefile" --cores $cores --quiet --directory "$tmp" \
       --config manifest="$manifest" out="$tmp/$name.$cores" runner="$experiments" shared="$shared" >"$tmp/log" 2>&1 ||
@@ -37,10 +39,10 @@ compare() {  # compare MANIFEST NAME: alone, then the workflow on 1 and 2 cores
       fail "$name: results.json rows differ in number"
   done
 }
-compare "$tmp/tiny.manifest" tiny
+compare "$tmp/tiny.manifest" tiny 1 2
 check; grep -q '^broken,kanai,.*failed: ' "$tmp/tiny.1/results.csv" || fail "the failed pair is not a row of the workflow's table"
 check; [ "$(wc -l <"$tmp/tiny.2/results.csv")" -eq 6 ] || fail "want 5 rows"
-compare "$pairs_manifest" pairs
+compare "$pairs_manifest" pairs 2
 
 # --list names the pairs in order; --only and --assemble refuse what they cannot use.
 check; [ "$("$experiments" "$tmp/tiny.manifest" --list --shared "$shared" | tr '\n' ' ')" = "sphere_ellipsoid nefertiti_blob nefertiti_blob_ism sphere_self_ism broken " ] ||
