@@ -739,6 +739,7 @@ class CoarseToFine {
     stamp_.assign(2, {});
     for (int s = 0; s < 2; ++s) stamp_[s].assign(simplified[s].pm.faces.size(), 0);
     query_.assign(frames_.size(), 0);
+    colour_paths();
   }
 
   CoarseToFineResult run() {
@@ -1319,13 +1320,52 @@ class CoarseToFine {
     return false;
   }
 
-  // Every alive path vertex of A, then of B, in increasing id, on one thread (a slide
-  // changes the drawings of two patches on both meshes); once per level.
+  // Every alive path vertex of A, then of B, path by path in the classes of
+  // colour_paths (a slide changes the drawings of two patches on both meshes), each
+  // path's in increasing id; once per level.
   void slide_pass(CoarseToFineLevel& level) {
     for (int side = 0; side < 2; ++side) {
       const Drawing& d = *drawing_[side];
+      std::vector<std::vector<std::uint32_t>> by_path(path_patches_.size());
       for (std::uint32_t v = 0; v < d.charts().size(); ++v)
-        if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) optimize_path_vertex(side, v, level);
+        if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) by_path[static_cast<std::size_t>(d.vertex_path(v))].push_back(v);
+      for (const std::vector<std::uint32_t>& paths : path_classes_)
+        run_jobs(paths.size(), level, [&](std::size_t i, CoarseToFineLevel& part) {
+          for (const std::uint32_t v : by_path[paths[i]]) optimize_path_vertex(side, v, part);
+        });
+    }
+  }
+
+  // Paths in classes whose members bound no common patch, in increasing path id, each
+  // class in increasing id (greedy colouring): a slide reads and writes only the two
+  // patches of its path on both meshes, so the paths of one class slide at once and
+  // the map does not depend on the thread count.
+  void colour_paths() {
+    std::size_t paths = 0;
+    for (const PatchFrame& frame : frames_)
+      for (const std::uint32_t path : frame.path) paths = std::max<std::size_t>(paths, path + 1);
+    path_patches_.assign(paths, {});
+    for (std::size_t p = 0; p < frames_.size(); ++p)
+      for (const std::uint32_t path : frames_[p].path) path_patches_[path].push_back(static_cast<int>(p));
+    std::vector<int> colour_of(paths, -1);
+    std::vector<std::vector<char>> patch_has_colour(frames_.size());
+    for (std::size_t path = 0; path < paths; ++path) {
+      int colour = 0;
+      for (;; ++colour) {
+        bool free = true;
+        for (const int p : path_patches_[path])
+          free = free && !(static_cast<std::size_t>(colour) < patch_has_colour[static_cast<std::size_t>(p)].size() &&
+                           patch_has_colour[static_cast<std::size_t>(p)][static_cast<std::size_t>(colour)]);
+        if (free) break;
+      }
+      colour_of[path] = colour;
+      for (const int p : path_patches_[path]) {
+        std::vector<char>& has = patch_has_colour[static_cast<std::size_t>(p)];
+        if (has.size() <= static_cast<std::size_t>(colour)) has.resize(static_cast<std::size_t>(colour) + 1, 0);
+        has[static_cast<std::size_t>(colour)] = 1;
+      }
+      if (path_classes_.size() <= static_cast<std::size_t>(colour)) path_classes_.resize(static_cast<std::size_t>(colour) + 1);
+      path_classes_[static_cast<std::size_t>(colour)].push_back(static_cast<std::uint32_t>(path));
     }
   }
 
@@ -1359,14 +1399,22 @@ class CoarseToFine {
   // patch's vertices, faces and counters.
   template <class Work>
   void for_each_patch(CoarseToFineLevel& level, Work&& work) {
-    const std::size_t patches = frames_.size();
+    run_jobs(frames_.size(), level, [&](std::size_t p, CoarseToFineLevel& part) { work(static_cast<int>(p), part); });
+  }
+
+  // Runs work(job, counts) for jobs 0 .. n - 1 on up to options_.threads threads, each
+  // job's counts added to `level` in job order; the first failing job's exception is
+  // rethrown. \pre jobs touch disjoint data.
+  template <class Work>
+  void run_jobs(std::size_t patches, CoarseToFineLevel& level, Work&& work) {
+    if (patches == 0) return;
     std::vector<CoarseToFineLevel> parts(patches);
     std::vector<std::exception_ptr> errors(patches);
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
       for (std::size_t p = next++; p < patches; p = next++) {
         try {
-          work(static_cast<int>(p), parts[p]);
+          work(p, parts[p]);
         } catch (...) {
           errors[p] = std::current_exception();
         }
@@ -1429,6 +1477,8 @@ class CoarseToFine {
   bool optimize_;
   std::vector<PatchFrame> frames_;
   std::array<std::optional<Drawing>, 2> drawing_;
+  std::vector<std::vector<int>> path_patches_;             // by path: the patches it bounds
+  std::vector<std::vector<std::uint32_t>> path_classes_;  // colour_paths
   std::vector<std::vector<std::uint32_t>> stamp_;
   std::vector<std::uint32_t> query_;  // by patch
   CoarseToFineResult result_;
