@@ -158,6 +158,14 @@ struct Box {
   void grow(const Box& b) { x0 = std::min(x0, b.x0), x1 = std::max(x1, b.x1), y0 = std::min(y0, b.y0), y1 = std::max(y1, b.y1); }
 };
 
+// Fraction f may sit strictly between fractions lo and hi of a path: as stored and as
+// 1 - f, the two roundings the tile layout draws a side with (check_fractions' rule).
+// These compare the very doubles the layout uses, not approximations of something
+// else; whether the drawn points are strictly convex is then certified exactly.
+bool strictly_between(double f, double lo, double hi) {
+  return lo < f && f < hi && 1.0 - f < 1.0 - lo && 1.0 - f > 1.0 - hi;
+}
+
 // Golden-section search for the least of f on [a, b] with `evaluations` evaluations
 // (at least two): the best point seen and its value.
 template <class F>
@@ -339,7 +347,7 @@ class Drawing {
       if (snap && other_) {
         const auto [lo, hi] = slide_range(u);
         for (const double q : other_->fractions_on_path(static_cast<std::uint32_t>(path), lo, hi))
-          if (std::abs(f - q) <= 1e-9 * (hi - lo)) f = q;
+          if (std::abs(f - q) <= 1e-9 * (hi - lo)) f = q;  // a placement choice; certified after the split
       }
       set_fraction(u, f);
       alive_on_path_[path].insert({fraction_[u], u});
@@ -683,7 +691,7 @@ class Drawing {
     if (fa == ra && fb == rb) return recorded_fraction_[u];
     const double lambda = (recorded_fraction_[u] - ra) / (rb - ra);
     for (const double f : {fa + lambda * (fb - fa), fa + 0.5 * (fb - fa)})
-      if (fa < f && f < fb && 1.0 - f < 1.0 - fa && 1.0 - f > 1.0 - fb) return f;
+      if (strictly_between(f, fa, fb)) return f;
     throw PreconditionError("ISM: no room on a path for a split between two fractions");
   }
 
@@ -1254,13 +1262,12 @@ class CoarseToFine {
     // The other mesh's faces u's point can land on while it stays inside (lo, hi).
     const std::vector<std::uint32_t> theirs = o.faces_along_path(path, lo, hi);
     if (theirs.empty()) return;  // the other mesh has no vertex on this path yet
+    // u's faces do not change while it slides: sorted once, to leave them out of the
+    // other mesh's side of the sum.
+    std::vector<std::uint32_t> ours = d.level().incident_faces(u);
+    std::sort(ours.begin(), ours.end());
     auto energy_at = [&](double fraction) {
-      if (fraction != d.fraction(u)) {
-        d.slide(u, fraction);
-        o.redraw(theirs);  // every face u's point can leave or land on
-      }
-      std::vector<std::uint32_t> ours = d.level().incident_faces(u);
-      std::sort(ours.begin(), ours.end());
+      if (fraction != d.fraction(u)) slide(side, u, fraction, theirs);
       return cell_energy(side, ours, options_.metric) + cell_energy(1 - side, theirs, options_.metric, &ours);
     };
     const double start_energy = energy_at(start);
@@ -1272,13 +1279,15 @@ class CoarseToFine {
     // a search that stops a few ulps away leaves cells too thin for the map's rounded
     // places (two nodes rounding to one place fail the certificate): the other mesh's
     // vertices in the range are candidates of their own, and a point that close snaps.
+    // The tolerance only chooses a candidate of the optimizer (it decides nothing about
+    // the map): the kept position is certified exactly like any other.
     for (const double q : o.fractions_on_path(path, lo, hi)) {
       if (std::abs(best - q) <= 1e-9 * (hi - lo)) best = q, best_energy = energy_at(q);
       const double e = q == best ? best_energy : energy_at(q);
       if (e < best_energy) best = q, best_energy = e;
     }
     // Kept only strictly inside the range, as rounded in both directions a side is drawn.
-    const bool ordered = lo < best && best < hi && 1.0 - best < 1.0 - lo && 1.0 - best > 1.0 - hi;
+    const bool ordered = strictly_between(best, lo, hi);
     // A gain within rounding noise is none: on a map that is already an isometry along
     // the path (a mesh onto itself), the exact minimum stays where it is.
     if (!(best_energy < start_energy - 1e-12 * std::abs(start_energy)) || !ordered) {
@@ -1310,14 +1319,19 @@ class CoarseToFine {
     const double start = d.fraction(u);
     for (const int k : {4, 3, 5, 2, 6, 1, 7}) {
       const double f = lo + (hi - lo) * k / 8.0;
-      if (!(lo < f && f < hi && 1.0 - f < 1.0 - lo && 1.0 - f > 1.0 - hi) || f == start) continue;
-      d.slide(u, f);
-      o.redraw(theirs);
+      if (!strictly_between(f, lo, hi) || f == start) continue;
+      slide(side, u, f, theirs);
       if (positive_exactly(star_triangles(side, u)) && valid_star(side, u, level)) return true;
     }
-    d.slide(u, start);
-    o.redraw(theirs);
+    slide(side, u, start, theirs);
     return false;
+  }
+
+  // Slides path vertex u of `side` to `fraction`; `theirs` are the other mesh's faces
+  // its point can leave or land on (faces_along_path of its range), drawn anew.
+  void slide(int side, std::uint32_t u, double fraction, const std::vector<std::uint32_t>& theirs) {
+    drawing_[side]->slide(u, fraction);
+    drawing_[1 - side]->redraw(theirs);
   }
 
   // Every alive path vertex of A, then of B, path by path in the classes of
