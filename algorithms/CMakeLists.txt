@@ -29,6 +29,7 @@ add_library(ism_algorithms STATIC
   parameterization/linear_map.cpp
   parameterization/simplification_embedding.cpp
   parameterization/sphere_map.cpp
+  parameterization/torus_map.cpp
   parameterization/star_kernel.cpp
   parameterization/star_point.cpp
   parameterization/untangle.cpp
@@ -37,6 +38,13 @@ add_library(ism_algorithms STATIC
   partition/feature_input.cpp
   partition/path_network.cpp
   partition/refined_mesh.cpp
+  remesh/base_domain.cpp
+  remesh/geometry_image.cpp
+  remesh/semiregular_remesh.cpp
+  remesh/sphere_locator.cpp
+  remesh/surface_distance.cpp
+  remesh/surface_sample.cpp
+  remesh/torus_raster.cpp
   transfer/transfer.cpp
 )
 target_link_libraries(ism_algorithms PUBLIC ism_kernel Eigen3::Eigen PRIVATE ism_warnings)

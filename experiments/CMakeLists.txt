@@ -25,6 +25,9 @@ add_executable(ism
   cli/command_convert.cpp
   cli/command_space.cpp
   cli/command_picture.cpp
+  cli/base_domain_input.cpp
+  cli/command_remesh.cpp
+  cli/command_geometry_image.cpp
 )
 target_link_libraries(ism PRIVATE ism_pipeline ism_picture CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 # `B/ism` for any build folder B.

@@ -12,11 +12,13 @@ add_library(ism_kernel STATIC
   io/map_file.cpp
   io/map_file_binary.cpp
   face_barycentric.cpp
+  torus_chart.cpp
   io/read_file.cpp
   io/read_mesh.cpp
   io/write_mesh.cpp
   io/write_gltf_morph.cpp
   io/write_png.cpp
+  io/write_pfm.cpp
   io/read_obj.cpp
   io/read_off.cpp
   io/read_ply.cpp

@@ -11,6 +11,8 @@ add_executable(ism_tests
   kernel/test_write_gltf_morph.cpp
   algorithms/parameterization/test_disk_map.cpp
   algorithms/parameterization/test_sphere_map.cpp
+  algorithms/parameterization/test_torus_map.cpp
+  algorithms/remesh/test_remesh.cpp
   algorithms/parameterization/test_cgal_parameterization.cpp
   algorithms/overlay/test_planar_overlay.cpp
   algorithms/overlay/test_sphere_overlay.cpp
@@ -73,6 +75,8 @@ add_test(NAME cli.overlay
 add_test(NAME cli.partition
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partition.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli.remesh
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/remesh.sh $<TARGET_FILE:ism> ${ISM_SHARED_DIR})
 add_test(NAME cli.picture
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/picture.sh $<TARGET_FILE:ism> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli.map

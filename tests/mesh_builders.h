@@ -50,4 +50,31 @@ inline Mesh grid(int n) {
   return mesh;
 }
 
+// A torus of revolution: n_around x n_tube vertices at angles (2 pi i / n_around,
+// 2 pi j / n_tube), big radius R, tube radius r, each quad split along a diagonal; faces
+// counterclockwise seen from outside. `twist` rotates ring i of the tube by i * twist
+// tube steps, which makes the triangles long and skewed.
+inline Mesh torus(int n_around, int n_tube, double R = 2.0, double r = 0.7, int twist = 0) {
+  Mesh mesh;
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < n_around; ++i) {
+    for (int j = 0; j < n_tube; ++j) {
+      const double a = 2 * pi * i / n_around, b = 2 * pi * (j + double(i * twist) / n_around) / n_tube;
+      mesh.add_vertex(Point_3((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)));
+    }
+  }
+  const auto at = [&](int i, int j) {
+    return Vertex_index(static_cast<std::uint32_t>(((i % n_around) * n_tube) + (j % n_tube)));
+  };
+  for (int i = 0; i < n_around; ++i) {
+    // Ring n_around is ring 0, whose tube angles start `twist` steps further on.
+    const int k = i + 1 == n_around ? twist : 0;
+    for (int j = 0; j < n_tube; ++j) {
+      mesh.add_face(at(i, j), at(i + 1, j + k), at(i + 1, j + k + 1));
+      mesh.add_face(at(i, j), at(i + 1, j + k + 1), at(i, j + 1));
+    }
+  }
+  return mesh;
+}
+
 }  // namespace ism::test

@@ -2,6 +2,7 @@
 
 #include <CGAL/Polygon_2.h>
 #include <array>
+#include <cmath>
 
 #include "kernel/boundary_loops.h"
 #include "kernel/predicates.h"
@@ -153,6 +154,67 @@ EmbeddingCertificate certify_sphere_embedding(const Mesh& mesh, const std::vecto
   if (c.failure.empty() && !counted) c.failure = "no generic direction found to count the covering degree";
   if (c.failure.empty() && c.covering_degree != 1) {
     c.failure = "the faces cover the sphere " + std::to_string(c.covering_degree) + " times";
+  }
+  c.valid = c.failure.empty();
+  return c;
+}
+
+EmbeddingCertificate certify_torus_embedding(const Mesh& mesh, const TorusChart& chart) {
+  EmbeddingCertificate c;
+  c.faces = mesh.number_of_faces();
+  if (chart.uv.size() != mesh.number_of_vertices() || chart.shift.size() != mesh.number_of_halfedges()) {
+    c.failure = "the chart has " + std::to_string(chart.uv.size()) + " points and " +
+                std::to_string(chart.shift.size()) + " shifts for " + std::to_string(mesh.number_of_vertices()) +
+                " vertices and " + std::to_string(mesh.number_of_halfedges()) + " halfedges";
+    return c;
+  }
+  for (Halfedge_index h : mesh.halfedges()) {
+    if (mesh.is_border(h)) {
+      c.failure = "the mesh has a boundary; a torus embedding needs a closed mesh";
+      return c;
+    }
+    const Lattice_shift s = chart.shift[h.idx()], t = chart.shift[mesh.opposite(h).idx()];
+    if (s[0] != -t[0] || s[1] != -t[1]) {
+      c.failure = "halfedge " + std::to_string(h.idx()) + " and its opposite have shifts that do not cancel";
+      return c;
+    }
+  }
+  // Exact rationals throughout: the area sum must be exact, and a sum of lazy numbers
+  // over every face would be one deep expression.
+  Exact_rational twice_area = 0;
+  std::optional<Exact_rational> smallest;
+  for (Face_index f : mesh.faces()) {
+    const Halfedge_index h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
+    const Lattice_shift s0 = chart.shift[h0.idx()], s1 = chart.shift[h1.idx()], s2 = chart.shift[h2.idx()];
+    if (s0[0] + s1[0] + s2[0] != 0 || s0[1] + s1[1] + s2[1] != 0) {
+      c.failure = face_text(f.idx()) + ": its shifts do not sum to zero";
+      return c;
+    }
+    const Point_2 &a = chart.uv[mesh.target(h0).idx()], &b = chart.uv[mesh.target(h1).idx()],
+                  &d = chart.uv[mesh.target(h2).idx()];
+    const Exact_rational bx = Exact_rational(b.x()) + s1[0] - a.x(), by = Exact_rational(b.y()) + s1[1] - a.y();
+    const Exact_rational dx = Exact_rational(d.x()) + (s1[0] + s2[0]) - a.x(),
+                         dy = Exact_rational(d.y()) + (s1[1] + s2[1]) - a.y();
+    const Exact_rational det = bx * dy - by * dx;
+    twice_area += det;
+    if (!smallest || det < *smallest) {
+      smallest = det;
+      c.worst_face = f.idx();
+    }
+    const CGAL::Sign sign = CGAL::sign(det);
+    if (sign == CGAL::NEGATIVE) ++c.flipped;
+    if (sign == CGAL::ZERO) ++c.degenerate;
+    if (sign != CGAL::POSITIVE && c.failure.empty())
+      c.failure = face_text(f.idx()) + (sign == CGAL::ZERO ? " is degenerate" : " is flipped");
+  }
+  if (smallest) c.min_signed_area = round_to_double(*smallest / 2);
+  const Exact_rational area = twice_area / 2;
+  const Exact_rational whole = CGAL::Exact_rational(static_cast<long>(std::floor(round_to_double(area))));
+  if (area == whole) c.covering_degree = static_cast<long long>(round_to_double(area));
+  if (c.failure.empty() && area != 1) {
+    c.failure = area == whole ? "the faces cover the torus " + std::to_string(c.covering_degree) + " times"
+                              : "the faces' areas sum to " + std::to_string(round_to_double(area)) +
+                                    ", not to a whole number of tori";
   }
   c.valid = c.failure.empty();
   return c;

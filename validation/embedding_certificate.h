@@ -18,6 +18,15 @@
 // exactly one face's cone (signed count). Positive faces of a degree-one covering
 // form a homeomorphism onto the sphere. The triangles are the central projections
 // of the given points, so scaling a point never changes the verdict.
+//
+// A flat torus chart (kernel/torus_chart.h) of a closed mesh is certified when
+//  1. its lattice shifts are consistent: shift[opposite(h)] = -shift[h], and they sum
+//     to zero around every face, so the chart is a continuous map onto R^2 / Z^2;
+//  2. every face, lifted, is strictly counterclockwise (exact);
+//  3. the lifted faces' areas sum exactly to 1, the area of the unit square.
+// By 1 and 2 the map is a branched covering of the torus; by Riemann-Hurwitz
+// (chi(M) = d chi(T) - branching, with chi(T) = 0) a closed genus-1 mesh has no branch
+// point, and by 3 the covering degree d is one: a homeomorphism.
 #pragma once
 
 #include <optional>
@@ -26,6 +35,7 @@
 
 #include "kernel/kernels.h"
 #include "kernel/mesh.h"
+#include "kernel/torus_chart.h"
 
 namespace ism {
 
@@ -43,7 +53,7 @@ struct EmbeddingCertificate {
   bool boundary_counterclockwise = false;
   std::size_t winding_violations = 0;  // interior vertices whose ring does not turn exactly once
   std::optional<std::size_t> first_winding_violation;
-  // Sphere only.
+  // Sphere and torus (for the torus: the exact total area when it is an integer).
   long long covering_degree = 0;
   // The first failed check with its witness, empty when valid.
   std::string failure;
@@ -56,5 +66,9 @@ EmbeddingCertificate certify_disk_embedding(const Mesh& mesh, const std::vector<
 // \pre xyz.size() == mesh.number_of_vertices(); the mesh is closed (otherwise the
 //      certificate fails with that reason).
 EmbeddingCertificate certify_sphere_embedding(const Mesh& mesh, const std::vector<Point_3>& xyz);
+
+// \pre the chart has one uv per vertex and one shift per halfedge (otherwise the
+//      certificate fails with that reason).
+EmbeddingCertificate certify_torus_embedding(const Mesh& mesh, const TorusChart& chart);
 
 }  // namespace ism

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "experiments/cli/json_output.h"
 #include "kernel/mesh_hash.h"
 
 namespace ism::cli {
@@ -42,6 +43,25 @@ nlohmann::ordered_json certificate_summary(const MapCertificate& c) {
                     {"edge", c.edge_v0 < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json({c.edge_v0, c.edge_v1})},
                     {"message", c.message}};
   }
+  return j;
+}
+
+nlohmann::ordered_json embedding_certificate_summary(const EmbeddingCertificate& c, const std::string& domain) {
+  nlohmann::ordered_json j;
+  j["certified"] = c.valid;
+  j["faces"] = c.faces;
+  j["flipped"] = c.flipped;
+  j["degenerate"] = c.degenerate;
+  j["min_signed_area"] = c.min_signed_area;
+  j["worst_face"] = value_or_null(c.worst_face);
+  if (domain == "disk") {
+    j["boundary_simple"] = c.boundary_simple;
+    j["boundary_counterclockwise"] = c.boundary_counterclockwise;
+    j["winding_violations"] = c.winding_violations;
+  } else {
+    j["covering_degree"] = c.covering_degree;
+  }
+  j["failure"] = c.failure;
   return j;
 }
 

@@ -10,6 +10,7 @@
 
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
+#include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/output_guard.h"
 #include "experiments/cli/json_output.h"
@@ -66,25 +67,6 @@ std::vector<Point_2> parse_polygon(const std::string& text, const std::string& f
     }
   }
   return polygon;
-}
-
-nlohmann::ordered_json certificate_json(const EmbeddingCertificate& c, bool sphere) {
-  nlohmann::ordered_json j;
-  j["certified"] = c.valid;
-  j["faces"] = c.faces;
-  j["flipped"] = c.flipped;
-  j["degenerate"] = c.degenerate;
-  j["min_signed_area"] = c.min_signed_area;
-  j["worst_face"] = value_or_null(c.worst_face);
-  if (sphere) {
-    j["covering_degree"] = c.covering_degree;
-  } else {
-    j["boundary_simple"] = c.boundary_simple;
-    j["boundary_counterclockwise"] = c.boundary_counterclockwise;
-    j["winding_violations"] = c.winding_violations;
-  }
-  j["failure"] = c.failure;
-  return j;
 }
 
 int run_param(const ParamArgs& args) {
@@ -159,7 +141,7 @@ int run_param(const ParamArgs& args) {
     j["method"] = method_name;
     j["method_used"] = method_used;
     j["domain"] = args.sphere ? "sphere" : "disk";
-    const nlohmann::ordered_json checks = certificate_json(certificate, args.sphere);
+    const nlohmann::ordered_json checks = embedding_certificate_summary(certificate, args.sphere ? "sphere" : "disk");
     for (const auto& [key, value] : checks.items()) j[key] = value;
     for (const auto& [key, value] : extra.items()) j[key] = value;
     j["fallbacks"] = fallbacks;

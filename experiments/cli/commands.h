@@ -23,5 +23,7 @@ void add_convert_command(CLI::App& app, Action& run);
 void add_space_command(CLI::App& app, Action& run);
 void add_blend_command(CLI::App& app, Action& run);
 void add_picture_command(CLI::App& app, Action& run);
+void add_remesh_command(CLI::App& app, Action& run);
+void add_geometry_image_command(CLI::App& app, Action& run);
 
 }  // namespace ism::cli

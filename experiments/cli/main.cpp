@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   ism::cli::add_space_command(app, run);
   ism::cli::add_blend_command(app, run);
   ism::cli::add_picture_command(app, run);
+  ism::cli::add_remesh_command(app, run);
+  ism::cli::add_geometry_image_command(app, run);
   // CLI11 reports a mistyped command as "a subcommand is required": name it instead.
   if (argc > 1 && argv[1][0] != '-') {
     const std::string word = argv[1];

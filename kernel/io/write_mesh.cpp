@@ -51,6 +51,22 @@ void write_obj(const std::string& path, const std::vector<Point_3>& points, cons
   if (!out) throw InputError(path, "write error");
 }
 
+void write_obj_polygons(const std::string& path, const std::vector<Point_3>& points,
+                        const std::vector<std::vector<Index>>& faces, const std::vector<std::string>& header) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, "cannot be opened for writing");
+  for (const std::string& line : header) out << "# " << line << "\n";
+  for (const Point_3& p : points)
+    out << "v " << exact_decimal(p.x()) << " " << exact_decimal(p.y()) << " " << exact_decimal(p.z()) << "\n";
+  for (const std::vector<Index>& face : faces) {
+    out << "f";
+    for (const Index corner : face) out << " " << corner + 1;
+    out << "\n";
+  }
+  out.flush();
+  if (!out) throw InputError(path, "write error");
+}
+
 void write_ply(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
                const std::vector<std::pair<std::string, std::vector<int>>>& face_ints,
                const std::vector<std::string>& comment) {

@@ -22,6 +22,10 @@ std::string exact_decimal(double x);
 void write_obj(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
                const std::vector<std::string>& header = {});
 
+// write_obj for polygon faces of any size (e.g. a quad remesh), 0-based corners.
+void write_obj_polygons(const std::string& path, const std::vector<Point_3>& points,
+                        const std::vector<std::vector<Index>>& faces, const std::vector<std::string>& header = {});
+
 // Optional per-vertex attributes of an OBJ file, each empty or one entry per vertex:
 // normals as `vn`, texture coordinates as `vt` (faces then read `f v/vt/vn`), colours
 // as the common `v x y z r g b` extension (values in [0, 1]).
