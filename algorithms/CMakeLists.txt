@@ -28,6 +28,7 @@ add_library(ism_algorithms STATIC
   parameterization/disk_map.cpp
   parameterization/linear_map.cpp
   parameterization/simplification_embedding.cpp
+  parameterization/chart_stretch.cpp
   parameterization/sphere_map.cpp
   parameterization/torus_map.cpp
   parameterization/star_kernel.cpp

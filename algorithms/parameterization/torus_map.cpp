@@ -5,6 +5,7 @@
 #include <limits>
 #include <queue>
 
+#include "algorithms/parameterization/chart_stretch.h"
 #include "kernel/error.h"
 #include "kernel/topology.h"
 
@@ -94,20 +95,6 @@ Form generator_forms(const Mesh& mesh, const TreeCotree& t) {
   return form;
 }
 
-// Symmetric positive weights per halfedge: GGT's theorem needs w_ij = w_ji for the
-// harmonic map to exist in every class (asymmetric weights leave one period
-// unreachable), so asymmetric schemes are averaged over the edge.
-std::vector<double> symmetric_weights(const Mesh& mesh, WeightScheme scheme) {
-  std::vector<double> w = edge_weights(mesh, scheme).weight;
-  if (is_symmetric(scheme)) return w;
-  for (const Edge_index e : mesh.edges()) {
-    const Halfedge_index h = mesh.halfedge(e, 0), g = mesh.halfedge(e, 1);
-    const double mean = 0.5 * (w[h.idx()] + w[g.idx()]);
-    w[h.idx()] = w[g.idx()] = mean;
-  }
-  return w;
-}
-
 // The harmonic map in the class of `form`: sum_h w_h (u_s - u_t - form_h) = 0 at every
 // vertex s, vertex 0 pinned at the origin (the map is unique up to a translation).
 std::vector<std::array<double, 2>> harmonic_map(const Mesh& mesh, const std::vector<double>& w, const Form& form) {
@@ -175,17 +162,11 @@ double l2_stretch(const Mesh& mesh, const TorusChart& chart, std::vector<double>
     const Point_2 p1(chart.uv[c[1].idx()].x() + s1[0], chart.uv[c[1].idx()].y() + s1[1]);
     const Point_2 p2(chart.uv[c[2].idx()].x() + s1[0] + s2[0], chart.uv[c[2].idx()].y() + s1[1] + s2[1]);
     const double twice_a2 = (p1.x() - p0.x()) * (p2.y() - p0.y()) - (p1.y() - p0.y()) * (p2.x() - p0.x());
-    const Vector_3 q0 = mesh.point(c[0]) - CGAL::ORIGIN, q1 = mesh.point(c[1]) - CGAL::ORIGIN,
-                   q2 = mesh.point(c[2]) - CGAL::ORIGIN;
-    const double a3 = 0.5 * std::sqrt(CGAL::cross_product(q1 - q0, q2 - q0).squared_length());
+    const std::array<Point_3, 3> q{mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])};
+    const double a3 = 0.5 * std::sqrt(CGAL::cross_product(q[1] - q[0], q[2] - q[0]).squared_length());
     chart_area += 0.5 * twice_a2;
     surface_area += a3;
-    double stretch2 = std::numeric_limits<double>::infinity();
-    if (twice_a2 > 0) {
-      const Vector_3 ss = (q0 * (p1.y() - p2.y()) + q1 * (p2.y() - p0.y()) + q2 * (p0.y() - p1.y())) / twice_a2;
-      const Vector_3 st = (q0 * (p2.x() - p1.x()) + q1 * (p0.x() - p2.x()) + q2 * (p1.x() - p0.x())) / twice_a2;
-      stretch2 = 0.5 * (ss.squared_length() + st.squared_length());
-    }
+    const double stretch2 = l2_stretch_squared({p0, p1, p2}, q);
     sum += a3 * stretch2;
     for (const Vertex_index v : c) {
       vertex_sum[v.idx()] += a3 * stretch2;
@@ -276,7 +257,9 @@ TorusMap map_to_flat_torus(const Mesh& mesh, const TorusMapOptions& options) {
   const TreeCotree t = tree_cotree(mesh);
   if (t.generators.size() != 2) throw PreconditionError("tree-cotree left no two homology generators");
   const Form form = generator_forms(mesh, t);
-  std::vector<double> w = symmetric_weights(mesh, options.weights);
+  // GGT need w_ij = w_ji for the harmonic map to exist in every class (asymmetric
+  // weights leave one period unreachable), so asymmetric schemes are averaged.
+  std::vector<double> w = symmetrized_edge_weights(mesh, options.weights);
   TorusMap best = reduced_torus_map(mesh, w, form);
   // Yoshizawa, Belyaev and Seidel 2004: divide each edge's weight by the stretch at its
   // ends and solve again; where the map squeezes the surface the weights drop and the

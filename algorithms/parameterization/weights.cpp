@@ -152,4 +152,15 @@ EdgeWeights edge_weights(const Mesh& m, WeightScheme scheme) {
   return result;
 }
 
+std::vector<double> symmetrized_edge_weights(const Mesh& mesh, WeightScheme scheme) {
+  std::vector<double> w = edge_weights(mesh, scheme).weight;
+  if (is_symmetric(scheme)) return w;
+  for (const Edge_index e : mesh.edges()) {
+    const Halfedge_index h = mesh.halfedge(e, 0), g = mesh.halfedge(e, 1);
+    const double mean = 0.5 * (w[h.idx()] + w[g.idx()]);
+    w[h.idx()] = w[g.idx()] = mean;
+  }
+  return w;
+}
+
 }  // namespace ism

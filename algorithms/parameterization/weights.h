@@ -35,4 +35,9 @@ struct EdgeWeights {
 
 EdgeWeights edge_weights(const Mesh& mesh, WeightScheme scheme);
 
+// The scheme's weights averaged over each edge's two halfedges (unchanged when the
+// scheme is symmetric): for maps that need w_ij = w_ji, such as the torus and sphere
+// maps, which have no fixed boundary.
+std::vector<double> symmetrized_edge_weights(const Mesh& mesh, WeightScheme scheme);
+
 }  // namespace ism
