@@ -46,6 +46,7 @@ add_library(ism_algorithms STATIC
   remesh/surface_distance.cpp
   remesh/surface_sample.cpp
   remesh/torus_raster.cpp
+  transfer/texture_transfer.cpp
   transfer/transfer.cpp
 )
 target_link_libraries(ism_algorithms PUBLIC ism_kernel Eigen3::Eigen PRIVATE ism_warnings)

@@ -20,6 +20,7 @@ add_library(ism_kernel STATIC
   io/write_png.cpp
   io/write_pfm.cpp
   io/read_obj.cpp
+  io/read_obj_texture.cpp
   io/read_off.cpp
   io/read_ply.cpp
   io/read_stl.cpp

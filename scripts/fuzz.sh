@@ -24,7 +24,7 @@ mkdir -p "$out/obj" "$out/crashes"
 flags=(-std=c++17 -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
        -frounding-math -DCGAL_USE_GMPXX=1 -I"$root" -I/usr/include/eigen3)
 sources=(kernel/io/read_mesh.cpp kernel/io/read_obj.cpp kernel/io/read_off.cpp kernel/io/read_ply.cpp
-         kernel/io/read_stl.cpp kernel/io/soup_builder.cpp kernel/io/text_scanner.cpp kernel/io/read_file.cpp
+         kernel/io/read_stl.cpp kernel/io/read_obj_texture.cpp kernel/io/soup_builder.cpp kernel/io/text_scanner.cpp kernel/io/read_file.cpp
          kernel/io/map_file.cpp kernel/io/map_file_binary.cpp kernel/io/write_mesh.cpp kernel/map_place.cpp
          kernel/mesh_hash.cpp)
 objects=()

@@ -29,6 +29,7 @@ add_executable(ism_tests
   algorithms/ism/test_coarse_to_fine.cpp
   algorithms/geodesic/test_shortest_path.cpp
   algorithms/transfer/test_transfer.cpp
+  algorithms/transfer/test_texture_transfer.cpp
   algorithms/morph/test_morph.cpp
   algorithms/morph/test_vertex_paths.cpp
   algorithms/morph/test_shape_space.cpp

@@ -7,12 +7,14 @@
 // blending); colors default to the source's positions scaled to its bounding box (the
 // usual way to see a correspondence); uv, and colors when given, come from --values: a
 // text file with one row per source vertex (2 numbers for uv, 3 for colors, any fixed
-// count for values).
+// count for values). texture: the source's textured OBJ as --values; the output is the
+// map's merged mesh on the target with the source's per-corner texture coordinates.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "algorithms/transfer/texture_transfer.h"
 #include "algorithms/transfer/transfer.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
@@ -20,6 +22,8 @@
 #include "experiments/cli/value_rows.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
+#include "kernel/io/read_mesh.h"
+#include "kernel/io/read_obj_texture.h"
 #include "kernel/io/write_mesh.h"
 
 namespace ism::cli {
@@ -30,6 +34,45 @@ struct TransferArgs {
   bool json = false;
 };
 
+// --attribute texture: the source's per-corner texture coordinates (its textured OBJ
+// given as --values) on the map's merged mesh over the target (texture_transfer.h).
+int run_texture_transfer(const TransferArgs& args, const InterSurfaceMap& map, bool from_a) {
+  if (args.values.empty())
+    throw InputError(args.map, "--attribute texture needs --values TEXTURED.obj (the source mesh with vt coordinates)");
+  const MapMesh& source = from_a ? map.mesh_a : map.mesh_b;
+  const TriangleSoup soup = read_triangle_soup(args.values);
+  if (soup.points != source.points)
+    throw InputError(args.values, "is not the map's mesh " + args.from + " (its vertices differ from those in " +
+                                      args.map + ")");
+  const ObjTexture texture = read_obj_texture(args.values, soup);
+  TexturedSurface surface;
+  try {
+    surface = transfer_texture(map, from_a, soup.triangles, texture);
+  } catch (const PreconditionError& e) {
+    throw InputError(args.values, e.what());
+  }
+  std::cerr << "transfer: texture of mesh " << args.from << " onto " << surface.triangles.size()
+            << " triangles of the merged mesh\n";
+  write_obj_textured(args.out, surface.points, surface.triangles, surface.coordinates, surface.corners,
+                     {"ism transfer: texture coordinates of " + args.values + " through " + args.map,
+                      "the map's merged mesh on mesh " + std::string(from_a ? "b" : "a") +
+                          "'s surface; use the source's texture image"});
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["attribute"] = args.attribute;
+    j["from"] = args.from;
+    j["source_triangles"] = soup.triangles.size();
+    j["target_vertices"] = surface.points.size();
+    j["target_triangles"] = surface.triangles.size();
+    j["texture_coordinates"] = surface.coordinates.size();
+    j["output"] = args.out;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "wrote " << args.out << "\n";
+  }
+  return 0;
+}
+
 int run_transfer(const TransferArgs& args) {
   refuse_overwriting(args.out, {args.map, args.values});
   require_writable_file(args.out);
@@ -38,6 +81,7 @@ int run_transfer(const TransferArgs& args) {
   const MapSide from = args.from == "a" ? MapSide::a : MapSide::b;
   const MapMesh& source = from == MapSide::a ? map.mesh_a : map.mesh_b;
   const MapMesh& target = from == MapSide::a ? map.mesh_b : map.mesh_a;
+  if (args.attribute == "texture") return run_texture_transfer(args, map, from == MapSide::a);
   std::size_t stride = 0;
   std::vector<double> values;
   if (args.attribute == "normals") {
@@ -104,12 +148,13 @@ int run_transfer(const TransferArgs& args) {
 
 void add_transfer_command(CLI::App& app, Action& run) {
   auto args = std::make_shared<TransferArgs>();
-  CLI::App* cmd = app.add_subcommand("transfer", "carry per-vertex attributes from one mesh of a map to the other");
+  CLI::App* cmd = app.add_subcommand("transfer", "carry per-vertex attributes, or a texture, from one mesh of a map to the other");
   cmd->add_option("MAP", args->map, "map file (.ismap or .ismapb)")->required();
   cmd->add_option("--from", args->from, "source mesh: a or b")->capture_default_str()->check(CLI::IsMember({"a", "b"}));
-  cmd->add_option("--attribute", args->attribute, "normals, colors, uv or values")
-      ->capture_default_str()->check(CLI::IsMember({"normals", "colors", "uv", "values"}));
-  cmd->add_option("--values", args->values, "per-source-vertex rows (uv: 2 numbers, colors: 3, values: any)");
+  cmd->add_option("--attribute", args->attribute, "normals, colors, uv, values or texture")
+      ->capture_default_str()->check(CLI::IsMember({"normals", "colors", "uv", "values", "texture"}));
+  cmd->add_option("--values", args->values,
+                  "per-source-vertex rows (uv: 2 numbers, colors: 3, values: any); texture: the source's textured OBJ");
   cmd->add_option("--out", args->out, "output: the target mesh as OBJ with the attribute, or rows for values")->required();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_transfer(*args); }; });

@@ -14,6 +14,7 @@
 #include "kernel/io/map_file.h"
 #include "kernel/io/map_file_binary.h"
 #include "kernel/io/read_mesh.h"
+#include "kernel/io/read_obj_texture.h"
 
 namespace {
 
@@ -39,6 +40,14 @@ void parse(const std::string& bytes) {
   for (const ism::Triangle& t : soup.triangles)
     for (ism::Index v : t)
       if (v >= soup.points.size()) __builtin_trap();  // the readers' invariant
+  if (f == ism::MeshFormat::obj) {
+    // The texture reader reads the same text again, against the soup it gave.
+    const ism::ObjTexture texture = ism::parse_obj_texture(bytes, "fuzz.obj", soup);
+    if (texture.corners.size() != soup.triangles.size()) __builtin_trap();
+    for (const auto& corners : texture.corners)
+      for (ism::Index t : corners)
+        if (t >= texture.coordinates.size()) __builtin_trap();
+  }
 }
 
 }  // namespace

@@ -67,6 +67,24 @@ void write_obj_polygons(const std::string& path, const std::vector<Point_3>& poi
   if (!out) throw InputError(path, "write error");
 }
 
+void write_obj_textured(const std::string& path, const std::vector<Point_3>& points,
+                        const std::vector<Triangle>& triangles, const std::vector<std::array<double, 2>>& coordinates,
+                        const std::vector<std::array<Index, 3>>& corners, const std::vector<std::string>& header) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path, "cannot be opened for writing");
+  for (const std::string& line : header) out << "# " << line << "\n";
+  for (const Point_3& p : points)
+    out << "v " << exact_decimal(p.x()) << " " << exact_decimal(p.y()) << " " << exact_decimal(p.z()) << "\n";
+  for (const auto& t : coordinates) out << "vt " << exact_decimal(t[0]) << " " << exact_decimal(t[1]) << "\n";
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    out << "f";
+    for (int k = 0; k < 3; ++k) out << " " << triangles[f][k] + 1 << "/" << corners.at(f)[k] + 1;
+    out << "\n";
+  }
+  out.flush();
+  if (!out) throw InputError(path, "write error");
+}
+
 void write_ply(const std::string& path, const std::vector<Point_3>& points, const std::vector<Triangle>& triangles,
                const std::vector<std::pair<std::string, std::vector<int>>>& face_ints,
                const std::vector<std::string>& comment) {

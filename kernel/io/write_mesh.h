@@ -26,6 +26,12 @@ void write_obj(const std::string& path, const std::vector<Point_3>& points, cons
 void write_obj_polygons(const std::string& path, const std::vector<Point_3>& points,
                         const std::vector<std::vector<Index>>& faces, const std::vector<std::string>& header = {});
 
+// write_obj with texture coordinates per triangle corner (`vt` lines, faces `f v/t`),
+// the form textured meshes take when their charts have seams.
+void write_obj_textured(const std::string& path, const std::vector<Point_3>& points,
+                        const std::vector<Triangle>& triangles, const std::vector<std::array<double, 2>>& coordinates,
+                        const std::vector<std::array<Index, 3>>& corners, const std::vector<std::string>& header = {});
+
 // Optional per-vertex attributes of an OBJ file, each empty or one entry per vertex:
 // normals as `vn`, texture coordinates as `vt` (faces then read `f v/vt/vn`), colours
 // as the common `v x y z r g b` extension (values in [0, 1]).

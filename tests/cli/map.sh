@@ -137,6 +137,18 @@ check; "$ism" transfer "$tmp/se.ismap" --from a --attribute normals --out "$tmp/
 check; awk '/^vn /{l=sqrt($2*$2+$3*$3+$4*$4); if (l<0.999999 || l>1.000001) bad=1} END{exit bad}' "$tmp/normals.obj" || fail "transferred normals are not unit"
 check; "$ism" transfer "$tmp/se.ismap" --from b --attribute colors --out "$tmp/colors.obj" >/dev/null 2>&1 && [ "$(awk '/^v /&&NF==7' "$tmp/colors.obj" | wc -l)" -eq 162 ] || fail "transfer colors"
 check; "$ism" transfer "$tmp/se.ismap" --attribute uv --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "needs --values" "$tmp/err" || fail "uv without --values should exit 2"
+# Texture transfer: sphere.off with a texture chart per face (a seam on every edge) as OBJ.
+awk 'NF == 0 || NR == 1 { next } nv == "" { nv = $1; nf = $2; next } nv > 0 { printf "v %.17g %.17g %.17g\n", $1, $2, $3; nv--; next }
+     nf > 0 { f++; printf "vt 0 0\nvt 1 0\nvt 0 1\nf %d/%d %d/%d %d/%d\n", $2 + 1, 3 * f - 2, $3 + 1, 3 * f - 1, $4 + 1, 3 * f; nf-- }' \
+  "$s" >"$tmp/textured.obj"
+check; "$ism" transfer "$tmp/se.ismap" --attribute texture --values "$tmp/textured.obj" --out "$tmp/tex.obj" --json >"$tmp/tex.json" 2>/dev/null ||
+  fail "transfer texture exit $?"
+check; [ "$(grep -c '^f [0-9]*/[0-9]* [0-9]*/[0-9]* [0-9]*/[0-9]*$' "$tmp/tex.obj")" -eq "$(grep -c '^f ' "$tmp/tex.obj")" ] &&
+  grep -q '"target_triangles"' "$tmp/tex.json" || fail "textured output: $(head -3 "$tmp/tex.json")"
+check; awk '/^vt /{ if ($2 < -1e-12 || $3 < -1e-12 || $2 + $3 > 1 + 1e-12) bad = 1 } END { exit bad }' "$tmp/tex.obj" ||
+  fail "a transferred coordinate lies outside its face's chart"
+check; "$ism" transfer "$tmp/se.ismap" --attribute texture --values "$e" --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] &&
+  grep -q "is not the map's mesh a" "$tmp/err" || fail "texture of another mesh: $(cat "$tmp/err")"
 # Morph and transfer refuse maps that do not certify, and outputs that clobber inputs.
 check; "$ism" morph "$tmp/flipped.ismap" --t 0.5 --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 1 ] && grep -q "does not certify" "$tmp/err" || fail "morph of a corrupted map should exit 1"
 check; "$ism" transfer "$tmp/flipped.ismap" --out "$tmp/x.obj" >/dev/null 2>"$tmp/err"; [ $? -eq 1 ] || fail "transfer through a corrupted map should exit 1"
