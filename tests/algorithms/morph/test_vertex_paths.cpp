@@ -95,14 +95,12 @@ TEST_CASE("arap paths: a bent copy bends each part rigidly, polar cannot", "[mor
   MorphMesh morph;
   morph.on_a = mesh_points(mesh);
   morph.triangles = mesh_triangles(mesh);
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (const Point_3& p : morph.on_a) {
     const double s = std::clamp(p.z() * 4.0 + 0.5, 0.0, 1.0);  // 0 below, 1 above, a band between
     const Eigen::Matrix3d r = Eigen::AngleAxisd(s * M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
     const Eigen::Vector3d q = r * Eigen::Vector3d(p.x(), p.y(), p.z());
     morph.on_b.emplace_back(q.x(), q.y(), q.z());
   }
-  (void)turn;
   const auto arap = make_vertex_paths(morph, VertexPathKind::arap);
   const auto linear = make_vertex_paths(morph, VertexPathKind::linear);
   // The half that only turns keeps its edges far better on the ARAP path.
@@ -120,6 +118,54 @@ TEST_CASE("arap paths: a bent copy bends each part rigidly, polar cannot", "[mor
   const double arap_change = top_change(arap->frame(0.5)), linear_change = top_change(linear->frame(0.5));
   INFO("arap " << arap_change << ", linear " << linear_change);
   CHECK(arap_change < 0.5 * linear_change);
+}
+
+TEST_CASE("arap paths: a bar bent by 90 degrees keeps its area half-way, the linear path shrinks it", "[morph][paths]") {
+  // A: an open tube of radius 0.2 along x from 0 to 4. B: the same tube with its middle
+  // unit of length bent through 90 degrees round a circle (centre line radius 2 / pi),
+  // the last 1.5 units then running along y. The bent part of a tube round a circle has
+  // exactly the straight part's area (inner and outer sides compensate), so A and B have
+  // the same area up to the triangulation.
+  const int around = 24, along = 160;
+  const double r = 0.2, length = 4.0, pi = M_PI, radius = 2.0 / pi;
+  MorphMesh morph;
+  for (int i = 0; i <= along; ++i) {
+    const double x = length * i / along;
+    for (int j = 0; j < around; ++j) {
+      const double a = 2 * pi * j / around, dy = r * std::cos(a), dz = r * std::sin(a);
+      morph.on_a.emplace_back(x, dy, dz);
+      if (x <= 1.5) {
+        morph.on_b.emplace_back(x, dy, dz);
+      } else if (x <= 2.5) {
+        const double angle = (x - 1.5) / radius;  // the centre line turns about (1.5, radius)
+        const double rho = radius - dy;
+        morph.on_b.emplace_back(1.5 + rho * std::sin(angle), radius - rho * std::cos(angle), dz);
+      } else {
+        morph.on_b.emplace_back(1.5 + radius - dy, radius + (x - 2.5), dz);
+      }
+    }
+  }
+  for (int i = 0; i < along; ++i) {
+    for (int j = 0; j < around; ++j) {
+      const Index a = i * around + j, b = i * around + (j + 1) % around, c = a + around, d = b + around;
+      morph.triangles.push_back({a, c, d});
+      morph.triangles.push_back({a, d, b});
+    }
+  }
+  const double area_a = measure_frame(morph.on_a, morph.triangles, false).area;
+  const double area_b = measure_frame(morph.on_b, morph.triangles, false).area;
+  REQUIRE(area_b == Approx(area_a).epsilon(0.01));
+  const auto loss = [&](VertexPathKind kind) {
+    const auto paths = make_vertex_paths(morph, kind);
+    REQUIRE(paths->frame(0.0) == morph.on_a);
+    REQUIRE(paths->frame(1.0) == morph.on_b);
+    return 1 - measure_frame(paths->frame(0.5), morph.triangles, false).area / area_a;
+  };
+  const double arap = loss(VertexPathKind::arap), linear = loss(VertexPathKind::linear);
+  INFO("area lost half-way: arap " << arap << ", linear " << linear);
+  CHECK(std::abs(arap) < 0.03);
+  CHECK(linear > 0.05);
+  CHECK(linear > 3 * std::abs(arap));
 }
 
 TEST_CASE("frame measures: area, volume, closedness and self-intersections of known shapes", "[morph][paths]") {
