@@ -30,6 +30,7 @@ add_library(ism_algorithms STATIC
   parameterization/simplification_embedding.cpp
   parameterization/chart_stretch.cpp
   parameterization/sphere_map.cpp
+  parameterization/sphere_stretch.cpp
   parameterization/torus_map.cpp
   parameterization/star_kernel.cpp
   parameterization/star_point.cpp

@@ -12,6 +12,7 @@ add_executable(ism_tests
   algorithms/parameterization/test_disk_map.cpp
   algorithms/parameterization/test_sphere_map.cpp
   algorithms/parameterization/test_torus_map.cpp
+  algorithms/parameterization/test_sphere_stretch.cpp
   algorithms/remesh/test_remesh.cpp
   algorithms/parameterization/test_cgal_parameterization.cpp
   algorithms/overlay/test_planar_overlay.cpp

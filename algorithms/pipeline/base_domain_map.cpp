@@ -1,5 +1,6 @@
 #include "algorithms/pipeline/base_domain_map.h"
 
+#include "algorithms/parameterization/sphere_stretch.h"
 #include "algorithms/parameterization/torus_map.h"
 #include "kernel/error.h"
 #include "kernel/topology.h"
@@ -28,6 +29,20 @@ BaseDomainMap certified_base_domain_map(const Mesh& mesh, BaseDomain domain, con
     result.method = std::string("sphere ") + to_string(map.method_used);
     result.fallbacks = map.fallbacks;
     result.certificate = certify_sphere_embedding(mesh, map.xyz);
+    if (!result.certificate.valid || !options.optimize_sphere_stretch) return result;
+    say("lowering the sphere embedding's stretch");
+    const SphereStretch lower = reduce_sphere_stretch(mesh, map.xyz);
+    say("certifying the optimized sphere embedding exactly");
+    const EmbeddingCertificate certificate = certify_sphere_embedding(mesh, lower.xyz);
+    if (!certificate.valid) {
+      // Every move kept its faces positive, so this would take a covering of another
+      // degree: not expected, but the certificate, not the optimizer, decides.
+      result.fallbacks.push_back("stretch optimization: " + certificate.failure);
+      return result;
+    }
+    result.sphere_xyz = lower.xyz;
+    result.certificate = certificate;
+    result.method += ", stretch optimized (" + std::to_string(lower.passes) + " passes)";
     return result;
   }
   // GGT's theorem holds for any positive symmetric weights; mean value weights keep

@@ -1,7 +1,8 @@
 // A mesh's certified map onto a simple base domain, the first stage of remeshing and
 // geometry images (Schreiner et al. 2004, slides 25-28), with the validation layer
 // wired in: a genus-0 mesh gets a sphere embedding (algorithms/parameterization/
-// sphere_map.h, then the tetrahedron or octahedron by central projection), a genus-1
+// sphere_map.h, its stretch optimized, then the tetrahedron or octahedron by central
+// projection), a genus-1
 // mesh a flat torus chart (torus_map.h), and either is certified exactly before anything
 // is sampled through it.
 #pragma once
@@ -20,6 +21,9 @@ namespace ism {
 
 struct BaseDomainMapOptions {
   SphereMapOptions sphere;
+  // Genus 0: Sander et al.'s stretch optimization of the certified sphere map
+  // (sphere_stretch.h), kept when it certifies too.
+  bool optimize_sphere_stretch = true;
   std::function<void(const std::string&)> progress;  // one line per stage, may be empty
 };
 

@@ -22,7 +22,7 @@ namespace ism::cli {
 namespace {
 
 struct GeometryImageArgs {
-  std::string mesh, out, mesh_out, preview, sphere_method = "auto";
+  std::string mesh, out, mesh_out, preview, sphere_method = "simplify";
   std::size_t size = 257;
   bool json = false;
 };

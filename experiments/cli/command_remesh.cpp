@@ -15,7 +15,7 @@ namespace ism::cli {
 namespace {
 
 struct RemeshArgs {
-  std::string mesh, out, domain = "auto", sphere_method = "auto";
+  std::string mesh, out, domain = "auto", sphere_method = "simplify";
   int level = 4;
   bool json = false;
 };

@@ -93,11 +93,12 @@ TEST_CASE("toroidal geometry image of bob: a valence-4 genus-1 surface near the 
 
 TEST_CASE("octahedral geometry image of a genus-0 mesh: the octahedron's pattern, welded", "[remesh][sphere]") {
   const ism::Mesh spot = ism::read_mesh(ism::test::shared_mesh("surface-maps-via-adaptive-triangulations/spot/spot.obj"));
-  // Shapiro and Tal's embedding: the least distorted of the sphere maps on spot (docs/remesh.md).
+  // Shapiro and Tal's embedding, then its stretch optimized (docs/remesh.md).
   ism::BaseDomainMapOptions options;
   options.sphere.method = ism::SphereMethod::simplification;
   const ism::BaseDomainMap map = ism::certified_base_domain_map(spot, ism::BaseDomain::octahedron, options);
   REQUIRE(map.certificate.valid);
+  CHECK(map.method.find("stretch optimized") != std::string::npos);
   const std::size_t n = 257;
   const ism::GeometryImage image = ism::octahedral_geometry_image(spot, map.sphere_xyz, n);
   // The unfolding glues the border to itself: (u, 1) is (-u, 1), likewise on each side.
@@ -119,7 +120,7 @@ TEST_CASE("octahedral geometry image of a genus-0 mesh: the octahedron's pattern
   // The octahedron's six corners have valence 4, every other vertex 6.
   CHECK(valence_histogram(s.points.size(), s.faces) ==
         std::map<std::size_t, std::size_t>{{4, 6}, {6, s.points.size() - 6}});
-  CHECK(hausdorff_percent(spot, s.points, s.faces) < 5.0);
+  CHECK(hausdorff_percent(spot, s.points, s.faces) < 2.0);
 }
 
 TEST_CASE("semi-regular remeshes over each domain: counts, genus, valences", "[remesh]") {
