@@ -14,7 +14,8 @@ std::array<Exact_point_2, 3> lifted_face(const Mesh& mesh, const TorusChart& cha
   };
   const Exact_point_2 p0 = exact(mesh.target(h0));
   const Exact_point_2 p1 = exact(mesh.target(h1)) + Exact_kernel::Vector_2(s1[0], s1[1]);
-  const Exact_point_2 p2 = exact(mesh.target(h2)) + Exact_kernel::Vector_2(s1[0] + s2[0], s1[1] + s2[1]);
+  const auto sum = [](int x, int y) { return static_cast<double>(static_cast<long long>(x) + y); };
+  const Exact_point_2 p2 = exact(mesh.target(h2)) + Exact_kernel::Vector_2(sum(s1[0], s2[0]), sum(s1[1], s2[1]));
   return {p0, p1, p2};
 }
 

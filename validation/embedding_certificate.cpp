@@ -168,6 +168,12 @@ EmbeddingCertificate certify_torus_embedding(const Mesh& mesh, const TorusChart&
                 " vertices and " + std::to_string(mesh.number_of_halfedges()) + " halfedges";
     return c;
   }
+  for (std::size_t v = 0; v < chart.uv.size(); ++v) {
+    if (!std::isfinite(chart.uv[v].x()) || !std::isfinite(chart.uv[v].y())) {
+      c.failure = "vertex " + std::to_string(v) + " has a non-finite chart position";
+      return c;
+    }
+  }
   for (Halfedge_index h : mesh.halfedges()) {
     if (mesh.is_border(h)) {
       c.failure = "the mesh has a boundary; a torus embedding needs a closed mesh";
@@ -186,15 +192,17 @@ EmbeddingCertificate certify_torus_embedding(const Mesh& mesh, const TorusChart&
   for (Face_index f : mesh.faces()) {
     const Halfedge_index h0 = mesh.halfedge(f), h1 = mesh.next(h0), h2 = mesh.next(h1);
     const Lattice_shift s0 = chart.shift[h0.idx()], s1 = chart.shift[h1.idx()], s2 = chart.shift[h2.idx()];
-    if (s0[0] + s1[0] + s2[0] != 0 || s0[1] + s1[1] + s2[1] != 0) {
+    // Sums in 64 bits: the checker must not overflow on an adversarial chart.
+    const auto sum = [](int x, int y) { return static_cast<long long>(x) + y; };
+    if (sum(s0[0], s1[0]) + s2[0] != 0 || sum(s0[1], s1[1]) + s2[1] != 0) {
       c.failure = face_text(f.idx()) + ": its shifts do not sum to zero";
       return c;
     }
     const Point_2 &a = chart.uv[mesh.target(h0).idx()], &b = chart.uv[mesh.target(h1).idx()],
                   &d = chart.uv[mesh.target(h2).idx()];
     const Exact_rational bx = Exact_rational(b.x()) + s1[0] - a.x(), by = Exact_rational(b.y()) + s1[1] - a.y();
-    const Exact_rational dx = Exact_rational(d.x()) + (s1[0] + s2[0]) - a.x(),
-                         dy = Exact_rational(d.y()) + (s1[1] + s2[1]) - a.y();
+    const Exact_rational dx = Exact_rational(d.x()) + Exact_rational(static_cast<double>(sum(s1[0], s2[0]))) - a.x(),
+                         dy = Exact_rational(d.y()) + Exact_rational(static_cast<double>(sum(s1[1], s2[1]))) - a.y();
     const Exact_rational det = bx * dy - by * dx;
     twice_area += det;
     if (!smallest || det < *smallest) {
@@ -214,7 +222,7 @@ EmbeddingCertificate certify_torus_embedding(const Mesh& mesh, const TorusChart&
   if (c.failure.empty() && area != 1) {
     c.failure = area == whole ? "the faces cover the torus " + std::to_string(c.covering_degree) + " times"
                               : "the faces' areas sum to " + std::to_string(round_to_double(area)) +
-                                    ", not to a whole number of tori";
+                                    ", not to a whole number of tori";  // defensive: consistent shifts give an integer
   }
   c.valid = c.failure.empty();
   return c;

@@ -24,9 +24,12 @@
 //     to zero around every face, so the chart is a continuous map onto R^2 / Z^2;
 //  2. every face, lifted, is strictly counterclockwise (exact);
 //  3. the lifted faces' areas sum exactly to 1, the area of the unit square.
-// By 1 and 2 the map is a branched covering of the torus; by Riemann-Hurwitz
-// (chi(M) = d chi(T) - branching, with chi(T) = 0) a closed genus-1 mesh has no branch
-// point, and by 3 the covering degree d is one: a homeomorphism.
+// By 1 and 2 the map is a branched covering of the torus whose degree is the total
+// lifted area (the signed area sum always equals the degree once the shifts are
+// consistent); by 3 that degree is one, and a degree-one branched covering has no
+// branch point (each has local degree at least 2): a homeomorphism. (Riemann-Hurwitz,
+// chi(M) = d chi(T) - branching = 0, says the same for genus 1; other closed meshes
+// cannot pass.)
 #pragma once
 
 #include <optional>

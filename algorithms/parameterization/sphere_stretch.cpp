@@ -62,7 +62,7 @@ SphereStretch reduce_sphere_stretch(const Mesh& mesh, const std::vector<Point_3>
       const std::array<Vertex_index, 3> c = face_corners(f, mesh);
       std::array<Point_3, 3> s;
       for (int k = 0; k < 3; ++k) s[k] = c[k] == v ? p : xyz[c[k].idx()];
-      if (positive && orientation_3_origin(s[0], s[1], s[2]) != Orientation::positive) *positive = false;
+      if (*positive && orientation_3_origin(s[0], s[1], s[2]) != Orientation::positive) *positive = false;
       e += face_energy(s, {mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])}, area[f.idx()]);
     }
     return e;

@@ -124,6 +124,7 @@ std::vector<std::array<double, 2>> harmonic_map(const Mesh& mesh, const std::vec
   Eigen::MatrixXd u = ldlt.solve(rhs);
   // One step of iterative refinement: the map is certified on these doubles.
   u += ldlt.solve(rhs - matrix * u);
+  if (!u.allFinite()) throw PreconditionError("the torus map's linear solve gave non-finite positions");
   std::vector<std::array<double, 2>> out(n, {0.0, 0.0});
   for (int i = 1; i < n; ++i) out[i] = {u(i - 1, 0), u(i - 1, 1)};
   return out;
@@ -205,6 +206,8 @@ TorusMap reduced_torus_map(const Mesh& mesh, const std::vector<double>& w, const
     const double cx = c[0] - form[h0.idx()][0] - a[0], cy = c[1] - form[h0.idx()][1] - a[1];
     area += bx * cy - by * cx;
   }
+  if (!(q[0] > 0 && q[2] > 0 && q[0] * q[2] - q[1] * q[1] > 0))
+    throw PreconditionError("the torus map collapsed (its energy form is not positive definite)");
   Basis basis = reduced_basis(q);
   const long long det = basis[0][0] * basis[1][1] - basis[0][1] * basis[1][0];
   if ((det > 0) != (area > 0)) basis[1] = {-basis[1][0], -basis[1][1]};
@@ -219,6 +222,7 @@ TorusMap reduced_torus_map(const Mesh& mesh, const std::vector<double>& w, const
     // x - floor(x) is exact except for tiny negative x, where it rounds up to 1: that
     // point goes to 0 of the next cell instead (the chart is certified as it is).
     const auto reduce = [](double t, long long& whole) {
+      if (!(std::abs(t) < 1e9)) throw PreconditionError("the torus map's chart coordinates are out of range");
       const double f = std::floor(t);
       whole = static_cast<long long>(f);
       const double r = t - f;
@@ -260,6 +264,10 @@ TorusMap map_to_flat_torus(const Mesh& mesh, const TorusMapOptions& options) {
   // GGT need w_ij = w_ji for the harmonic map to exist in every class (asymmetric
   // weights leave one period unreachable), so asymmetric schemes are averaged.
   std::vector<double> w = symmetrized_edge_weights(mesh, options.weights);
+  for (const double x : w)
+    if (!std::isfinite(x) || !(x > 0))
+      throw PreconditionError(std::string("the torus map needs positive finite weights; ") + to_string(options.weights) +
+                              " weights are not (a near-degenerate face?)");
   TorusMap best = reduced_torus_map(mesh, w, form);
   // Yoshizawa, Belyaev and Seidel 2004: divide each edge's weight by the stretch at its
   // ends and solve again; where the map squeezes the surface the weights drop and the

@@ -50,7 +50,8 @@ GeometryImage octahedral_geometry_image(const Mesh& mesh, const std::vector<Poin
 }
 
 GeometryImage toroidal_geometry_image(const Mesh& mesh, const TorusChart& chart, std::size_t size) {
-  if (size < 2) throw PreconditionError("a toroidal geometry image needs a size of at least 2");
+  // Below 4 the periodic grid has fewer than 3 x 3 points and is no surface.
+  if (size < 4) throw PreconditionError("a toroidal geometry image needs a size of at least 4 (got " + std::to_string(size) + ")");
   const std::size_t m = size - 1;
   const std::vector<SurfaceSample> samples = sample_flat_torus(mesh, chart, m);
   GeometryImage image{GeometryImageKind::toroidal, size, {}};

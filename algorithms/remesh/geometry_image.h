@@ -38,7 +38,7 @@ Point_3 octahedral_point(std::size_t i, std::size_t j, std::size_t size);
 // \pre sphere_xyz certifies; size odd, >= 3.
 GeometryImage octahedral_geometry_image(const Mesh& mesh, const std::vector<Point_3>& sphere_xyz, std::size_t size);
 
-// \pre the chart certifies; size >= 2.
+// \pre the chart certifies; size >= 4.
 GeometryImage toroidal_geometry_image(const Mesh& mesh, const TorusChart& chart, std::size_t size);
 
 // The image read as a surface. Octahedral: each pixel square cut into two triangles

@@ -1,5 +1,6 @@
 #include "algorithms/transfer/texture_transfer.h"
 
+#include <algorithm>
 #include <map>
 
 #include "algorithms/morph/morph.h"
@@ -14,6 +15,14 @@ TexturedSurface transfer_texture(const InterSurfaceMap& map, bool from_a, const 
   if (source_triangles.size() != source.triangles.size() || texture.corners.size() != source.triangles.size())
     throw PreconditionError("the textured mesh has " + std::to_string(source_triangles.size()) +
                             " triangles, the map's source mesh " + std::to_string(source.triangles.size()));
+  for (std::size_t f = 0; f < source_triangles.size(); ++f) {
+    std::array<Index, 3> a = source_triangles[f], b = source.triangles[f];
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b)
+      throw PreconditionError("the textured mesh's face " + std::to_string(f) + " is not the map's face " +
+                              std::to_string(f) + " (a different mesh or face order)");
+  }
   TexturedSurface out;
   out.points.reserve(map.nodes.size());
   for (const MapNode& node : map.nodes) out.points.push_back(place_position(from_a ? node.on_b : node.on_a, target));

@@ -65,6 +65,9 @@ int run_geometry_image(const GeometryImageArgs& args) {
         if (domain == BaseDomain::octahedron && args.size % 2 == 0)
           throw InputError(args.mesh, "an octahedral geometry image (genus 0) needs an odd --size, e.g. 257 (got " +
                                           std::to_string(args.size) + ")");
+        if (domain == BaseDomain::torus && args.size < 4)
+          throw InputError(args.mesh, "a toroidal geometry image (genus 1) needs --size 4 or more (got " +
+                                          std::to_string(args.size) + ")");
       });
   if (!input.map.certificate.valid) {
     print_uncertified(input.map, args.mesh);
@@ -118,7 +121,7 @@ void add_geometry_image_command(CLI::App& app, Action& run) {
                         "positions, sampled through a certified map onto the base domain");
   auto args = std::make_shared<GeometryImageArgs>();
   cmd->add_option("MESH", args->mesh, "mesh file (OBJ, OFF, PLY, STL), closed, genus 0 or 1")->required();
-  cmd->add_option("--size", args->size, "pixels per side (odd for genus 0)")->capture_default_str()->check(CLI::Range(2, 8193));
+  cmd->add_option("--size", args->size, "pixels per side (odd for genus 0, at least 4 for genus 1)")->capture_default_str()->check(CLI::Range(2, 8193));
   cmd->add_option("--out", args->out, "the image as a Portable Float Map (.pfm, docs/remesh.md)")->required();
   cmd->add_option("--mesh-out", args->mesh_out, "also the image read as a surface (OBJ: triangles for genus 0, quads for genus 1)");
   cmd->add_option("--preview", args->preview, "also a PNG of the image, positions as colours");

@@ -29,7 +29,7 @@ ObjTexture parse_obj_texture(std::string_view text, const std::string& path, con
   io::LineScanner lines(text, '#');
   std::string_view line;
   std::size_t vertices = 0;
-  std::vector<std::pair<std::array<Index, 3>, std::string>> pending;  // texture corners, where
+  std::vector<std::pair<std::array<long long, 3>, std::string>> pending;  // texture corners, where
   while (lines.next_nonblank(line)) {
     const std::string_view keyword = io::next_token(line);
     if (keyword == "v") {
@@ -52,15 +52,14 @@ ObjTexture parse_obj_texture(std::string_view text, const std::string& path, con
         coordinate.push_back(resolve(io::parse_integer(t_index, path, where), texture.coordinates.size(), path, where,
                                      "texture coordinate"));
       }
+      // Compared in 64 bits: an index past 2^32 must not wrap onto a valid one.
+      const auto same = [](long long file_index, Index soup_index) { return file_index == static_cast<long long>(soup_index); };
       for (std::size_t k = 1; k + 1 < vertex.size(); ++k) {
         const std::size_t j = pending.size();
-        if (j >= soup.triangles.size() || soup.triangles[j] != Triangle{static_cast<Index>(vertex[0]),
-                                                                       static_cast<Index>(vertex[k]),
-                                                                       static_cast<Index>(vertex[k + 1])})
+        if (j >= soup.triangles.size() || !same(vertex[0], soup.triangles[j][0]) ||
+            !same(vertex[k], soup.triangles[j][1]) || !same(vertex[k + 1], soup.triangles[j][2]))
           throw InputError(path, "its faces differ from the mesh read from it (a degenerate or repeated face?)", where);
-        pending.push_back({{static_cast<Index>(coordinate[0]), static_cast<Index>(coordinate[k]),
-                            static_cast<Index>(coordinate[k + 1])},
-                           where});
+        pending.push_back({{coordinate[0], coordinate[k], coordinate[k + 1]}, where});
       }
     }
   }
@@ -68,11 +67,11 @@ ObjTexture parse_obj_texture(std::string_view text, const std::string& path, con
     throw InputError(path, "has " + std::to_string(pending.size()) + " textured triangles for " +
                                std::to_string(soup.triangles.size()) + " triangles");
   for (const auto& [corners, where] : pending) {
-    for (const Index t : corners)
-      if (t >= texture.coordinates.size())
+    for (const long long t : corners)
+      if (t < 0 || t >= static_cast<long long>(texture.coordinates.size()))
         throw InputError(path, "texture coordinate " + std::to_string(t + 1) + " is out of range (the file has " +
                                    std::to_string(texture.coordinates.size()) + ")", where);
-    texture.corners.push_back(corners);
+    texture.corners.push_back({static_cast<Index>(corners[0]), static_cast<Index>(corners[1]), static_cast<Index>(corners[2])});
   }
   return texture;
 }

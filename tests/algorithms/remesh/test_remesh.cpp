@@ -9,6 +9,7 @@
 #include "algorithms/remesh/geometry_image.h"
 #include "algorithms/remesh/semiregular_remesh.h"
 #include "algorithms/remesh/surface_distance.h"
+#include "kernel/error.h"
 #include "kernel/predicates.h"
 #include "kernel/topology.h"
 #include "tests/mesh_builders.h"
@@ -73,6 +74,7 @@ TEST_CASE("toroidal geometry image of bob: a valence-4 genus-1 surface near the 
   const ism::Mesh bob = ism::read_mesh(ism::test::shared_mesh("HomologyInference/bob_tri.obj"));
   const ism::BaseDomainMap map = ism::certified_base_domain_map(bob, ism::BaseDomain::torus);
   REQUIRE(map.certificate.valid);
+  CHECK_THROWS_AS(ism::toroidal_geometry_image(bob, map.torus, 3), ism::PreconditionError);
   const ism::GeometryImage image = ism::toroidal_geometry_image(bob, map.torus, 257);
   REQUIRE(image.pixels.size() == 257u * 257u);
   // Periodic: the last row and column repeat the first, bit for bit.

@@ -84,5 +84,11 @@ TEST_CASE("a textured OBJ needs a texture coordinate at every corner", "[transfe
     out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/4\n";
   }
   CHECK_THROWS_WITH(ism::read_obj_texture(path, ism::read_triangle_soup(path)), Catch::Contains("out of range"));
+  {
+    // 2^32 + 1 must not wrap onto coordinate 1.
+    std::ofstream out(path);
+    out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/4294967297 2/1 3/1\n";
+  }
+  CHECK_THROWS_WITH(ism::read_obj_texture(path, ism::read_triangle_soup(path)), Catch::Contains("out of range"));
   std::filesystem::remove(path);
 }
