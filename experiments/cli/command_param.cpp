@@ -1,4 +1,4 @@
-// `ism param MESH ...`: a certified disk or sphere parameterization of one mesh.
+// `ism param MESH ...`: a certified disk, sphere or flat torus parameterization of one mesh.
 // Exit 0 when the exact certificate holds, 1 when it does not (nothing is written
 // then, unless --write-uncertified), 2 for unusable input.
 #include <chrono>
@@ -10,6 +10,7 @@
 
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
+#include "algorithms/pipeline/base_domain_map.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
 #include "experiments/cli/output_guard.h"
@@ -24,7 +25,7 @@ namespace {
 
 struct ParamArgs {
   std::string mesh, out, method = "eck", boundary = "circle", corners, polygon, sphere_method = "auto";
-  bool sphere = false, json = false, no_fallback = false, write_uncertified = false;
+  bool sphere = false, torus = false, json = false, no_fallback = false, write_uncertified = false;
 };
 
 std::vector<Vertex_index> parse_corners(const std::string& text, const Mesh& mesh, const std::string& file) {
@@ -73,7 +74,7 @@ int run_param(const ParamArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   refuse_overwriting(args.out, {args.mesh});
   require_writable_file(args.out);
-  if (!args.corners.empty() && (args.sphere || args.boundary == "circle")) {
+  if (!args.corners.empty() && (args.sphere || args.torus || args.boundary == "circle")) {
     throw InputError(args.mesh, "--corners needs --boundary square, ngon or polygon");
   }
   const Mesh mesh = read_mesh(args.mesh);
@@ -84,8 +85,30 @@ int run_param(const ParamArgs& args) {
   std::string method_name, method_used;
   EmbeddingCertificate certificate;
   nlohmann::ordered_json extra;
+  std::vector<std::array<double, 2>> torus_coordinates;  // --torus: per corner, lifted
+  std::vector<std::array<Index, 3>> torus_corners;
   try {
-    if (args.sphere) {
+    if (args.torus) {
+      // The pipeline's certified torus map, with its weight fallback (docs/remesh.md).
+      BaseDomainMapOptions options;
+      options.progress = [](const std::string& line) { std::cerr << "param: " << line << "\n"; };
+      const BaseDomainMap map = certified_base_domain_map(mesh, BaseDomain::torus, options);
+      certificate = map.certificate;
+      out_points = mesh_points(mesh);
+      fallbacks = map.fallbacks;
+      method_name = "flat torus";
+      method_used = map.method;
+      for (const Face_index f : mesh.faces()) {
+        const std::array<Exact_point_2, 3> lift = lifted_face(mesh, map.torus, f);
+        std::array<Index, 3> corners{};
+        for (int k = 0; k < 3; ++k) {
+          const Point_2 p = round_to_double(lift[k]);
+          corners[k] = static_cast<Index>(torus_coordinates.size());
+          torus_coordinates.push_back({p.x(), p.y()});
+        }
+        torus_corners.push_back(corners);
+      }
+    } else if (args.sphere) {
       SphereMapOptions options;
       options.method = sphere_method_from_string(args.sphere_method);
       options.allow_fallback = !args.no_fallback;
@@ -130,18 +153,24 @@ int run_param(const ParamArgs& args) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  const std::string domain = args.torus ? "torus" : args.sphere ? "sphere" : "disk";
   const bool write = !args.out.empty() && (certificate.valid || args.write_uncertified);
   if (write) {
-    std::vector<std::string> header{"ism param " + std::string(args.sphere ? "sphere" : "disk") + " map of " + args.mesh,
+    std::vector<std::string> header{"ism param " + domain + " map of " + args.mesh,
                                     "method " + method_used + (certificate.valid ? ", certified" : ", NOT CERTIFIED: " + certificate.failure)};
-    write_obj(args.out, out_points, mesh_triangles(mesh), header);
+    if (args.torus) {
+      header.push_back("texture coordinates: each face's corners lifted together on the flat torus (repeat the texture)");
+      write_obj_textured(args.out, out_points, mesh_triangles(mesh), torus_coordinates, torus_corners, header);
+    } else {
+      write_obj(args.out, out_points, mesh_triangles(mesh), header);
+    }
   }
   if (args.json) {
     nlohmann::ordered_json j;
     j["method"] = method_name;
     j["method_used"] = method_used;
-    j["domain"] = args.sphere ? "sphere" : "disk";
-    const nlohmann::ordered_json checks = embedding_certificate_summary(certificate, args.sphere ? "sphere" : "disk");
+    j["domain"] = domain;
+    const nlohmann::ordered_json checks = embedding_certificate_summary(certificate, domain);
     for (const auto& [key, value] : checks.items()) j[key] = value;
     for (const auto& [key, value] : extra.items()) j[key] = value;
     j["fallbacks"] = fallbacks;
@@ -149,7 +178,7 @@ int run_param(const ParamArgs& args) {
     j["seconds"] = seconds;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << (certificate.valid ? "certified" : "NOT certified") << ": " << (args.sphere ? "sphere" : "disk")
+    std::cout << (certificate.valid ? "certified" : "NOT certified") << ": " << domain
               << " map by " << method_used << ", " << certificate.faces << " faces, " << certificate.flipped
               << " flipped, " << certificate.degenerate << " degenerate, min signed area "
               << exact_decimal(certificate.min_signed_area) << "\n";
@@ -175,7 +204,11 @@ void add_param_command(CLI::App& app, Action& run) {
                   "--boundary polygon: the corners' positions 'x0,y0;x1,y1;...', strictly convex, counterclockwise");
   cmd->add_option("--corners", args->corners,
                   "comma-separated 0-based boundary vertices at the polygon's corners, in boundary order");
-  cmd->add_flag("--sphere", args->sphere, "map a closed genus-0 mesh onto the unit sphere instead");
+  CLI::Option* sphere = cmd->add_flag("--sphere", args->sphere, "map a closed genus-0 mesh onto the unit sphere instead");
+  cmd->add_flag("--torus", args->torus,
+                "map a closed genus-1 mesh onto the flat torus instead (--out: the mesh with per-corner texture "
+                "coordinates, docs/remesh.md)")
+      ->excludes(sphere);
   cmd->add_option("--sphere-method", args->sphere_method, "sphere map: auto, central, relaxation, simplify, tutte-lift")
       ->capture_default_str()->check(CLI::IsMember({"auto", "central", "relaxation", "simplify", "tutte-lift"}));
   cmd->add_option("--out", args->out, "write the embedding as OBJ (x y 0 for disks, unit vectors for spheres)");

@@ -19,6 +19,13 @@ check; "$ism" param "$disk" --method eck --boundary ngon --corners 0,1 >/dev/nul
 check; "$ism" param "$disk" --method bogus >/dev/null 2>&1; [ $? -eq 2 ] || fail "unknown method should exit 2"
 check; "$ism" param "$shared/data/meshes/cgal/sphere.off" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*sphere.off: .*boundary loop" "$tmp/err" || fail "a closed mesh for a disk map should exit 2 naming the file"
 check; "$ism" param "$shared/data/meshes/cgal/sphere.off" --sphere --out "$tmp/s.obj" >/dev/null 2>&1 || fail "sphere map of sphere.off"
+# The flat torus map of a genus-1 mesh: certified, one texture coordinate per corner.
+bob=$shared/data/meshes/HomologyInference/bob_tri.obj
+check; "$ism" param "$bob" --torus --out "$tmp/t.obj" --json >"$tmp/t.json" 2>/dev/null || fail "torus map of bob exit $?"
+check; grep -q '"covering_degree": 1' "$tmp/t.json" && [ "$(grep -c '^vt ' "$tmp/t.obj")" -eq 32064 ] ||
+  fail "bob's torus map: $(grep -c '^vt ' "$tmp/t.obj") texture coordinates, $(grep covering "$tmp/t.json")"
+check; "$ism" param "$shared/data/meshes/cgal/sphere.off" --torus >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] &&
+  grep -q "^error: .*sphere.off: genus 0 does not fit the torus" "$tmp/err" || fail "a genus-0 mesh for --torus: $(cat "$tmp/err")"
 # Central projection of a non-star-shaped mesh without fallback: not certified.
 knight=$shared/data/meshes/libigl-tutorial-data/decimated-knight.off
 check; "$ism" param "$knight" --sphere --sphere-method central --no-fallback --out "$tmp/k.obj" >/dev/null 2>&1; status=$?
