@@ -59,8 +59,8 @@ void add_sphere_method_option(CLI::App* command, std::string& sphere_method) {
 }
 
 double hausdorff_percent(const Mesh& input, const std::vector<Point_3>& points,
-                         const std::vector<std::vector<Index>>& faces) {
-  std::cerr << "measuring the Hausdorff distance to the input\n";
+                         const std::vector<std::vector<Index>>& faces, const std::string& command) {
+  std::cerr << command << ": measuring the Hausdorff distance to the input\n";
   const double diagonal = bounding_box_diagonal(input);
   return 100 * symmetric_hausdorff_distance(input, points, faces, diagonal / 500) / diagonal;
 }

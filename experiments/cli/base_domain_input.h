@@ -35,9 +35,10 @@ nlohmann::ordered_json domain_map_json(const BaseDomainMap& map);
 void add_sphere_method_option(CLI::App* command, std::string& sphere_method);
 
 // The symmetric Hausdorff distance of a resampled surface to the input, in percent of
-// the input's bounding-box diagonal, sampled every 1/500 of that diagonal.
+// the input's bounding-box diagonal, sampled every 1/500 of that diagonal; `command`
+// prefixes its progress line.
 double hausdorff_percent(const Mesh& input, const std::vector<Point_3>& points,
-                         const std::vector<std::vector<Index>>& faces);
+                         const std::vector<std::vector<Index>>& faces, const std::string& command);
 
 // The one-line verdict on stdout and the failure, for a map that does not certify.
 void print_uncertified(const BaseDomainMap& map, const std::string& mesh_path);

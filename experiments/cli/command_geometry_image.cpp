@@ -84,7 +84,9 @@ int run_geometry_image(const GeometryImageArgs& args) {
   for (const Point_3& p : image.pixels) pixels.push_back({p.x(), p.y(), p.z()});
   write_pfm(args.out, image.size, image.size, pixels);
   const char* kind = image.kind == GeometryImageKind::toroidal ? "toroidal" : "octahedral";
-  const ImageSurface surface = image_surface(image);
+  // The image read as a surface only when something uses it (it is as large as the image).
+  const bool want_surface = !args.mesh_out.empty() || args.json;
+  const ImageSurface surface = want_surface ? image_surface(image) : ImageSurface{};
   if (!args.mesh_out.empty())
     write_obj_polygons(args.mesh_out, surface.points, surface.faces,
                        {std::string("ism geometry-image: the ") + kind + " " + std::to_string(args.size) + " x " +
@@ -97,7 +99,7 @@ int run_geometry_image(const GeometryImageArgs& args) {
     j["size"] = image.size;
     j["surface_vertices"] = surface.points.size();
     j["surface_faces"] = surface.faces.size();
-    j["hausdorff_percent_of_diagonal"] = hausdorff_percent(input.mesh, surface.points, surface.faces);
+    j["hausdorff_percent_of_diagonal"] = hausdorff_percent(input.mesh, surface.points, surface.faces, "geometry-image");
     j["map_seconds"] = input.seconds;
     j["image_seconds"] = image_seconds;
     j["output"] = args.out;

@@ -44,7 +44,7 @@ int run_remesh(const RemeshArgs& args) {
     j["level"] = args.level;
     j["vertices"] = r.points.size();
     j["faces"] = r.triangles.size();
-    j["hausdorff_percent_of_diagonal"] = hausdorff_percent(input.mesh, r.points, faces);
+    j["hausdorff_percent_of_diagonal"] = hausdorff_percent(input.mesh, r.points, faces, "remesh");
     j["map_seconds"] = input.seconds;
     j["remesh_seconds"] = remesh_seconds;
     j["output"] = args.out;

@@ -52,8 +52,8 @@ void check_certified(const ism::Mesh& mesh, ism::WeightScheme weights) {
   CHECK(c.covering_degree == 1);
   CHECK(c.flipped == 0);
   CHECK(c.min_signed_area > 0);
-  // The reduced basis: its energy is no more than any basis change would give, in
-  // particular no more than the sheared (x + y, y).
+  // A map that did not collapse has positive energy; that the basis is the reduced one
+  // is checked on the grid torus below, where any shear would lengthen the edges.
   CHECK(map.dirichlet_energy > 0);
 }
 
