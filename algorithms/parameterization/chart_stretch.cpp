@@ -1,5 +1,6 @@
 #include "algorithms/parameterization/chart_stretch.h"
 
+#include <cmath>
 #include <limits>
 
 namespace ism {
@@ -11,6 +12,10 @@ double l2_stretch_squared(const std::array<Point_2, 3>& p, const std::array<Poin
   const Vector_3 ss = (q0 * (p[1].y() - p[2].y()) + q1 * (p[2].y() - p[0].y()) + q2 * (p[0].y() - p[1].y())) / twice_area;
   const Vector_3 st = (q0 * (p[2].x() - p[1].x()) + q1 * (p[0].x() - p[2].x()) + q2 * (p[1].x() - p[0].x())) / twice_area;
   return 0.5 * (ss.squared_length() + st.squared_length());
+}
+
+double normalized_l2_stretch(double weighted_sum, double surface_area, double chart_area) {
+  return std::sqrt(weighted_sum / surface_area) * std::sqrt(chart_area / surface_area);
 }
 
 }  // namespace ism

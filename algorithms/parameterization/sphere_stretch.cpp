@@ -39,7 +39,7 @@ double sphere_l2_stretch(const Mesh& mesh, const std::vector<Point_3>& xyz) {
     chart += 0.5 * std::sqrt(CGAL::cross_product(s[1] - s[0], s[2] - s[0]).squared_length());
     sum += face_energy(s, q, a3);
   }
-  return std::sqrt(sum / surface) * std::sqrt(chart / surface);
+  return normalized_l2_stretch(sum, surface, chart);
 }
 
 SphereStretch reduce_sphere_stretch(const Mesh& mesh, const std::vector<Point_3>& start,

@@ -180,7 +180,7 @@ double l2_stretch(const Mesh& mesh, const TorusChart& chart, std::vector<double>
     for (std::size_t v = 0; v < vertex_sum.size(); ++v)
       (*per_vertex)[v] = vertex_area[v] > 0 ? std::sqrt(vertex_sum[v] / vertex_area[v]) / whole : 1.0;
   }
-  return whole * std::sqrt(chart_area / surface_area);
+  return normalized_l2_stretch(sum, surface_area, chart_area);
 }
 
 // The harmonic map for weights w in the class of `form`, in the reduced, counterclockwise
