@@ -59,6 +59,7 @@ struct PartitionCounters {
   std::size_t rejected_separating = 0;  // would split a network face before all faces are disks
   std::size_t rejected_face_shape = 0;  // would create a patch with fewer than 3 sides
   std::size_t rejected_self_crossing = 0;
+  std::size_t rejected_double_path = 0;  // simplicial_network: the two features are already joined
   std::size_t validations = 0;          // certificate runs during tracing
 };
 

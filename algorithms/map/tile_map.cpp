@@ -122,6 +122,48 @@ struct CornerSets {
   void join(std::uint32_t x, std::uint32_t y) { parent[find(x)] = find(y); }
 };
 
+// Exactly: consecutive points turn strictly left about the origin, and every three
+// consecutive points turn strictly left, i.e. the chain is strictly convex in order.
+bool strictly_convex_chain(const std::vector<Point_2>& p) {
+  const Point_2 origin(0, 0);
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    if (orientation_2(origin, p[i], p[i + 1]) != Orientation::positive) return false;
+    if (i > 0 && orientation_2(p[i - 1], p[i], p[i + 1]) != Orientation::positive) return false;
+  }
+  return true;
+}
+
+// The disk positions of one side's samples (both meshes' path vertices, merged by arc
+// length), side k of n spanning angles [2 pi k / n, 2 pi (k + 1) / n] of the unit
+// circle. Kanai places them by arc-length fraction. When two fractions are within
+// rounding of each other (a mesh mapped to a copy of itself puts A's and B's samples
+// there) the rounded circle points can coincide or turn right, and no weights embed the
+// tile; then each fraction is blended with its sample's rank, which spreads the points
+// apart. Both tiles of the patch walk the same samples, so they get the same positions;
+// corners stay at fraction 0 and 1. \throw PreconditionError naming the patch and the
+// path when even the spread points are not strictly convex in order.
+std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool reversed, std::size_t k, std::size_t n,
+                                    std::size_t patch, std::size_t path) {
+  const auto layout = [&](double rank_weight) {
+    std::vector<Point_2> positions;
+    const double last = static_cast<double>(along.size() - 1);
+    for (std::size_t q = 0; q < along.size(); ++q) {
+      const double fraction = reversed ? 1.0 - along[q].s : along[q].s;
+      const double rank = q + 1 == along.size() ? 1.0 : static_cast<double>(q) / last;
+      positions.push_back(tile_boundary_point(k, (1 - rank_weight) * fraction + rank_weight * rank, n));
+    }
+    return positions;
+  };
+  std::vector<Point_2> by_arc_length = layout(0);
+  if (strictly_convex_chain(by_arc_length)) return by_arc_length;
+  std::vector<Point_2> spread = layout(0.05);
+  if (!strictly_convex_chain(spread))
+    throw PreconditionError("map_tiles: patch " + std::to_string(patch) + ": the " + std::to_string(along.size()) +
+                            " disk positions along path " + std::to_string(path) +
+                            " do not turn strictly left in order (exact orientation)");
+  return spread;
+}
+
 // One side (A or B) of one patch, cut out as its own mesh with both meshes' boundary
 // points and its fixed disk positions.
 struct TileSide {
@@ -219,12 +261,10 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
     if (ps.reversed) std::reverse(along.begin(), along.end());
     std::uint32_t previous = loop[at % loop.size()].idx();
     std::vector<std::uint32_t> pending;
+    const std::vector<Point_2> positions = side_positions(along, ps.reversed, k, n, patch_id, ps.path);
     for (std::size_t q = 0; q < along.size(); ++q) {
       const PathSample& sample = along[q];
-      // Side k spans angles [2 pi k / n, 2 pi (k + 1) / n] on the circle.
-      const double fraction = ps.reversed ? 1.0 - sample.s : sample.s;
-      // Corner k is fraction 0 of side k, evaluated by the same expression on both tiles.
-      const Point_2 position = tile_boundary_point(k, fraction, n);
+      const Point_2& position = positions[q];
       if (q + 1 == along.size()) break;  // the next side's first sample (its corner)
       if (sample.vertex[side] >= 0) {
         const std::uint32_t v = loop[at % loop.size()].idx();

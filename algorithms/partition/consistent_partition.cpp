@@ -93,6 +93,7 @@ struct Tracer {
     for (int i = 0; i < n; ++i) {
       std::vector<int> targets;
       for (int j = i + 1; j < n; ++j) {
+        if (options.simplicial_network && traced_edges.count({i, j})) continue;
         if (control_edges.empty() || (control_edges.count({i, j}) && !traced_edges.count({i, j}))) targets.push_back(j);
       }
       if (targets.empty()) continue;
@@ -196,6 +197,10 @@ struct Tracer {
     const bool tree = components() == 1;
     if (!tree && find(c.i) == find(c.j)) {
       ++counters.rejected_cycle_before_tree;
+      return false;
+    }
+    if (options.simplicial_network && traced_edges.count({std::min(c.i, c.j), std::max(c.i, c.j)})) {
+      ++counters.rejected_double_path;
       return false;
     }
     const Vertex_index va = side[0].feature_vertex[c.i], vb = side[0].feature_vertex[c.j];

@@ -10,7 +10,11 @@
 //      path ends) that A's path uses at both endpoints;
 //  (3) spanning tree first (union-find), then only paths that split no network face
 //      (checked on both meshes) until every network face is a disk, then separating
-//      paths until every face is a triangle (3 sides, none with fewer).
+//      paths until every face is a triangle (3 sides, none with fewer);
+//  (4) with `simplicial_network`, no second path between two features already joined,
+//      so the network is a simplicial complex (ISM's base mesh: Schreiner et al.
+//      simplify both meshes to it by edge collapses, and the link condition forbids
+//      the last collapse that would make two edges join the same two vertices).
 // Boundary loops are paths from the start (a loop without a feature gets one; loops
 // without features are matched by decreasing vertex count). When the queue runs dry
 // before every face is a triangle, a feature is inserted on both meshes at the centre
@@ -46,6 +50,7 @@ struct PartitionOptions {
   std::function<std::string(const MeshPartition&)> validate_step;
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
   std::size_t max_inserted_features = 64;
+  bool simplicial_network = false;  // rule (4): at most one path per pair of features
   // Kanai mode (Kanai et al. 2000, "Partition control mesh"): when not empty, the faces
   // of the control mesh over feature ids (counterclockwise, polygons allowed). Only its
   // edges are traced (shortest first, same legality machinery, B follows A's sectors),

@@ -22,6 +22,7 @@ struct CertifiedPartitionOptions {
   StepValidation validate = StepValidation::end;
   // Kanai's partition control mesh (faces over feature ids); empty for ISM's own.
   std::vector<std::vector<std::uint32_t>> control_faces;
+  bool simplicial_network = false;  // at most one path per feature pair (ISM's base mesh)
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
 };
 

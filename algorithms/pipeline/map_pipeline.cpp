@@ -31,6 +31,9 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
   CertifiedPartitionOptions partition_options;
   partition_options.validate = options.validate;
   partition_options.progress = options.progress;
+  // ISM simplifies both meshes to the network as a triangle mesh, which must then be
+  // simplicial; Kanai's tiles need no such thing.
+  partition_options.simplicial_network = options.method == MapMethod::ism;
   MeshPartition partition;
   try {
     partition = certified_partition(a, b, pairs, partition_options);

@@ -96,6 +96,7 @@ int run_partition(const PartitionArgs& args) {
                      {"sector_mismatch", c.sector_mismatch}, {"rejected_no_path_b", c.rejected_no_path_b},
                      {"rejected_cycle_before_tree", c.rejected_cycle_before_tree}, {"rejected_separating", c.rejected_separating},
                      {"rejected_face_shape", c.rejected_face_shape}, {"rejected_self_crossing", c.rejected_self_crossing},
+                     {"rejected_double_path", c.rejected_double_path},
                      {"validations", c.validations}};
     j["refined_vertices_a"] = result.side[0].refined.number_of_vertices();
     j["refined_vertices_b"] = result.side[1].refined.number_of_vertices();

@@ -57,6 +57,13 @@ bool has_token(std::string_view rest) {
   return false;
 }
 
+std::vector<std::string> line_words(std::string_view line) {
+  line = line.substr(0, line.find('#'));
+  std::vector<std::string> words;
+  for (std::string_view word = next_token(line); !word.empty(); word = next_token(line)) words.emplace_back(word);
+  return words;
+}
+
 double parse_finite_double(std::string_view token, const std::string& file,
                            const std::string& where) {
   if (token.empty()) throw InputError(file, "expected a number, found the end of the line", where);

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ism::io {
 
@@ -35,6 +36,9 @@ std::string_view next_token(std::string_view& rest);
 
 // A token as a message shows it: quoted, cut after 32 characters (with its length).
 std::string quoted_token(std::string_view token);
+
+// The whitespace-separated words of one line of a list file, up to a `#` comment.
+std::vector<std::string> line_words(std::string_view line);
 
 // Whether `rest` has another token.
 bool has_token(std::string_view rest);
