@@ -42,9 +42,23 @@ add_custom_target(ism_version_header
   COMMENT "ISM version from git describe")
 
 # `ism_experiments MANIFEST --out DIR`: one results table over many pairs (docs/experiments.md).
+# The stress suite (docs/stress.md): modified copies, their ground truth (read by the
+# runner too) and automatic features. CGAL's remeshing and simplification templates
+# stay in one unit.
+add_library(ism_stress_lib STATIC
+  stress/ground_truth.cpp
+  stress/stress_copies.cpp
+  stress/stress_copies_cgal.cpp
+  stress/closest_point_truth.cpp
+  stress/feature_choice.cpp
+)
+target_link_libraries(ism_stress_lib PUBLIC ism_pipeline PRIVATE ism_warnings)
+
 add_executable(ism_experiments
   runner/main.cpp
   runner/manifest.cpp
+  runner/vertex_images.cpp
+  runner/truth_error.cpp
   runner/landmark_error.cpp
   runner/provenance.cpp
   runner/results.cpp
@@ -52,10 +66,20 @@ add_executable(ism_experiments
 )
 add_dependencies(ism_experiments ism_version_header)
 target_include_directories(ism_experiments PRIVATE ${ISM_GENERATED_DIR})
-target_link_libraries(ism_experiments PRIVATE ism_pipeline CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
+target_link_libraries(ism_experiments PRIVATE ism_pipeline ism_stress_lib CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
 target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                           ISM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/experiments/plots/plot_results.py")
 set_target_properties(ism_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# `ism_stress MESHES --out DIR`: modified copies with ground truth and their manifest.
+add_executable(ism_stress
+  stress/main.cpp
+  runner/manifest.cpp
+  runner/results.cpp
+)
+target_link_libraries(ism_stress PRIVATE ism_pipeline ism_stress_lib CLI11::CLI11 nlohmann_json::nlohmann_json ism_warnings)
+target_compile_definitions(ism_stress PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
+set_target_properties(ism_stress PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Benchmarks (Google Benchmark): ratios against CGAL measured in one run.
 option(ISM_BUILD_BENCHMARKS "Build the benchmarks in experiments/bench" ON)

@@ -35,8 +35,10 @@ add_executable(ism_tests
   algorithms/morph/test_vertex_paths.cpp
   algorithms/morph/test_shape_space.cpp
   experiments/test_map_picture.cpp
+  experiments/test_stress_copies.cpp
+  experiments/test_stress_findings.cpp
 )
-target_link_libraries(ism_tests PRIVATE ism_pipeline ism_picture TinyGLTF::TinyGLTF PNG::PNG Catch2::Catch2WithMain ism_warnings)
+target_link_libraries(ism_tests PRIVATE ism_pipeline ism_picture ism_stress_lib TinyGLTF::TinyGLTF PNG::PNG Catch2::Catch2WithMain ism_warnings)
 target_compile_definitions(ism_tests PRIVATE
   ISM_SHARED_DIR="${ISM_SHARED_DIR}"
   ISM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -87,6 +89,9 @@ if(TARGET ism_experiments)
   add_test(NAME cli.experiments
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/experiments.sh $<TARGET_FILE:ism_experiments> ${ISM_SHARED_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/data/meshes)
+  add_test(NAME cli.stress
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/stress.sh $<TARGET_FILE:ism_stress> $<TARGET_FILE:ism_experiments>
+            ${ISM_SHARED_DIR})
   # The Snakemake workflow (scripts/install-deps.sh installs Debian's snakemake).
   find_program(SNAKEMAKE snakemake)
   if(SNAKEMAKE)

@@ -10,6 +10,9 @@ DIR/plots/:
   landmark_error.png  held-out landmark error (mean and max, both directions, % of the
                       target's bounding-box diagonal) per method, rows with `heldout K`
   success_by_genus.png  fraction of rows certified, by genus and method
+  truth_error.png     distance of every vertex's image from its true partner (mean and
+                      max per row, % of the target's bounding-box diagonal) per method,
+                      rows with `truth FILE` (the stress suite, docs/stress.md)
 A plot with no rows to show says so in its middle. Matplotlib from Debian
 (python3-matplotlib); the runner calls this script when it is installed.
 """
@@ -100,21 +103,34 @@ def stretch(rows, path):
     save(figure, path)
 
 
-def landmark_error(rows, path):
+def error_strips(rows, path, columns, label, title, what):
+    """Mean and max error per method; columns(kind) names a row's columns of that kind."""
     figure, axes = plt.subplots(figsize=SIZE)
     groups = {}
     for method, group in by_method(rows).items():
         for kind in ("mean", "max"):
-            values = [number(r["heldout_%s_%s" % (kind, d)]) for r in group for d in ("ab", "ba")]
+            values = [number(r[c]) for r in group for c in columns(kind)]
             values = [v for v in values if v is not None]
             if values:
                 groups["%s %s" % (method, kind)] = values
     if groups:
-        strip(axes, groups, "held-out landmark error, % of the bounding-box diagonal")
+        strip(axes, groups, label)
     else:
-        empty(axes, "rows with held-out landmarks")
-    axes.set_title("feature alignment")
+        empty(axes, what)
+    axes.set_title(title)
     save(figure, path)
+
+
+def landmark_error(rows, path):
+    error_strips(rows, path, lambda kind: ["heldout_%s_%s" % (kind, d) for d in ("ab", "ba")],
+                 "held-out landmark error, % of the bounding-box diagonal", "feature alignment",
+                 "rows with held-out landmarks")
+
+
+def truth_error(rows, path):
+    error_strips(rows, path, lambda kind: ["truth_" + kind],
+                 "distance from the true partner, % of the bounding-box diagonal", "ground-truth error",
+                 "rows with a ground truth")
 
 
 def success_by_genus(rows, path):
@@ -163,7 +179,8 @@ def main(argv):
     stretch(rows, os.path.join(out, "stretch.png"))
     landmark_error(rows, os.path.join(out, "landmark_error.png"))
     success_by_genus(rows, os.path.join(out, "success_by_genus.png"))
-    print("plots: wrote 4 plots in %s" % out, file=sys.stderr)
+    truth_error(rows, os.path.join(out, "truth_error.png"))
+    print("plots: wrote 5 plots in %s" % out, file=sys.stderr)
     return 0
 
 

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
-#include "algorithms/morph/morph.h"
+#include "experiments/runner/vertex_images.h"
 #include "kernel/error.h"
 
 namespace ism::experiments {
@@ -89,19 +88,11 @@ GivenAndHeldOut split_landmarks(const FeaturePairs& all, const Mesh& a, std::siz
 LandmarkError map_landmark_error(const InterSurfaceMap& map, const FeaturePairs& held_out) {
   LandmarkError e;
   if (held_out.empty()) return e;
-  constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-  std::vector<std::size_t> node_of_a(map.mesh_a.points.size(), none), node_of_b(map.mesh_b.points.size(), none);
-  for (std::size_t n = 0; n < map.nodes.size(); ++n) {
-    if (map.nodes[n].on_a.kind == MapPlace::Kind::vertex) node_of_a[map.nodes[n].on_a.ids[0]] = n;
-    if (map.nodes[n].on_b.kind == MapPlace::Kind::vertex) node_of_b[map.nodes[n].on_b.ids[0]] = n;
-  }
-  const double diagonal_a = box_of(map.mesh_a.points).diagonal, diagonal_b = box_of(map.mesh_b.points).diagonal;
+  const VertexImages images = vertex_images(map);
+  const double diagonal_a = bounding_box_diagonal(map.mesh_a.points), diagonal_b = bounding_box_diagonal(map.mesh_b.points);
   for (const auto& [ia, ib] : held_out) {
-    if (node_of_a[ia] == none || node_of_b[ib] == none) throw PreconditionError("a held-out landmark is not a map node");
-    const Point_3 image_on_b = place_position(map.nodes[node_of_a[ia]].on_b, map.mesh_b);
-    const Point_3 image_on_a = place_position(map.nodes[node_of_b[ib]].on_a, map.mesh_a);
-    add(100 * distance(image_on_b, map.mesh_b.points[ib]) / diagonal_b, e.mean_ab, e.max_ab);
-    add(100 * distance(image_on_a, map.mesh_a.points[ia]) / diagonal_a, e.mean_ba, e.max_ba);
+    add(100 * distance(images.of_a_on_b[ia], map.mesh_b.points[ib]) / diagonal_b, e.mean_ab, e.max_ab);
+    add(100 * distance(images.of_b_on_a[ib], map.mesh_a.points[ia]) / diagonal_a, e.mean_ba, e.max_ba);
   }
   e.mean_ab /= static_cast<double>(held_out.size());
   e.mean_ba /= static_cast<double>(held_out.size());

@@ -24,6 +24,7 @@
 #include "experiments/runner/plots.h"
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/results.h"
+#include "experiments/runner/truth_error.h"
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"
 #include "kernel/io/write_mesh.h"
@@ -41,9 +42,9 @@ const std::vector<std::string> columns = {
     "inserted_features", "patches", "nodes",   "cells",             "crossings",      "certified",
     "failed_check", "stretch_symmetric", "stretch_a_to_b", "stretch_b_to_a", "landmarks_given",
     "heldout_mean_ab", "heldout_max_ab", "heldout_mean_ba", "heldout_max_ba", "nearest_mean", "nearest_max",
-    "hash_a",  "hash_b", "status",
+    "truth_mean", "truth_max", "hash_a",  "hash_b", "status",
     // Provenance of the row (options last: its JSON holds commas, quoted in the CSV).
-    "file_hash_a", "file_hash_b", "file_hash_features", "options"};
+    "file_hash_a", "file_hash_b", "file_hash_features", "file_hash_truth", "options"};
 
 struct PairResult {
   Json row;
@@ -51,7 +52,7 @@ struct PairResult {
   bool certified = false;
 };
 
-PairResult run_pair(const PairSpec& pair) {
+PairResult run_pair(const PairSpec& pair, std::size_t max_cells) {
   PairResult result;
   Json& row = result.row;
   for (const std::string& column : columns) row[column] = nullptr;
@@ -65,6 +66,7 @@ PairResult run_pair(const PairSpec& pair) {
     row["file_hash_features"] = !pair.features.empty()     ? file_hash(pair.features)
                                 : !pair.landmarks_a.empty() ? file_hash(pair.landmarks_a) + "+" + file_hash(pair.landmarks_b)
                                                             : "";
+    row["file_hash_truth"] = pair.truth.empty() ? "" : file_hash(pair.truth);
     Stopwatch stage;
     const Mesh mesh_a = read_mesh_to_map(pair.mesh_a);
     const Mesh mesh_b = read_mesh_to_map(pair.mesh_b);
@@ -72,8 +74,12 @@ PairResult run_pair(const PairSpec& pair) {
     row["genus"] = genus(mesh_a);
     row["faces_a"] = mesh_a.number_of_faces();
     row["faces_b"] = mesh_b.number_of_faces();
+    // Read before mapping, so a bad file costs no map.
+    GroundTruth truth;
+    if (!pair.truth.empty()) truth = read_ground_truth(pair.truth, mesh_a.number_of_vertices(), mesh_b.number_of_vertices());
     MapPipelineOptions options;
     options.method = map_method_from_string(pair.method);
+    options.max_cells = max_cells;
     options.progress = [&pair](const std::string& line) { std::cerr << "experiments: " << pair.name << ": " << line << "\n"; };
     FeaturePairs features;
     if (options.method != MapMethod::sphere)
@@ -125,6 +131,11 @@ PairResult run_pair(const PairSpec& pair) {
         row["nearest_mean"] = (nearest.mean_ab + nearest.mean_ba) / 2;
         row["nearest_max"] = std::max(nearest.max_ab, nearest.max_ba);
       }
+      if (!pair.truth.empty()) {
+        const TruthError e = map_truth_error(map, truth);
+        row["truth_mean"] = (e.mean_ab + e.mean_ba) / 2;
+        row["truth_max"] = std::max(e.max_ab, e.max_ba);
+      }
       row["status"] = "ok";
     } else {
       row["failed_check"] = to_string(certificate.check);
@@ -152,8 +163,8 @@ struct Recorded {
   bool certified = false;
 };
 
-Recorded record_pair(const PairSpec& pair) {
-  const PairResult result = run_pair(pair);
+Recorded record_pair(const PairSpec& pair, std::size_t max_cells) {
+  const PairResult result = run_pair(pair, max_cells);
   Recorded out{result.row, {}, result.certified};
   for (const auto& [stage, seconds] : result.seconds) out.timings.push_back({pair.name, stage, exact_decimal(seconds)});
   return out;
@@ -238,6 +249,7 @@ int write_results(const std::string& manifest, const std::string& out, std::size
 struct RunOptions {
   std::string manifest, out, shared, only, assemble;
   bool json = false, list = false, plots = true;
+  std::size_t max_cells = MapPipelineOptions().max_cells;
 };
 
 int run(const RunOptions& o) {
@@ -260,7 +272,7 @@ int run(const RunOptions& o) {
     }
     std::cerr << "experiments: [" << i + 1 << "/" << pairs.size() << "] " << pair.name << " (" << pair.method
               << ", line " << pair.line << ")\n";
-    recorded.push_back(record_pair(pair));
+    recorded.push_back(record_pair(pair, o.max_cells));
     std::cerr << "experiments: " << pair.name << ": " << recorded.back().row["status"].get<std::string>() << "\n";
   }
   const int status = write_results(o.manifest, o.out, pairs.size(), recorded, o.json);
@@ -281,6 +293,9 @@ int main(int argc, char** argv) {
   app.add_option("--shared", o.shared, "the shared data folder that 'shared:' paths name")->capture_default_str();
   app.add_flag("--json", o.json, "print the rows as one JSON object");
   app.add_flag("!--no-plots", o.plots, "do not draw DIR/plots/*.png (drawn when python3 with matplotlib is installed)");
+  app.add_option("--max-cells", o.max_cells, "refuse a map whose tile overlays exceed this many cells (kanai and ism): a failed row, not a long wait")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_flag("--list", o.list, "print the names of the manifest's pairs, one per line, and stop");
   auto* only = app.add_option("--only", o.only, "run only the pair of this name (one job of a workflow)");
   app.add_option("--assemble", o.assemble,

@@ -6,13 +6,20 @@
 
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"
+#include "kernel/io/text_scanner.h"
 
 namespace ism::experiments {
 namespace fs = std::filesystem;
 
+std::string resolve_listed_file(const std::string& file, const std::string& list_path, const std::string& shared_dir) {
+  const std::string prefix = "shared:";
+  const fs::path p = file.rfind(prefix, 0) == 0 ? fs::path(shared_dir) / file.substr(prefix.size())
+                                                : fs::path(list_path).parent_path() / file;
+  return fs::is_regular_file(p) ? p.lexically_normal().string() : std::string();
+}
+
 std::vector<PairSpec> read_manifest(const std::string& path, const std::string& shared_dir) {
   std::istringstream in(io::read_file(path, "manifest"));
-  const fs::path folder = fs::path(path).parent_path();
   std::vector<PairSpec> pairs;
   std::set<std::string> names;
   std::string text;
@@ -20,19 +27,20 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
   while (std::getline(in, text)) {
     ++line;
     const std::string where = "line " + std::to_string(line);
-    if (const auto hash = text.find('#'); hash != std::string::npos) text.erase(hash);
-    std::istringstream fields(text);
-    std::vector<std::string> f;
-    for (std::string word; fields >> word;) f.push_back(word);
+    std::vector<std::string> f = io::line_words(text);
     if (f.empty()) continue;
     auto bad = [&](const std::string& problem) { return InputError(path, problem, where); };
     auto resolve = [&](const std::string& file) {
-      const std::string prefix = "shared:";
-      const fs::path p = file.rfind(prefix, 0) == 0 ? fs::path(shared_dir) / file.substr(prefix.size())
-                                                    : folder / file;
-      if (!fs::is_regular_file(p)) throw bad("no such file: " + p.string());
-      return p.lexically_normal().string();
+      std::string resolved = resolve_listed_file(file, path, shared_dir);
+      if (resolved.empty()) throw bad("no such file: " + file);
+      return resolved;
     };
+    // A trailing `truth FILE` first, so the correspondence forms below stay as they were.
+    std::string truth;
+    if (f.size() >= 6 && f[f.size() - 2] == "truth") {
+      truth = f.back();
+      f.resize(f.size() - 2);
+    }
     if (f.size() < 4) throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB]'");
     PairSpec pair;
     pair.name = f[0];
@@ -43,6 +51,7 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     if (!names.insert(pair.name).second) throw bad("the name '" + pair.name + "' is used twice");
     pair.mesh_a = resolve(f[2]);
     pair.mesh_b = resolve(f[3]);
+    if (!truth.empty()) pair.truth = resolve(truth);
     if (f.size() == 6 && f[4] == "features") {
       pair.features = resolve(f[5]);
     } else if ((f.size() == 7 || f.size() == 9) && f[4] == "landmarks") {
@@ -67,6 +76,7 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     if (pair.method != "sphere" && !has_features)
       throw bad(pair.method + " needs 'features FILE' or 'landmarks LA LB'");
     if (pair.method == "sphere" && has_features) throw bad("sphere takes no features");
+    if (pair.given_landmarks > 0 && !pair.truth.empty()) throw bad("want either 'heldout K' or 'truth FILE', not both");
     pairs.push_back(std::move(pair));
   }
   if (pairs.empty()) throw InputError(path, "no pairs");

@@ -33,7 +33,7 @@ check; [ "$(grep -c '"ism_version": ' "$tmp/one/results.json")" -eq 5 ] && grep 
   grep -q '"cores": [1-9]' "$tmp/one/results.json" && grep -q '"manifest_hash": "[0-9a-f]\{16\}"' "$tmp/one/results.json" ||
   fail "results.json lacks the provenance of each row"
 check; grep -q '"rows": \[' "$tmp/two.json" || fail "--json lacks rows"
-header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,landmarks_given,heldout_mean_ab,heldout_max_ab,heldout_mean_ba,heldout_max_ba,nearest_mean,nearest_max,hash_a,hash_b,status,file_hash_a,file_hash_b,file_hash_features,options
+header=name,method,genus,faces_a,faces_b,features,inserted_features,patches,nodes,cells,crossings,certified,failed_check,stretch_symmetric,stretch_a_to_b,stretch_b_to_a,landmarks_given,heldout_mean_ab,heldout_max_ab,heldout_mean_ba,heldout_max_ba,nearest_mean,nearest_max,truth_mean,truth_max,hash_a,hash_b,status,file_hash_a,file_hash_b,file_hash_features,file_hash_truth,options
 check; [ "$(head -1 "$tmp/one/results.csv")" = "$header" ] || fail "header: $(head -1 "$tmp/one/results.csv")"
 check; [ "$(wc -l <"$tmp/one/results.csv")" -eq 5 ] || fail "want 4 rows"
 # By column name: certified true and status ok on every row.
@@ -55,9 +55,9 @@ check; [ "$(column file_hash_a | awk '$1 == "sphere_self" { print $2 }')" = "$(c
   column file_hash_a | awk '{ if (length($2) != 16 || $2 !~ /^[0-9a-f]+$/) exit 1 }' || fail "file hashes: $(column file_hash_a)"
 check; grep '^nefertiti_blob,' "$tmp/one/results.csv" | grep -q '"{""method"":""kanai""' || fail "the options of the map are not in its row"
 check; ! grep -qi seconds "$tmp/one/results.csv" || fail "results.csv holds timings"
-# Plots: four 640 x 480 PNGs when python3 with matplotlib is installed, else a note.
+# Plots: five 640 x 480 PNGs when python3 with matplotlib is installed, else a note.
 if python3 -c 'import matplotlib' 2>/dev/null || /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
-  for plot in time_vs_faces stretch landmark_error success_by_genus; do
+  for plot in time_vs_faces stretch landmark_error success_by_genus truth_error; do
     file=$tmp/one/plots/$plot.png
     check; [ "$(od -An -tx1 -N8 "$file" 2>/dev/null | tr -d ' ')" = "89504e470d0a1a0a" ] &&
       [ "$(be32 "$file" 16)" -eq 640 ] && [ "$(be32 "$file" 20)" -eq 480 ] || fail "$plot.png is not a 640 x 480 PNG"
@@ -66,6 +66,10 @@ else
   check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/three" --shared "$shared" 2>&1 >/dev/null |
     grep -q '^experiments: plots skipped: ' || fail "no note that the plots were skipped"
 fi
+# --max-cells: a map over the limit is a failed row with the reason, the others unchanged.
+check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/capped" --shared "$shared" --no-plots --max-cells 50 >/dev/null 2>&1
+[ $? -eq 1 ] && grep -q '^nefertiti_blob,.*failed: .*exceed 50 ' "$tmp/capped/results.csv" &&
+  grep -q '^sphere_ellipsoid,.*,ok,' "$tmp/capped/results.csv" || fail "--max-cells 50: $(cut -c1-200 "$tmp/capped/results.csv")"
 check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/plain" --shared "$shared" --no-plots >/dev/null 2>&1
 [ -s "$tmp/plain/results.csv" ] && [ ! -e "$tmp/plain/plots" ] || fail "--no-plots drew plots"
 
