@@ -10,7 +10,10 @@
 // point of both tiles lies on one circle and the merged boundary stays convex after
 // rounding to doubles, which the exact overlay needs (on a chord, rounded points turn
 // by tiny reflex angles). Corners, arc-length spacing and the shared circle are as in
-// the paper.
+// the paper. One exception: when two of a side's fractions are within rounding of each
+// other (a mesh mapped to a copy of itself) and the rounded points do not turn strictly
+// left (exact orientation), the side's fractions are blended 95 : 5 with the samples'
+// ranks, which spreads them apart; both tiles of the patch get the same positions.
 //
 // The boundaries are matched once per path, not per tile: along a path, a vertex of A
 // at arc-length fraction s corresponds to B's point at the same fraction of B's path

@@ -11,10 +11,11 @@
 //  (3) spanning tree first (union-find), then only paths that split no network face
 //      (checked on both meshes) until every network face is a disk, then separating
 //      paths until every face is a triangle (3 sides, none with fewer);
-//  (4) with `simplicial_network`, no second path between two features already joined,
-//      so the network is a simplicial complex (ISM's base mesh: Schreiner et al.
-//      simplify both meshes to it by edge collapses, and the link condition forbids
-//      the last collapse that would make two edges join the same two vertices).
+//  (4) with `simplicial_network`, no second interior path between two features already
+//      joined, so the interior network has no double edge (ISM's base mesh: Schreiner
+//      et al. simplify both meshes to it by edge collapses, and the link condition
+//      forbids the collapse that would make two edges join the same two vertices).
+//      Boundary-loop pieces are committed before any candidate and are exempt.
 // Boundary loops are paths from the start (a loop without a feature gets one; loops
 // without features are matched by decreasing vertex count). When the queue runs dry
 // before every face is a triangle, a feature is inserted on both meshes at the centre

@@ -51,7 +51,7 @@ struct MapPipelineOptions {
   StepValidation validate = StepValidation::end;           // kanai: the partition's certificate
   IsmMetric metric = IsmMetric::stretch;                   // ism: the energy optimized
   IsmValidation ism_validate = IsmValidation::every_step;  // ism: certify every split and move
-  std::size_t max_cells = 10'000'000;                      // kanai: refuse larger maps
+  std::size_t max_cells = 10'000'000;                      // refuse maps whose tile overlays grow larger
   int threads = 2;                                         // ism: patches optimized at once (same result for any count)
   bool slide_path_vertices = true;                         // ism: path vertices slide along their paths
   std::function<void(const std::string&)> progress;        // one line per event, may be empty

@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "algorithms/map/stretch.h"
@@ -52,7 +54,20 @@ struct PairResult {
   bool certified = false;
 };
 
-PairResult run_pair(const PairSpec& pair, std::size_t max_cells) {
+// Thrown from the progress callback once a pair has used its time (--time-limit): the
+// pipeline reports progress at every stage, level and tile, so the pair stops at the
+// next report and becomes a failed row.
+struct TimeLimit : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The last progress line of the running pair, for the watchdog's row (see run()), and
+// whether the results are being written (then the watchdog stands down).
+std::mutex progress_mutex;
+std::string last_progress = "start";
+bool results_written = false;
+
+PairResult run_pair(const PairSpec& pair, std::size_t max_cells, double time_limit) {
   PairResult result;
   Json& row = result.row;
   for (const std::string& column : columns) row[column] = nullptr;
@@ -80,7 +95,15 @@ PairResult run_pair(const PairSpec& pair, std::size_t max_cells) {
     MapPipelineOptions options;
     options.method = map_method_from_string(pair.method);
     options.max_cells = max_cells;
-    options.progress = [&pair](const std::string& line) { std::cerr << "experiments: " << pair.name << ": " << line << "\n"; };
+    options.progress = [&pair, &total, time_limit](const std::string& line) {
+      std::cerr << "experiments: " << pair.name << ": " << line << "\n";
+      {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        last_progress = line;
+      }
+      if (time_limit > 0 && total.seconds() > time_limit)
+        throw TimeLimit("time limit of " + exact_decimal(time_limit) + " s passed (after: " + line + ")");
+    };
     FeaturePairs features;
     if (options.method != MapMethod::sphere)
       features = read_feature_correspondence({pair.features, pair.landmarks_a, pair.landmarks_b}, mesh_a, pair.mesh_a,
@@ -163,8 +186,8 @@ struct Recorded {
   bool certified = false;
 };
 
-Recorded record_pair(const PairSpec& pair, std::size_t max_cells) {
-  const PairResult result = run_pair(pair, max_cells);
+Recorded record_pair(const PairSpec& pair, std::size_t max_cells, double time_limit) {
+  const PairResult result = run_pair(pair, max_cells, time_limit);
   Recorded out{result.row, {}, result.certified};
   for (const auto& [stage, seconds] : result.seconds) out.timings.push_back({pair.name, stage, exact_decimal(seconds)});
   return out;
@@ -250,6 +273,7 @@ struct RunOptions {
   std::string manifest, out, shared, only, assemble;
   bool json = false, list = false, plots = true;
   std::size_t max_cells = MapPipelineOptions().max_cells;
+  double time_limit = 0;  // seconds per pair, 0: none
 };
 
 int run(const RunOptions& o) {
@@ -263,6 +287,30 @@ int run(const RunOptions& o) {
     if (it == pairs.end()) throw InputError(o.manifest, "has no pair named " + o.only);
     pairs = {*it};
   }
+  // One pair per process (--only, the workflow's jobs): the time limit is exact. A
+  // watchdog writes the pair's row as failed and ends the process, since one level of
+  // ISM's optimization can outlast the next progress report by many minutes.
+  if (!o.only.empty() && o.assemble.empty() && o.time_limit > 0) {
+    std::thread([o, pair = pairs[0]] {
+      std::this_thread::sleep_for(std::chrono::duration<double>(o.time_limit));
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      if (results_written) return;
+      Recorded r;
+      for (const std::string& column : columns) r.row[column] = nullptr;
+      r.row["name"] = pair.name;
+      r.row["method"] = pair.method;
+      r.row["status"] = "failed: time limit of " + exact_decimal(o.time_limit) + " s passed (after: " + last_progress + ")";
+      r.timings.push_back({pair.name, "total", exact_decimal(o.time_limit)});
+      try {
+        write_results(o.manifest, o.out, 1, {r}, o.json);
+      } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        std::_Exit(2);
+      }
+      std::cerr << "experiments: " << pair.name << ": " << r.row["status"].get<std::string>() << "\n";
+      std::_Exit(1);
+    }).detach();
+  }
   std::vector<Recorded> recorded;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const PairSpec& pair = pairs[i];
@@ -272,8 +320,12 @@ int run(const RunOptions& o) {
     }
     std::cerr << "experiments: [" << i + 1 << "/" << pairs.size() << "] " << pair.name << " (" << pair.method
               << ", line " << pair.line << ")\n";
-    recorded.push_back(record_pair(pair, o.max_cells));
+    recorded.push_back(record_pair(pair, o.max_cells, o.time_limit));
     std::cerr << "experiments: " << pair.name << ": " << recorded.back().row["status"].get<std::string>() << "\n";
+  }
+  {
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    results_written = true;
   }
   const int status = write_results(o.manifest, o.out, pairs.size(), recorded, o.json);
   // One pair's job in a workflow draws nothing: its table is assembled later.
@@ -296,6 +348,11 @@ int main(int argc, char** argv) {
   app.add_option("--max-cells", o.max_cells, "refuse a map whose tile overlays exceed this many cells (kanai and ism): a failed row, not a long wait")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--time-limit", o.time_limit,
+                 "seconds per pair (0: none); a pair past it stops at its next progress report as a failed row. "
+                 "Such rows depend on the machine's speed")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--list", o.list, "print the names of the manifest's pairs, one per line, and stop");
   auto* only = app.add_option("--only", o.only, "run only the pair of this name (one job of a workflow)");
   app.add_option("--assemble", o.assemble,

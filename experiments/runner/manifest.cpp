@@ -41,7 +41,7 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
       truth = f.back();
       f.resize(f.size() - 2);
     }
-    if (f.size() < 4) throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB]'");
+    if (f.size() < 4) throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [truth FILE]'");
     PairSpec pair;
     pair.name = f[0];
     pair.method = f[1];

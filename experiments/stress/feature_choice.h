@@ -3,7 +3,9 @@
 //
 // On A: 2 g + 4 vertices (g the genus) in farthest-point order of edge-graph distance
 // (Dijkstra over edge lengths): the first is the vertex farthest from vertex 0, each
-// next one the vertex farthest from those chosen; ties go to the lower index. More
+// next one the vertex farthest from those chosen; ties go to the lower index, a vertex
+// of a component not reached yet counts as farthest, and vertices on no edge are never
+// chosen (nor counted as vertex 0). More
 // features for more handles, because the consistent partition needs at least one
 // path around each handle; it inserts more itself where these do not suffice.
 //
@@ -19,7 +21,7 @@
 
 namespace ism::experiments {
 
-// \pre count <= the vertices of a.
+// \throw PreconditionError when a has fewer than `count` vertices on edges.
 std::vector<std::uint32_t> farthest_point_vertices(const Mesh& a, std::size_t count);
 
 // 2 g + 4.

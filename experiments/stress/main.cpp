@@ -7,6 +7,7 @@
 // Exit status: 0 when every copy was made, 1 when some were not (each has its reason in
 // DIR/copies.csv), 2 for an unusable list or --out.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -34,7 +35,7 @@ using Json = nlohmann::ordered_json;
 const std::vector<std::string> all_copies = {"remeshed", "decimated", "noised", "rigid"};
 
 struct ListedMesh {
-  std::string name, path;
+  std::string name, path, as_listed;  // as_listed (e.g. shared:...) goes into the outputs: no machine's paths
   int line = 0;
 };
 
@@ -51,11 +52,12 @@ std::vector<ListedMesh> read_mesh_list(const std::string& path, const std::strin
     if (f.empty()) continue;
     const std::string where = "line " + std::to_string(line);
     if (f.size() != 2) throw InputError(path, "want 'name mesh'", where);
-    if (f[0].find_first_of("/\\") != std::string::npos) throw InputError(path, "a name may not hold a slash", where);
+    // Files are NAME.obj and NAME-COPY.obj: a '-' could make two of them one.
+    if (f[0].find_first_of("/\\-") != std::string::npos) throw InputError(path, "a name may not hold '/', '\\' or '-'", where);
     if (!names.insert(f[0]).second) throw InputError(path, "the name '" + f[0] + "' is used twice", where);
     const std::string resolved = resolve_listed_file(f[1], path, shared);
     if (resolved.empty()) throw InputError(path, "no such file: " + f[1], where);
-    meshes.push_back({f[0], resolved, line});
+    meshes.push_back({f[0], resolved, f[1], line});
   }
   if (meshes.empty()) throw InputError(path, "no meshes");
   return meshes;
@@ -103,8 +105,9 @@ int run(const Options& o) {
   if (!fs::is_directory(dir / "features")) throw InputError(o.out, "cannot create the output folder");
   Table table{{"name", "copy", "source", "genus_a", "genus_b", "faces_a", "faces_b", "features", "status"}, {}};
   std::ostringstream manifest;
-  manifest << "# ism_stress: " << meshes.size() << " meshes of " << o.list << ", --max-faces " << o.max_faces
-           << " (docs/stress.md)\n#   name method mesh_a mesh_b features FILE truth FILE\n";
+  manifest << "# ism_stress: " << meshes.size() << " meshes, --max-faces " << o.max_faces
+           << " (docs/stress.md; run it with ism_experiments --max-cells 1000000)\n"
+           << "#   name method mesh_a mesh_b features FILE truth FILE\n";
   std::size_t made = 0, wanted = 0;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     const ListedMesh& m = meshes[i];
@@ -115,14 +118,14 @@ int run(const Options& o) {
       a = read_mesh_to_map(m.path);
       if (o.max_faces > 0 && a.number_of_faces() > o.max_faces) a = decimated(a, 3 * o.max_faces / 2);
       a = write_and_read(a, (dir / "meshes" / (m.name + ".obj")).string(),
-                         {"ism_stress: " + m.path + (o.max_faces > 0 ? ", at most about " + std::to_string(o.max_faces) + " faces" : "")});
+                         {"ism_stress: " + m.as_listed + (o.max_faces > 0 ? ", at most about " + std::to_string(o.max_faces) + " faces" : "")});
     } catch (const std::exception& e) {
       a_status = std::string("failed: ") + e.what();
     }
     for (const std::string& kind : o.copies) {
       ++wanted;
       const std::string copy = m.name + "-" + kind;
-      std::vector<std::string> row = {m.name, kind, m.path, "", "", "", "", "", a_status};
+      std::vector<std::string> row = {m.name, kind, m.as_listed, "", "", "", "", "", a_status};
       if (a_status.empty()) try {
           row[3] = std::to_string(genus(a));
           row[5] = std::to_string(a.number_of_faces());
@@ -198,6 +201,13 @@ int main(int argc, char** argv) {
   app.add_flag("--json", o.json, "print the copies as one JSON object");
   try {
     app.parse(argc, argv);
+    // Each copy and method once: a repeat would name two manifest pairs alike.
+    for (auto* list : {&o.copies, &o.methods}) {
+      std::vector<std::string> once;
+      for (const std::string& x : *list)
+        if (std::find(once.begin(), once.end(), x) == once.end()) once.push_back(x);
+      *list = std::move(once);
+    }
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "error: " << e.what() << " (see ism_stress --help)\n";

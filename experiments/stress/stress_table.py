@@ -27,6 +27,13 @@ def fmt(text, digits=3):
         return ""
 
 
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
 def main(argv):
     if len(argv) not in (2, 3) or argv[1] in ("-h", "--help"):
         print(__doc__.strip())
@@ -65,11 +72,19 @@ def main(argv):
             t = "%.0f" % seconds.get(r["name"], 0)
             if r["certified"] == "true":
                 totals[m]["certified"] += 1
-                totals[m]["truth"].append(float(r["truth_mean"]))
+                if number(r["truth_mean"]) is not None:
+                    totals[m]["truth"].append(number(r["truth_mean"]))
                 line += " %s | %s | %s / %s | %s |" % (r["cells"], fmt(r["stretch_symmetric"]), fmt(r["truth_mean"]), fmt(r["truth_max"]), t)
             else:
                 line += " %s | | | %s |" % (short(r["status"]), t)
         print(line)
+    # Copies ism_stress could not make have no pair in the manifest: their reason here.
+    if len(argv) == 3:
+        with open(argv[2], newline="") as f:
+            for c in csv.DictReader(f):
+                if c["status"] != "ok":
+                    print("| %s-%s | %s | %s / %s | | %s |" % (c["name"], c["copy"], c["genus_a"], c["faces_a"], c["faces_b"],
+                                                          short("copy not made: " + c["status"])) + " |" * (4 * len(methods) - 1))
     print()
     for m in methods:
         tr = sorted(totals[m]["truth"])

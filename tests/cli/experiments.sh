@@ -70,6 +70,10 @@ fi
 check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/capped" --shared "$shared" --no-plots --max-cells 50 >/dev/null 2>&1
 [ $? -eq 1 ] && grep -q '^nefertiti_blob,.*failed: .*exceed 50 ' "$tmp/capped/results.csv" &&
   grep -q '^sphere_ellipsoid,.*,ok,' "$tmp/capped/results.csv" || fail "--max-cells 50: $(cut -c1-200 "$tmp/capped/results.csv")"
+# --time-limit with --only: the watchdog writes the pair's row as failed, exit 1.
+check; "$experiments" "$tmp/tiny.manifest" --only sphere_self_ism --out "$tmp/limited" --shared "$shared" --time-limit 0.05 >/dev/null 2>&1
+[ $? -eq 1 ] && grep -q '^sphere_self_ism,ism,.*failed: time limit of 0.05 s passed (after: ' "$tmp/limited/results.csv" &&
+  grep -q '^sphere_self_ism,total,0.05$' "$tmp/limited/timings.csv" || fail "--time-limit: $(cut -c1-300 "$tmp/limited/results.csv" 2>&1)"
 check; "$experiments" "$tmp/tiny.manifest" --out "$tmp/plain" --shared "$shared" --no-plots >/dev/null 2>&1
 [ -s "$tmp/plain/results.csv" ] && [ ! -e "$tmp/plain/plots" ] || fail "--no-plots drew plots"
 

@@ -17,6 +17,7 @@ check; "$stress" "$tmp/one.list" --out "$tmp/b" --shared "$shared" --json >"$tmp
 check; (cd "$tmp/a" && find . -type f | sort | xargs sha256sum) >"$tmp/a.sums" &&
   (cd "$tmp/b" && find . -type f | sort | xargs sha256sum) >"$tmp/b.sums" && cmp -s "$tmp/a.sums" "$tmp/b.sums" ||
   fail "two runs differ: $(diff "$tmp/a.sums" "$tmp/b.sums" | head -3)"
+check; ! grep -rqF "$shared" "$tmp/a" || fail "the outputs hold this machine's shared path: $(grep -rlF "$shared" "$tmp/a" | head -3)"
 check; grep -q '"made": 4' "$tmp/b.json" || fail "--json: $(head -5 "$tmp/b.json")"
 for copy in remeshed decimated noised rigid; do
   check; grep -q "^rotor,$copy,.*,1,1,1200,[0-9]*,6,ok$" "$tmp/a/copies.csv" || fail "copies.csv for $copy: $(grep ",$copy," "$tmp/a/copies.csv")"
@@ -48,5 +49,12 @@ printf 'x no/such/file.off\n' >"$tmp/bad.list"
 check; "$stress" "$tmp/bad.list" --out "$tmp/c" 2>"$tmp/err" >/dev/null; [ $? -eq 2 ] && grep -q "no such file: no/such/file.off (line 1)" "$tmp/err" ||
   fail "missing mesh: $(cat "$tmp/err")"
 check; [ ! -e "$tmp/c" ] || fail "a bad list wrote $tmp/c"
+printf 'rotor-2 shared:data/meshes/cgal/rotor.off\n' >"$tmp/bad.list"
+check; "$stress" "$tmp/bad.list" --out "$tmp/c" 2>"$tmp/err" >/dev/null; [ $? -eq 2 ] && grep -q "may not hold" "$tmp/err" ||
+  fail "a name with '-': $(cat "$tmp/err")"
+# A repeated copy or method is listed once (two pairs of one name would spoil the manifest).
+check; "$stress" "$tmp/one.list" --out "$tmp/d" --shared "$shared" --copies rigid,rigid --methods ism,ism >/dev/null 2>&1 &&
+  [ "$(grep -c '^rotor-rigid-ism ' "$tmp/d/stress.manifest")" -eq 1 ] && [ "$(grep -c '^rotor-' "$tmp/d/stress.manifest")" -eq 1 ] ||
+  fail "repeats: $(grep '^rotor' "$tmp/d/stress.manifest")"
 check; "$stress" "$tmp/one.list" --out "$tmp/c" --copies twisted 2>"$tmp/err" >/dev/null; [ $? -eq 2 ] || fail "--copies twisted accepted"
 finish

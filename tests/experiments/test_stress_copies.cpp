@@ -124,6 +124,10 @@ TEST_CASE("a ground truth file reads back bit-identical and refuses what is not 
   CHECK_THROWS_WITH(read_ground_truth(path, 1, 1), Catch::Contains("line 3"));
   write("ism-ground-truth 1 1 1\n0 0 0\n0 0 0\n1 1 1\n");
   CHECK_THROWS_WITH(read_ground_truth(path, 1, 1), Catch::Contains("more points than NA + NB"));
+  write("ism-ground-truth 1 0 1\n0 0 0\n");
+  CHECK(read_ground_truth(path, 0, 1).b_to_a.size() == 1);  // an empty mesh side is still a truth
+  write("ism-ground-truth 1 1 1\n0 0 0 0\n0 0 0\n");
+  CHECK_THROWS_WITH(read_ground_truth(path, 1, 1), Catch::Contains("want 'x y z'"));
   write("v 0 0 0\n");
   CHECK_THROWS_WITH(read_ground_truth(path, 1, 1), Catch::Contains("is not a ground truth file"));
   std::filesystem::remove_all(dir);
