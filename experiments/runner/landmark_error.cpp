@@ -16,12 +16,11 @@ struct Box {
   double diagonal = 0;
 };
 
+// The centre of the points' bounding box and its diagonal (vertex_images.h).
 Box box_of(const std::vector<Point_3>& points) {
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (const Point_3& p : points)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-  return {Point_3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2),
-          std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]))};
+  const CGAL::Bbox_3 b = CGAL::bbox_3(points.begin(), points.end());
+  return {Point_3((b.xmin() + b.xmax()) / 2, (b.ymin() + b.ymax()) / 2, (b.zmin() + b.zmax()) / 2),
+          bounding_box_diagonal(points)};
 }
 
 // The closest point of triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5).

@@ -83,10 +83,9 @@ double remeshing_edge_length(const Mesh& a) {
 }
 
 Mesh make_copy(const std::string& kind, const Mesh& a) {
-  const double edge = mean_edge_length(a);
   if (kind == "remeshed") return isotropically_remeshed(a, remeshing_edge_length(a));
   if (kind == "decimated") return decimated(a, a.number_of_edges() / 2);
-  if (kind == "noised") return noised(a, 0.2 * edge, 1);
+  if (kind == "noised") return noised(a, 0.2 * mean_edge_length(a), 1);
   return rigidly_moved(a);
 }
 
