@@ -13,18 +13,27 @@ double area(const Point_3& p, const Point_3& q, const Point_3& r) {
   return 0.5 * std::sqrt(CGAL::to_double(n.squared_length()));
 }
 
-// |J|_F^2 of the affine map from triangle (p0 p1 p2) to (q0 q1 q2), by the cotangent
-// formula: sum_i cot(theta_i) |e_i'|^2 / (2 area), theta_i the angle of the source
-// opposite edge i. \pre the source area is positive.
+// |J|_F^2 of the affine map from triangle (p0 p1 p2) to (q0 q1 q2), in an orthonormal
+// frame of the source with its longest edge as first axis: there the source is
+// (0, 0), (l, 0), (x, y) with y = 2 area / l, J's columns are (q1 - q0) / l and
+// ((q2 - q0) - (x / l)(q1 - q0)) / y, and |J|^2 is the sum of their squared lengths.
+// A sum of squares cannot come out negative; the cotangent formula, a sum of terms of
+// opposite sign, loses every digit on a needle and went negative, and the energy NaN,
+// on a sliver cell of a certified map. \pre the source area is positive.
 double frobenius_squared(const std::array<Point_3, 3>& p, const std::array<Point_3, 3>& q, double source_area) {
-  double sum = 0;
+  int first = 0;
+  double longest = -1;
   for (int i = 0; i < 3; ++i) {
-    const Point_3 &apex = p[i], &u = p[(i + 1) % 3], &v = p[(i + 2) % 3];
-    const Vector_3 a = u - apex, b = v - apex;
-    const double cot = CGAL::to_double(a * b) / (2 * source_area);  // |a x b| = 2 area
-    sum += cot * squared_length(q[(i + 1) % 3], q[(i + 2) % 3]);
+    const double l2 = squared_length(p[i], p[(i + 1) % 3]);
+    if (l2 > longest) longest = l2, first = i;
   }
-  return sum / (2 * source_area);
+  const int i0 = first, i1 = (first + 1) % 3, i2 = (first + 2) % 3;
+  const double l = std::sqrt(longest);
+  const Vector_3 e = p[i1] - p[i0], f = p[i2] - p[i0];
+  const double x = CGAL::to_double(e * f) / l, y = 2 * source_area / l;
+  const Vector_3 c1 = (q[i1] - q[i0]) / l;
+  const Vector_3 c2 = ((q[i2] - q[i0]) - (q[i1] - q[i0]) * (x / l)) / y;
+  return CGAL::to_double(c1.squared_length() + c2.squared_length());
 }
 
 }  // namespace

@@ -85,4 +85,31 @@ TEST_CASE("stretch of the map and of its inverse are the same number", "[algorit
   CHECK(std::abs(forward.symmetric - backward.symmetric) < 1e-12);
   CHECK(std::abs(forward.a_to_b - backward.b_to_a) < 1e-12);
 }
+
+// Needles: the sliver cells a certified map of two near-identical meshes is full of.
+// The cotangent formula for |J|^2 sums terms of size 1 / height with opposite signs;
+// at height 1e-9 it kept no correct digit and could go negative (a NaN energy on a
+// certified map of the stress suite). Coordinates here move exactly (no rounding).
+TEST_CASE("needle cells keep their exact stretch", "[algorithms][map][stretch]") {
+  const std::vector<Point_3> a{{0, 0, 0}, {1, 0, 0}, {0.5, 1e-9, 0}, {0.25, 0, 1e-9}};
+  const std::vector<Triangle> needles{{0, 1, 2}, {1, 0, 3}};
+  SECTION("an exact isometry (axes permuted, translated) scores 1") {
+    std::vector<Point_3> b;
+    for (const Point_3& p : a) b.emplace_back(p.z() + 3, p.x() - 1, p.y() + 0.5);
+    const MapStretch m = map_stretch(a, b, needles);
+    CHECK(m.skipped == 0);
+    CHECK(std::abs(m.symmetric - 1) < 1e-9);
+    CHECK(std::abs(m.a_to_b - 1) < 1e-9);
+  }
+  SECTION("doubling the length scores sqrt(5/4) in both directions") {
+    // Both at unit area: singular values sqrt 2 and 1 / sqrt 2, so (G^2 + g^2) / 2 = 5/4 both ways.
+    std::vector<Point_3> b;
+    for (const Point_3& p : a) b.emplace_back(2 * p.x(), p.y(), p.z());
+    const MapStretch m = map_stretch(a, b, needles);
+    CHECK(std::abs(m.a_to_b - std::sqrt(1.25)) < 1e-9);
+    CHECK(std::abs(m.b_to_a - std::sqrt(1.25)) < 1e-9);
+    CHECK(std::abs(m.symmetric - std::sqrt(1.25)) < 1e-9);
+  }
+}
+
 }  // namespace ism
