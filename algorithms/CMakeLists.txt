@@ -37,6 +37,7 @@ add_library(ism_algorithms STATIC
   parameterization/untangle.cpp
   parameterization/weights.cpp
   partition/consistent_partition.cpp
+  partition/stretch_lower_bound.cpp
   partition/feature_input.cpp
   partition/path_network.cpp
   partition/refined_mesh.cpp

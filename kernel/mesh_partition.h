@@ -60,6 +60,7 @@ struct PartitionCounters {
   std::size_t rejected_face_shape = 0;  // would create a patch with fewer than 3 sides
   std::size_t rejected_self_crossing = 0;
   std::size_t rejected_double_path = 0;  // simplicial_network: the two features are already joined
+  std::size_t deferred_by_b = 0;         // order_by_longer_length: back into the queue once B's length was known
   std::size_t validations = 0;          // certificate runs during tracing
 };
 

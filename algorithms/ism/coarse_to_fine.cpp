@@ -14,6 +14,7 @@
 #include "algorithms/map/tile_map.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
+#include "kernel/stopwatch.h"
 
 namespace ism {
 namespace {
@@ -30,20 +31,43 @@ double signed_area(const Point_2& a, const Point_2& b, const Point_2& c) {
 }
 
 // Area of the intersection of two counterclockwise triangles (Sutherland-Hodgman).
+// This is the optimizer's innermost loop (most of its time), so each point's side of
+// a clip edge is computed once, and the common cases (t untouched by the first edges,
+// then wholly outside one or inside all) return before any clipping; every value is
+// the one the plain clipping loop would compute, so the energies are bit-identical.
 double overlap_area(const Triangle_2& t, const Triangle_2& clip) {
+  std::array<double, 3> ex, ey;
+  for (int e = 0; e < 3; ++e) {
+    const Point_2 &a = clip[e], &b = clip[e == 2 ? 0 : e + 1];
+    ex[e] = b.x() - a.x(), ey[e] = b.y() - a.y();
+  }
+  auto side = [&](int e, const Point_2& p) {
+    const Point_2& a = clip[e];
+    return ex[e] * (p.y() - a.y()) - ey[e] * (p.x() - a.x());
+  };
+  // While no edge has cut t, the polygon is t itself.
+  int first = 0;
+  std::array<double, 12> sides{};
+  for (; first < 3; ++first) {
+    for (int k = 0; k < 3; ++k) sides[k] = side(first, t[k]);
+    const int inside = (sides[0] >= 0) + (sides[1] >= 0) + (sides[2] >= 0);
+    if (inside == 0) return 0;
+    if (inside < 3) break;
+  }
+  if (first == 3) return signed_area(t[0], t[1], t[2]);
   std::array<Point_2, 12> buffer_a, buffer_b;
   std::size_t n = 3;
   for (int k = 0; k < 3; ++k) buffer_a[k] = t[k];
   Point_2* in = buffer_a.data();
   Point_2* out = buffer_b.data();
-  for (int e = 0; e < 3 && n > 0; ++e) {
-    const Point_2 &a = clip[e], &b = clip[(e + 1) % 3];
-    const double ex = b.x() - a.x(), ey = b.y() - a.y();
-    auto side = [&](const Point_2& p) { return ex * (p.y() - a.y()) - ey * (p.x() - a.x()); };
+  for (int e = first; e < 3 && n > 0; ++e) {
+    if (e != first)
+      for (std::size_t i = 0; i < n; ++i) sides[i] = side(e, in[i]);
     std::size_t m = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Point_2 &p = in[i], &q = in[(i + 1) % n];
-      const double sp = side(p), sq = side(q);
+      const std::size_t j = i + 1 == n ? 0 : i + 1;
+      const Point_2 &p = in[i], &q = in[j];
+      const double sp = sides[i], sq = sides[j];
       if (sp >= 0) out[m++] = p;
       if ((sp >= 0) != (sq >= 0) && m < 12) {
         const double s = sp / (sp - sq);
@@ -54,7 +78,7 @@ double overlap_area(const Triangle_2& t, const Triangle_2& clip) {
     n = m;
   }
   double area = 0;
-  for (std::size_t i = 0; i + 2 < n + 0 && n >= 3; ++i) area += signed_area(in[0], in[i + 1], in[i + 2]);
+  for (std::size_t i = 0; i + 2 < n && n >= 3; ++i) area += signed_area(in[0], in[i + 1], in[i + 2]);
   return area;
 }
 
@@ -148,6 +172,14 @@ struct Piece {
   Triangle_2 chart;
   std::array<Point_3, 3> space;
 };
+
+bool same_pieces(const std::vector<Piece>& a, const std::vector<Piece>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (a[i].chart[k] != b[i].chart[k] || a[i].space[k] != b[i].space[k]) return false;
+  return true;
+}
 
 // An axis-aligned box in the chart.
 struct Box {
@@ -1266,9 +1298,27 @@ class CoarseToFine {
     // other mesh's side of the sum.
     std::vector<std::uint32_t> ours = d.level().incident_faces(u);
     std::sort(ours.begin(), ours.end());
+    // Their side of the sum face by face: a face of theirs meets only faces of ours that
+    // stay put (u's own are left out), so its term changes only when its own drawing
+    // does, which u's point changes only where it enters or leaves the face's side. A
+    // term is reused while the face is drawn in the same pieces (compared exactly):
+    // the same inputs give the same double, and the search stays linear in the
+    // evaluations instead of in evaluations times the faces along the range (on komainu
+    // the final slide pass took 319 of the 713 s of optimization before this).
+    std::vector<std::vector<Piece>> drawn_as(theirs.size());
+    std::vector<double> term(theirs.size(), 0.0);
     auto energy_at = [&](double fraction) {
       if (fraction != d.fraction(u)) slide(side, u, fraction, theirs);
-      return cell_energy(side, ours, options_.metric) + cell_energy(1 - side, theirs, options_.metric, &ours);
+      double energy = cell_energy(side, ours, options_.metric);
+      for (std::size_t i = 0; i < theirs.size(); ++i) {
+        const std::vector<Piece>& pieces = o.drawn(theirs[i]).pieces;
+        if (!same_pieces(pieces, drawn_as[i]) || drawn_as[i].empty()) {
+          term[i] = cell_energy(1 - side, {theirs[i]}, options_.metric, &ours);
+          drawn_as[i] = pieces;
+        }
+        energy += term[i];
+      }
+      return energy;
     };
     const double start_energy = energy_at(start);
     if (!std::isfinite(start_energy)) return;
@@ -1343,10 +1393,14 @@ class CoarseToFine {
       std::vector<std::vector<std::uint32_t>> by_path(path_patches_.size());
       for (std::uint32_t v = 0; v < d.charts().size(); ++v)
         if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) by_path[static_cast<std::size_t>(d.vertex_path(v))].push_back(v);
-      for (const std::vector<std::uint32_t>& paths : path_classes_)
-        run_jobs(paths.size(), level, [&](std::size_t i, CoarseToFineLevel& part) {
+      for (const std::vector<std::uint32_t>& paths : path_classes_) {
+        std::vector<std::size_t> cost;
+        for (const std::uint32_t path : paths) cost.push_back(by_path[path].size());
+        const auto slide = [&](std::size_t i, CoarseToFineLevel& part) {
           for (const std::uint32_t v : by_path[paths[i]]) optimize_path_vertex(side, v, part);
-        });
+        };
+        run_jobs(paths.size(), level, slide, cost);
+      }
     }
   }
 
@@ -1413,20 +1467,32 @@ class CoarseToFine {
   // patch's vertices, faces and counters.
   template <class Work>
   void for_each_patch(CoarseToFineLevel& level, Work&& work) {
-    run_jobs(frames_.size(), level, [&](std::size_t p, CoarseToFineLevel& part) { work(static_cast<int>(p), part); });
+    std::vector<std::size_t> faces(frames_.size(), 0);
+    for (int side = 0; side < 2; ++side)
+      for (const auto& [f, corners] : drawing_[side]->level().live_face_list())
+        ++faces[static_cast<std::size_t>(drawing_[side]->patch_of_face(f))];
+    run_jobs(frames_.size(), level, [&](std::size_t p, CoarseToFineLevel& part) { work(static_cast<int>(p), part); },
+             faces);
   }
 
   // Runs work(job, counts) for jobs 0 .. n - 1 on up to options_.threads threads, each
   // job's counts added to `level` in job order; the first failing job's exception is
-  // rethrown. \pre jobs touch disjoint data.
+  // rethrown. Jobs start in decreasing `cost` (ties in increasing index; empty: in index
+  // order), so that a large patch does not start last and leave the other threads idle;
+  // which thread runs a job never changes what it computes. \pre jobs touch disjoint data.
   template <class Work>
-  void run_jobs(std::size_t patches, CoarseToFineLevel& level, Work&& work) {
-    if (patches == 0) return;
-    std::vector<CoarseToFineLevel> parts(patches);
-    std::vector<std::exception_ptr> errors(patches);
+  void run_jobs(std::size_t jobs, CoarseToFineLevel& level, Work&& work, const std::vector<std::size_t>& cost = {}) {
+    if (jobs == 0) return;
+    std::vector<std::size_t> order(jobs);
+    for (std::size_t j = 0; j < jobs; ++j) order[j] = j;
+    if (cost.size() == jobs)
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return cost[i] > cost[j]; });
+    std::vector<CoarseToFineLevel> parts(jobs);
+    std::vector<std::exception_ptr> errors(jobs);
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
-      for (std::size_t p = next++; p < patches; p = next++) {
+      for (std::size_t k = next++; k < jobs; k = next++) {
+        const std::size_t p = order[k];
         try {
           work(p, parts[p]);
         } catch (...) {
@@ -1434,12 +1500,12 @@ class CoarseToFine {
         }
       }
     };
-    const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options_.threads, 1)), 1, patches);
+    const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options_.threads, 1)), 1, jobs);
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (std::thread& t : pool) t.join();
-    for (std::size_t p = 0; p < patches; ++p) {
+    for (std::size_t p = 0; p < jobs; ++p) {
       if (errors[p]) std::rethrow_exception(errors[p]);
       level.moves_accepted += parts[p].moves_accepted;
       level.path_moves_accepted += parts[p].path_moves_accepted;
@@ -1459,10 +1525,17 @@ class CoarseToFine {
     level.vertices_a = drawing_[0]->level().live_vertices();
     level.vertices_b = drawing_[1]->level().live_vertices();
     if (!optimize_) return;  // the unoptimized run measures only its final level
+    level.seconds_splits = level_clock_.seconds();
     level.stretch_before_sweep = stretch();
+    Stopwatch phase;
     try_reembedding(level);
+    level.seconds_reembedding = phase.seconds();
+    phase.restart();
     for (int k = 0; k < sweeps; ++k) sweep(level);
+    level.seconds_sweeps = phase.seconds();
+    phase.restart();
     slide_pass(level);
+    level.seconds_slides = phase.seconds();
     level.stretch_after_sweep = stretch();
     if (options_.validate == IsmValidation::levels) {
       for (int side = 0; side < 2; ++side) {
@@ -1483,6 +1556,7 @@ class CoarseToFine {
            " patch re-embeddings kept");
     result_.levels.push_back(level);
     level = CoarseToFineLevel{};
+    level_clock_.restart();
   }
 
   const MeshPartition& partition_;
@@ -1496,6 +1570,7 @@ class CoarseToFine {
   std::vector<std::vector<std::uint32_t>> stamp_;
   std::vector<std::uint32_t> query_;  // by patch
   CoarseToFineResult result_;
+  Stopwatch level_clock_;  // since the current level began (its splits' seconds)
 };
 
 }  // namespace

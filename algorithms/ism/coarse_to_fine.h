@@ -84,6 +84,10 @@ struct CoarseToFineLevel {
   std::size_t patch_repairs = 0;    // splits repaired by re-embedding their patch (mean-value weights)
   std::size_t uniform_repairs = 0;  // ... of which needed uniform weights
   double stretch_before_sweep = 0, stretch_after_sweep = 0;  // symmetric stretch of the current levels
+  // Wall-clock seconds of the level's phases (reported, never used to decide anything):
+  // its splits with their local moves, the patch re-embeddings, the global passes, the
+  // slide pass of the path vertices.
+  double seconds_splits = 0, seconds_reembedding = 0, seconds_sweeps = 0, seconds_slides = 0;
 };
 
 struct CoarseToFineResult {

@@ -3,9 +3,11 @@
 // after the fact, combinatorially, instead of being predicted geometrically.
 #include "algorithms/partition/consistent_partition.h"
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -23,10 +25,11 @@ namespace ism {
 namespace {
 
 struct Candidate {
-  double length;
+  double length;  // the queue's key: A's length, or with order_by_longer_length see key()
   int i, j;
   TracedPath path;
   std::uint32_t version;
+  bool b_known = false;  // order_by_longer_length: the key holds B's length too
   bool operator>(const Candidate& o) const {
     if (length != o.length) return length > o.length;
     if (i != o.i) return i > o.i;
@@ -39,6 +42,7 @@ struct Tracer {
   PartitionOptions options;
   NetworkSide side[2];
   double mean[2];
+  double scale[2] = {1, 1};  // root of each surface's area (order_by_longer_length)
   std::vector<PartitionPath> paths;
   std::vector<int> parent;  // union-find over features
   std::uint32_t version = 0;
@@ -101,7 +105,7 @@ struct Tracer {
       for (std::size_t k = 0; k < targets.size(); ++k) {
         if (!found[k]) continue;
         ++counters.candidates;
-        queue.push({found[k]->length, i, targets[k], *found[k], version});
+        queue.push({key(*found[k]), i, targets[k], *found[k], version});
       }
     }
   }
@@ -192,6 +196,46 @@ struct Tracer {
     traced_edges.insert({std::min(i, j), std::max(i, j)});
   }
 
+  // The queue's key of a path traced on A.
+  double key(const TracedPath& on_a) const {
+    return options.order_by_longer_length ? on_a.length / scale[0] : on_a.length;
+  }
+
+  // B's path of candidate c (fresh on A) in the current network: the shortest, or the
+  // shortest inside the sectors A's path uses at its two ends when the free one leaves
+  // them (counted when `count`).
+  std::optional<TracedPath> trace_on_b(const Candidate& c, bool count) {
+    const Vertex_index va = side[0].feature_vertex[c.i], vb = side[0].feature_vertex[c.j];
+    const auto key_i = sector_of(side[0], va, end_face(0, c.path, false));
+    const auto key_j = sector_of(side[0], vb, end_face(0, c.path, true));
+    const Vertex_index wa = side[1].feature_vertex[c.i], wb = side[1].feature_vertex[c.j];
+    std::optional<TracedPath> on_b = trace(1, c.i, {c.j}, nullptr, nullptr, true)[0];
+    if (on_b && !(sector_of(side[1], wa, end_face(1, *on_b, false)) == key_i &&
+                  sector_of(side[1], wb, end_face(1, *on_b, true)) == key_j)) {
+      if (count) ++counters.sector_mismatch;
+      const std::vector<char> si = sector_faces(side[1], wa, key_i), sj = sector_faces(side[1], wb, key_j);
+      on_b = trace(1, c.i, {c.j}, &si, &sj, true)[0];
+    }
+    return on_b;
+  }
+
+  // order_by_longer_length: candidate c (fresh on A, popped) goes back into the queue
+  // keyed by the longer of its two scaled lengths when that exceeds the next
+  // candidate's key; true when it did. Once back, it is tried when next popped (B's
+  // path is traced anew then, in the network as it has grown).
+  bool defer_by_b(Candidate& c) {
+    if (!options.order_by_longer_length || c.b_known) return false;
+    const std::optional<TracedPath> on_b = trace_on_b(c, false);
+    if (!on_b) return false;  // try_candidate counts it
+    const double longer = std::max(c.path.length / scale[0], on_b->length / scale[1]);
+    if (queue.empty() || !(longer > queue.top().length)) return false;
+    c.length = longer;
+    c.b_known = true;
+    queue.push(c);
+    ++counters.deferred_by_b;
+    return true;
+  }
+
   // Tries candidate c (fresh on A). Returns true when accepted.
   bool try_candidate(const Candidate& c) {
     const bool tree = components() == 1;
@@ -203,9 +247,6 @@ struct Tracer {
       ++counters.rejected_double_path;
       return false;
     }
-    const Vertex_index va = side[0].feature_vertex[c.i], vb = side[0].feature_vertex[c.j];
-    const auto key_i = sector_of(side[0], va, end_face(0, c.path, false));
-    const auto key_j = sector_of(side[0], vb, end_face(0, c.path, true));
     // A first: most rejections are decided on A alone, before B is traced or copied.
     const int id = static_cast<int>(paths.size());
     NetworkSide copy[2] = {side[0], NetworkSide()};
@@ -230,14 +271,7 @@ struct Tracer {
       return true;
     };
     if (!insert_and_check(0, c.path)) return false;
-    const Vertex_index wa = side[1].feature_vertex[c.i], wb = side[1].feature_vertex[c.j];
-    std::optional<TracedPath> on_b = trace(1, c.i, {c.j}, nullptr, nullptr, true)[0];
-    if (on_b && !(sector_of(side[1], wa, end_face(1, *on_b, false)) == key_i &&
-                  sector_of(side[1], wb, end_face(1, *on_b, true)) == key_j)) {
-      ++counters.sector_mismatch;
-      const std::vector<char> si = sector_faces(side[1], wa, key_i), sj = sector_faces(side[1], wb, key_j);
-      on_b = trace(1, c.i, {c.j}, &si, &sj, true)[0];
-    }
+    std::optional<TracedPath> on_b = trace_on_b(c, true);
     if (!on_b) {
       ++counters.rejected_no_path_b;
       return false;
@@ -492,6 +526,8 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
   t.side[1] = make_network_side(b);
   t.mean[0] = mean_edge_length(a);
   t.mean[1] = mean_edge_length(b);
+  t.scale[0] = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(a)));
+  t.scale[1] = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(b)));
   for (const auto& [fa, fb] : features) {
     if (fa >= a.number_of_vertices() || fb >= b.number_of_vertices()) throw PreconditionError("a feature is out of range");
     if (t.side[0].vertex_feature[fa] >= 0 || t.side[1].vertex_feature[fb] >= 0) throw PreconditionError("a feature is repeated");
@@ -531,9 +567,10 @@ MeshPartition partition_consistently(const Mesh& a, const Mesh& b,
       ++t.counters.retraced_crossing;
       const auto again = t.trace(0, c.i, {c.j}, nullptr, nullptr, true)[0];
       ++t.counters.candidates;
-      if (again) t.queue.push({again->length, c.i, c.j, *again, t.version});
+      if (again) t.queue.push({t.key(*again), c.i, c.j, *again, t.version});
       continue;
     }
+    if (t.defer_by_b(c)) continue;
     if (t.try_candidate(c)) {
       fresh_since_accept = false;
       if (options.validate_every_step) {

@@ -52,6 +52,16 @@ struct PartitionOptions {
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
   std::size_t max_inserted_features = 64;
   bool simplicial_network = false;  // rule (4): at most one path per pair of features
+  // Candidates in increasing order of the longer of their lengths on A and on B, each
+  // over the root of its surface's area, instead of A's length alone (Schreiner et al.
+  // trace "in order of increasing length" on both meshes; a path must be short on both
+  // to come first). B's length is known only once a candidate is traced there, so a
+  // popped candidate gets its B path and goes back into the queue when that is longer
+  // than the next candidate's key (counted: deferred_by_b). Against paths that are
+  // short on A but forced around a handle on B, a Dehn twist that the legality
+  // conditions cannot see (docs/stress.md); the longer rather than the mean, so that
+  // a path that is merely shorter on B does not jump the queue.
+  bool order_by_longer_length = false;
   // Kanai mode (Kanai et al. 2000, "Partition control mesh"): when not empty, the faces
   // of the control mesh over feature ids (counterclockwise, polygons allowed). Only its
   // edges are traced (shortest first, same legality machinery, B follows A's sectors),

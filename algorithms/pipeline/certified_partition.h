@@ -23,6 +23,7 @@ struct CertifiedPartitionOptions {
   // Kanai's partition control mesh (faces over feature ids); empty for ISM's own.
   std::vector<std::vector<std::uint32_t>> control_faces;
   bool simplicial_network = false;  // at most one path per feature pair (ISM's base mesh)
+  bool order_by_longer_length = false;  // PartitionOptions::order_by_longer_length
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
 };
 

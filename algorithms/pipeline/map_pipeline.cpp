@@ -7,6 +7,7 @@
 #include "algorithms/map/map_from_overlay.h"
 #include "algorithms/map/tile_map.h"
 #include "algorithms/overlay/overlay.h"
+#include "algorithms/partition/stretch_lower_bound.h"
 #include "kernel/topology.h"
 #include "validation/chart_certificate.h"
 #include "validation/embedding_certificate.h"
@@ -24,6 +25,9 @@ void report(const MapPipelineOptions& options, const std::string& line) {
 
 using Stage = MapPipelineError::Stage;
 
+// The path order recorded in a map's options.
+std::string to_string(PathOrder order) { return order == PathOrder::longer ? "longer" : "a"; }
+
 MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
                               MapPipelineResult& out) {
   const auto stage = Clock::now();
@@ -34,11 +38,45 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
   // ISM simplifies both meshes to the network as a triangle mesh, which must then be
   // simplicial; Kanai's tiles need no such thing.
   partition_options.simplicial_network = options.method == MapMethod::ism;
+  const auto traced = [&](PathOrder order) {
+    partition_options.order_by_longer_length = order == PathOrder::longer;
+    try {
+      return certified_partition(a, b, pairs, partition_options);
+    } catch (const PreconditionError& e) {
+      throw MapPipelineError(Stage::partition, 1, e.what());
+    }
+  };
   MeshPartition partition;
-  try {
-    partition = certified_partition(a, b, pairs, partition_options);
-  } catch (const PreconditionError& e) {
-    throw MapPipelineError(Stage::partition, 1, e.what());
+  if (options.path_order == PathOrder::automatic && options.method == MapMethod::ism) {
+    // Neither order wins everywhere (docs/ism.md: the longer fixes bust 302/314 and
+    // hurts spot / 381 from 21 landmarks), and no map respecting a partition can have
+    // a lower stretch than its bound: both are traced, and the longer's partition is
+    // kept only when its bound is clearly lower, its excess over 1 by a tenth (bounds
+    // within a few per cent of each other, as on 381/391 and plane/bird, do not
+    // predict which final map is better); otherwise, and when it fails, A's.
+    partition = traced(PathOrder::a_length);
+    if (partition.legal()) out.stretch_bound_a_length = partition_stretch_lower_bound(partition);
+    MeshPartition other;
+    try {
+      other = traced(PathOrder::longer);
+    } catch (const MapPipelineError&) {
+      other.verdict = MeshPartition::Verdict::illegal;
+    }
+    if (other.legal()) out.stretch_bound_longer = partition_stretch_lower_bound(other);
+    if (other.legal() &&
+        (!partition.legal() || out.stretch_bound_longer - 1 < 0.9 * (out.stretch_bound_a_length - 1))) {
+      partition = std::move(other);
+      out.path_order = PathOrder::longer;
+    }
+    report(options, "partition: stretch bound " + std::to_string(out.stretch_bound_a_length) + " by A's lengths, " +
+                        std::to_string(out.stretch_bound_longer) + " by the longer; kept " + to_string(out.path_order));
+  } else {
+    out.path_order = options.path_order == PathOrder::longer ? PathOrder::longer : PathOrder::a_length;
+    partition = traced(out.path_order);
+    if (partition.legal()) {
+      const double bound = partition_stretch_lower_bound(partition);
+      (out.path_order == PathOrder::longer ? out.stretch_bound_longer : out.stretch_bound_a_length) = bound;
+    }
   }
   if (!partition.legal()) throw MapPipelineError(Stage::partition_legality, 1, partition.failure);
   out.features = pairs.size();
@@ -67,6 +105,7 @@ void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const 
   nlohmann::ordered_json recorded;
   recorded["method"] = "kanai";
   recorded["disk_method"] = to_string(options.disk_method);
+  if (out.path_order == PathOrder::longer) recorded["path_order"] = "longer";  // A's, the default, is not written
   recorded["features"] = pairs.size();
   recorded["inserted_features"] = partition.inserted_features;
   const TileMapOptions tile_options = tile_options_of(options);
@@ -157,6 +196,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   recorded["method"] = "ism";
   recorded["metric"] = options.metric == IsmMetric::stretch ? "stretch" : "conformal";
   recorded["path_vertices"] = options.slide_path_vertices ? "slide" : "fixed";
+  recorded["path_order"] = to_string(out.path_order);
   recorded["features"] = pairs.size();
   recorded["inserted_features"] = partition.inserted_features;
   TileMapOptions tile_options = tile_options_of(options);

@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,6 +42,12 @@
 namespace ism {
 
 enum class MapMethod { kanai, sphere, ism };
+// The order the partition tries candidate paths in (PartitionOptions::
+// order_by_longer_length): by A's length, by the longer of both scaled lengths, or
+// automatic: for ISM both, keeping the longer's partition when its bound on the stretch
+// is clearly lower (algorithms/partition/stretch_lower_bound.h), else A's; for Kanai
+// A's (its published numbers).
+enum class PathOrder { automatic, a_length, longer };
 MapMethod map_method_from_string(const std::string& name);  // PreconditionError for an unknown name
 std::string to_string(MapMethod method);
 
@@ -54,6 +61,7 @@ struct MapPipelineOptions {
   std::size_t max_cells = 10'000'000;                      // refuse maps whose tile overlays grow larger
   int threads = 2;                                         // ism: patches optimized at once (same result for any count)
   bool slide_path_vertices = true;                         // ism: path vertices slide along their paths
+  PathOrder path_order = PathOrder::automatic;             // partition: the order candidate paths are tried in
   std::function<void(const std::string&)> progress;        // one line per event, may be empty
 };
 
@@ -83,6 +91,12 @@ struct MapPipelineResult {
   MapCertificate certificate;  // of `map`, exact (validation/map_certificate.h)
   std::size_t features = 0;    // given (0 for the sphere method)
   std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
+  // The partition's path order and its lower bound on the stretch; with
+  // PathOrder::automatic for ISM, the bound of each order tried (NaN: not tried or
+  // not legal).
+  PathOrder path_order = PathOrder::a_length;
+  double stretch_bound_a_length = std::numeric_limits<double>::quiet_NaN();
+  double stretch_bound_longer = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::pair<std::string, double>> seconds;  // per stage in order, "certify" last
   // ism: the simplification's collapses per side and the coarse-to-fine statistics
   // (charts cleared).

@@ -2,6 +2,7 @@
 // meshes, certified exactly (validation/map_certificate.h) before it is written. The
 // stages and their order are the library's (algorithms/pipeline/map_pipeline.h); this
 // command reads the files, names them in messages and writes the result.
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -29,6 +30,7 @@ struct MapArgs {
   std::string validate;  // empty: every-step for ism, end for kanai
   std::string metric = "stretch";
   std::string path_vertices = "slide";
+  std::string path_order = "auto";
 };
 
 nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
@@ -52,7 +54,9 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
                       {"moves_accepted", l.moves_accepted}, {"path_moves_accepted", l.path_moves_accepted},
                       {"moves_rejected", l.moves_rejected},
                       {"steps_certified", l.steps_certified}, {"repairs", l.repairs},
-                      {"stretch_before", l.stretch_before_sweep}, {"stretch_after", l.stretch_after_sweep}});
+                      {"stretch_before", l.stretch_before_sweep}, {"stretch_after", l.stretch_after_sweep},
+                      {"seconds", {{"splits", l.seconds_splits}, {"reembedding", l.seconds_reembedding},
+                                   {"sweeps", l.seconds_sweeps}, {"slides", l.seconds_slides}}}});
   j["levels"] = levels;
   return j;
 }
@@ -74,6 +78,9 @@ int run_map(const MapArgs& args) {
   options.metric = args.metric == "conformal" ? IsmMetric::conformal : IsmMetric::stretch;
   options.threads = args.threads;
   options.slide_path_vertices = args.path_vertices == "slide";
+  options.path_order = args.path_order == "a"        ? PathOrder::a_length
+                       : args.path_order == "longer" ? PathOrder::longer
+                                                     : PathOrder::automatic;
   options.ism_validate = args.validate == "end"      ? IsmValidation::end
                          : args.validate == "levels" ? IsmValidation::levels
                                                      : IsmValidation::every_step;
@@ -106,6 +113,12 @@ int run_map(const MapArgs& args) {
     j["paths"] = build.map.has_partition ? build.map.partition.paths.size() : 0;
     j["inserted_features"] = build.inserted_features;
     j["centroid_splits"] = build.centroid_splits;
+    if (build.features > 0) {
+      // The partition's order and its lower bound on the stretch (null: not traced).
+      const auto bound = [](double x) { return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x); };
+      j["path_order"] = build.path_order == PathOrder::longer ? "longer" : "a";
+      j["stretch_bound"] = {{"a", bound(build.stretch_bound_a_length)}, {"longer", bound(build.stretch_bound_longer)}};
+    }
     j["certified"] = certificate.valid;
     j["certificate"] = certificate_summary(certificate);
     if (build.ism) j["ism"] = ism_summary(*build.ism);
@@ -145,6 +158,11 @@ void add_map_command(CLI::App& app, Action& run) {
                   "ism: path vertices slide along their paths to lower the energy (slide) or keep their "
                   "arc-length fraction (fixed)")
       ->capture_default_str()->check(CLI::IsMember({"slide", "fixed"}));
+  cmd->add_option("--path-order", args->path_order,
+                  "partition: candidate paths in increasing length on A (a), or in increasing order of the longer "
+                  "of their lengths on A and B, each over the root of its area (longer); auto: longer for ism, a "
+                  "for kanai")
+      ->capture_default_str()->check(CLI::IsMember({"auto", "a", "longer"}));
   add_feature_options(*cmd, args->features);
   cmd->add_option("--disk-method", args->disk_method, "tile embedding: eck, tutte, floater, harmonic, meanvalue, area")
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));

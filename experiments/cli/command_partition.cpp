@@ -20,7 +20,7 @@ namespace ism::cli {
 namespace {
 
 struct PartitionArgs {
-  std::string a, b, pcm, validate = "end", out;
+  std::string a, b, pcm, validate = "end", out, path_order = "a";
   FeatureFiles features;
   bool json = false;
 };
@@ -61,6 +61,7 @@ int run_partition(const PartitionArgs& args) {
             << b.number_of_vertices() << " vertices), " << pairs.size() << " features\n";
   CertifiedPartitionOptions options;
   if (!args.pcm.empty()) options.control_faces = read_control_mesh(args.pcm, pairs.size());
+  options.order_by_longer_length = args.path_order == "longer";
   options.validate = args.validate == "every-step" ? StepValidation::every_step : StepValidation::end;
   options.progress = [](const std::string& line) { std::cerr << line << "\n"; };
   MeshPartition result;
@@ -97,6 +98,7 @@ int run_partition(const PartitionArgs& args) {
                      {"rejected_cycle_before_tree", c.rejected_cycle_before_tree}, {"rejected_separating", c.rejected_separating},
                      {"rejected_face_shape", c.rejected_face_shape}, {"rejected_self_crossing", c.rejected_self_crossing},
                      {"rejected_double_path", c.rejected_double_path},
+                     {"deferred_by_b", c.deferred_by_b},
                      {"validations", c.validations}};
     j["refined_vertices_a"] = result.side[0].refined.number_of_vertices();
     j["refined_vertices_b"] = result.side[1].refined.number_of_vertices();
@@ -123,6 +125,11 @@ void add_partition_command(CLI::App& app, Action& run) {
   cmd->add_option("--pcm", args->pcm, "Kanai's partition control mesh: one face per line, feature ids counterclockwise");
   cmd->add_option("--validate", args->validate, "run the certificate at the end or after every accepted path")
       ->capture_default_str()->check(CLI::IsMember({"end", "every-step"}));
+  cmd->add_option("--path-order", args->path_order,
+                  "candidate paths in increasing length on A (a, the order Kanai's tiles use) or in increasing "
+                  "order of the longer of their lengths on A and B, each over the root of its area (longer, "
+                  "ISM's)")
+      ->capture_default_str()->check(CLI::IsMember({"a", "longer"}));
   cmd->add_option("--out", args->out, "folder for a.ply, b.ply (face property 'patch') and paths.txt");
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([&run, args] { run = [args] { return run_partition(*args); }; });

@@ -70,18 +70,6 @@ Mesh write_and_read(const Mesh& mesh, const std::string& path, const std::vector
   return read_mesh_to_map(path);
 }
 
-// The edge length of equilateral triangles that cover A's area with 60 % of its face
-// count: a coarser, new connectivity whatever A's triangles look like (a mean edge
-// length would follow a thin tube's long edges).
-double remeshing_edge_length(const Mesh& a) {
-  double area = 0;
-  for (Face_index f : a.faces()) {
-    const auto c = face_corners(f, a);
-    area += std::sqrt(CGAL::squared_area(a.point(c[0]), a.point(c[1]), a.point(c[2])));
-  }
-  return std::sqrt(4 * area / (std::sqrt(3.0) * 0.6 * static_cast<double>(a.number_of_faces())));
-}
-
 Mesh make_copy(const std::string& kind, const Mesh& a) {
   if (kind == "remeshed") return isotropically_remeshed(a, remeshing_edge_length(a));
   if (kind == "decimated") return decimated(a, a.number_of_edges() / 2);

@@ -41,6 +41,15 @@ double mean_edge_length(const Mesh& mesh) {
   return sum / static_cast<double>(mesh.number_of_edges());
 }
 
+double remeshing_edge_length(const Mesh& mesh) {
+  double area = 0;
+  for (Face_index f : mesh.faces()) {
+    const auto c = face_corners(f, mesh);
+    area += std::sqrt(CGAL::squared_area(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])));
+  }
+  return std::sqrt(4 * area / (std::sqrt(3.0) * 0.6 * static_cast<double>(mesh.number_of_faces())));
+}
+
 Mesh noised(const Mesh& mesh, double amplitude, std::uint64_t seed) {
   std::vector<Vector_3> normal(mesh.number_of_vertices(), Vector_3(0, 0, 0));
   for (Face_index f : mesh.faces()) {

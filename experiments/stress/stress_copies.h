@@ -23,6 +23,11 @@ namespace ism::experiments {
 // Mean length of the edges of `mesh`, in doubles. \pre the mesh has an edge.
 double mean_edge_length(const Mesh& mesh);
 
+// The edge length of equilateral triangles that cover the mesh's area with 60 % of its
+// face count: the remeshed copy's target, a coarser, new connectivity whatever the
+// triangles look like (a mean edge length would follow a thin tube's long edges).
+double remeshing_edge_length(const Mesh& mesh);
+
 // Remeshed to edges of about `target_edge_length`, `iterations` rounds of split,
 // collapse, flip and tangential relaxation, all edges (boundary included) remeshed.
 Mesh isotropically_remeshed(const Mesh& mesh, double target_edge_length, unsigned iterations = 3);
