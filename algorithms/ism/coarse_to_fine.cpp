@@ -1301,10 +1301,12 @@ class CoarseToFine {
     // Their side of the sum face by face: a face of theirs meets only faces of ours that
     // stay put (u's own are left out), so its term changes only when its own drawing
     // does, which u's point changes only where it enters or leaves the face's side. A
-    // term is reused while the face is drawn in the same pieces (compared exactly):
-    // the same inputs give the same double, and the search stays linear in the
-    // evaluations instead of in evaluations times the faces along the range (on komainu
-    // the final slide pass took 319 of the 713 s of optimization before this).
+    // term is reused while the face is drawn in the same pieces (compared exactly): the
+    // reused value is the energy of the same cells, equal to a recomputation up to the
+    // order of its sum (the grid's lists reorder as u's faces move), so maps can differ
+    // from the uncached search in the last bits of a comparison; on spot / 381 and
+    // komainu they did not (compared byte for byte). The search stays linear in the
+    // evaluations instead of evaluations times the faces along the range.
     std::vector<std::vector<Piece>> drawn_as(theirs.size());
     std::vector<double> term(theirs.size(), 0.0);
     auto energy_at = [&](double fraction) {

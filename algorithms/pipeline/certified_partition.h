@@ -24,6 +24,7 @@ struct CertifiedPartitionOptions {
   std::vector<std::vector<std::uint32_t>> control_faces;
   bool simplicial_network = false;  // at most one path per feature pair (ISM's base mesh)
   bool order_by_longer_length = false;  // PartitionOptions::order_by_longer_length
+  std::size_t max_inserted_features = 64;  // PartitionOptions::max_inserted_features
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
 };
 

@@ -51,15 +51,21 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
     // Neither order wins everywhere (docs/ism.md: the longer fixes bust 302/314 and
     // hurts spot / 381 from 21 landmarks), and no map respecting a partition can have
     // a lower stretch than its bound: both are traced, and the longer's partition is
-    // kept only when its bound is clearly lower, its excess over 1 by a tenth (bounds
-    // within a few per cent of each other, as on 381/391 and plane/bird, do not
-    // predict which final map is better); otherwise, and when it fails, A's.
+    // kept only when its bound's excess over 1 is smaller by a tenth (excesses within a
+    // few per cent of each other, as on 381/391 and plane/bird, did not predict which
+    // final map is better; near 1 the rule still reacts to small differences, as on
+    // bob / donut, 1.038 against 1.043); otherwise, and when it fails, A's.
     partition = traced(PathOrder::a_length);
     if (partition.legal()) out.stretch_bound_a_length = partition_stretch_lower_bound(partition);
     MeshPartition other;
+    // Inserted features sit at face centres with no correspondence to guide them, and
+    // each costs a fresh round of candidates: the second order may insert at most two
+    // more than the first (on pyramid / Eiffel it kept inserting where A's order
+    // needed none); beyond that it counts as failed.
+    if (partition.legal()) partition_options.max_inserted_features = partition.inserted_features + 2;
     try {
       other = traced(PathOrder::longer);
-    } catch (const MapPipelineError&) {
+    } catch (const std::exception&) {  // the second order is optional: A's stands
       other.verdict = MeshPartition::Verdict::illegal;
     }
     if (other.legal()) out.stretch_bound_longer = partition_stretch_lower_bound(other);

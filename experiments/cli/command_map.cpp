@@ -160,8 +160,8 @@ void add_map_command(CLI::App& app, Action& run) {
       ->capture_default_str()->check(CLI::IsMember({"slide", "fixed"}));
   cmd->add_option("--path-order", args->path_order,
                   "partition: candidate paths in increasing length on A (a), or in increasing order of the longer "
-                  "of their lengths on A and B, each over the root of its area (longer); auto: longer for ism, a "
-                  "for kanai")
+                  "of their lengths on A and B, each over the root of its area (longer); auto: ism traces both and "
+                  "keeps the one with the clearly lower stretch bound, kanai uses a")
       ->capture_default_str()->check(CLI::IsMember({"auto", "a", "longer"}));
   add_feature_options(*cmd, args->features);
   cmd->add_option("--disk-method", args->disk_method, "tile embedding: eck, tutte, floater, harmonic, meanvalue, area")

@@ -127,8 +127,8 @@ void add_partition_command(CLI::App& app, Action& run) {
       ->capture_default_str()->check(CLI::IsMember({"end", "every-step"}));
   cmd->add_option("--path-order", args->path_order,
                   "candidate paths in increasing length on A (a, the order Kanai's tiles use) or in increasing "
-                  "order of the longer of their lengths on A and B, each over the root of its area (longer, "
-                  "ISM's)")
+                  "order of the longer of their lengths on A and B, each over the root of its area (longer; "
+                  "ism map tries both)")
       ->capture_default_str()->check(CLI::IsMember({"a", "longer"}));
   cmd->add_option("--out", args->out, "folder for a.ply, b.ply (face property 'patch') and paths.txt");
   cmd->add_flag("--json", args->json, "print one JSON object");

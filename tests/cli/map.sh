@@ -32,12 +32,17 @@ check; "$ism" certify "$tmp/nb.ismap" "$n" "$b" --json >"$tmp/c.json" 2>/dev/nul
 # ISM proper: certified, the same bytes twice, certified again from the file alone,
 # per-level statistics in --json, and a stretch lower than the Kanai map's above.
 check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism.ismap" --json >"$tmp/ism.json" 2>"$tmp/err" || fail "ism map exit $?: $(tail -1 "$tmp/err")"
-for key in '"certified": true' '"levels": \[' '"steps_certified":' '"stretch_optimized":' '"moves_accepted":'; do
+for key in '"certified": true' '"levels": \[' '"steps_certified":' '"stretch_optimized":' '"moves_accepted":' \
+           '"path_order": "' '"stretch_bound": {' '"splits": [0-9]' '"slides": [0-9]'; do
   check; grep -q "$key" "$tmp/ism.json" || fail "ism map --json lacks $key"
 done
 check; grep -q '^map: level ' "$tmp/err" || fail "ism map shows no per-level progress on stderr"
 check; "$ism" map "$n" "$b" --method ism --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism2.ismap" >/dev/null 2>&1 && cmp -s "$tmp/ism.ismap" "$tmp/ism2.ismap" || fail "the same ism command gave different map files"
 check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" >/dev/null 2>&1 || fail "certify of an ism map"
+check; "$ism" map "$n" "$b" --method ism --path-order a --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism_a.ismap" --json >"$tmp/a.json" 2>/dev/null &&
+  grep -q '"path_order": "a"' "$tmp/a.json" && grep -q '"longer": null' "$tmp/a.json" && grep -q '"path_order":"a"' "$tmp/ism_a.ismap" ||
+  fail "--path-order a traces only A's order and names it in the map's options"
+check; "$ism" map "$n" "$b" --method ism --path-order sideways --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/x.ismap" >/dev/null 2>&1; [ $? -ne 0 ] || fail "an unknown --path-order should be refused"
 check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" --features "$data/partition/nefertiti_blob.pairs" --json >"$tmp/f.json" 2>/dev/null &&
   grep -q '"features": 5' "$tmp/f.json" || fail "certify --features checks every given pair"
 awk '!/^#/ && NF { $2 = $2 + 1 } { print }' "$data/partition/nefertiti_blob.pairs" >"$tmp/shifted.pairs"

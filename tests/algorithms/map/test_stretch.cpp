@@ -89,9 +89,11 @@ TEST_CASE("stretch of the map and of its inverse are the same number", "[algorit
 // Needles: the sliver cells a certified map of two near-identical meshes is full of.
 // The cotangent formula for |J|^2 sums terms of size 1 / height with opposite signs;
 // at height 1e-9 it kept no correct digit and could go negative (a NaN energy on a
-// certified map of the stress suite). Coordinates here move exactly (no rounding).
+// certified map of the stress suite). Heights and shifts are powers of two, so every
+// coordinate below moves exactly (no rounding).
 TEST_CASE("needle cells keep their exact stretch", "[algorithms][map][stretch]") {
-  const std::vector<Point_3> a{{0, 0, 0}, {1, 0, 0}, {0.5, 1e-9, 0}, {0.25, 0, 1e-9}};
+  const double h = 0x1p-30;  // about 9.3e-10
+  const std::vector<Point_3> a{{0, 0, 0}, {1, 0, 0}, {0.5, h, 0}, {0.25, 0, h}};
   const std::vector<Triangle> needles{{0, 1, 2}, {1, 0, 3}};
   SECTION("an exact isometry (axes permuted, translated) scores 1") {
     std::vector<Point_3> b;
