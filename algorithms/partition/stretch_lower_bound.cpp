@@ -1,5 +1,7 @@
 #include "algorithms/partition/stretch_lower_bound.h"
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -18,11 +20,7 @@ double partition_stretch_lower_bound(const MeshPartition& partition) {
       const int patch = side.face_patch.at(f.idx());
       if (patch < 0 || static_cast<std::size_t>(patch) >= patches)
         throw PreconditionError("partition_stretch_lower_bound: a refined face is in no patch");
-      const Halfedge_index h = side.refined.halfedge(f);
-      const Point_3& p = side.refined.point(side.refined.source(h));
-      const Point_3& q = side.refined.point(side.refined.target(h));
-      const Point_3& r = side.refined.point(side.refined.target(side.refined.next(h)));
-      const double a = std::sqrt(CGAL::to_double(CGAL::squared_area(p, q, r)));
+      const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, side.refined));
       area[s][static_cast<std::size_t>(patch)] += a;
       total[s] += a;
     }

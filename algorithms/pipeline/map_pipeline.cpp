@@ -25,9 +25,6 @@ void report(const MapPipelineOptions& options, const std::string& line) {
 
 using Stage = MapPipelineError::Stage;
 
-// The path order recorded in a map's options.
-std::string to_string(PathOrder order) { return order == PathOrder::longer ? "longer" : "a"; }
-
 MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
                               MapPipelineResult& out) {
   const auto stage = Clock::now();
@@ -281,6 +278,17 @@ std::string problem_text(Stage stage, const std::string& other, const std::strin
 }
 
 }  // namespace
+
+std::string to_string(PathOrder order) {
+  return order == PathOrder::automatic ? "auto" : order == PathOrder::longer ? "longer" : "a";
+}
+
+PathOrder path_order_from_string(const std::string& name) {
+  if (name == "a") return PathOrder::a_length;
+  if (name == "longer") return PathOrder::longer;
+  if (name == "auto") return PathOrder::automatic;
+  throw PreconditionError("unknown path order '" + name + "' (auto, a or longer)");
+}
 
 MapMethod map_method_from_string(const std::string& name) {
   if (name == "kanai") return MapMethod::kanai;

@@ -48,6 +48,9 @@ enum class MapMethod { kanai, sphere, ism };
 // is clearly lower (algorithms/partition/stretch_lower_bound.h), else A's; for Kanai
 // A's (its published numbers).
 enum class PathOrder { automatic, a_length, longer };
+// "auto", "a", "longer": the names of the CLI's --path-order and of the map's options.
+std::string to_string(PathOrder order);
+PathOrder path_order_from_string(const std::string& name);
 MapMethod map_method_from_string(const std::string& name);  // PreconditionError for an unknown name
 std::string to_string(MapMethod method);
 

@@ -78,9 +78,7 @@ int run_map(const MapArgs& args) {
   options.metric = args.metric == "conformal" ? IsmMetric::conformal : IsmMetric::stretch;
   options.threads = args.threads;
   options.slide_path_vertices = args.path_vertices == "slide";
-  options.path_order = args.path_order == "a"        ? PathOrder::a_length
-                       : args.path_order == "longer" ? PathOrder::longer
-                                                     : PathOrder::automatic;
+  options.path_order = path_order_from_string(args.path_order);
   options.ism_validate = args.validate == "end"      ? IsmValidation::end
                          : args.validate == "levels" ? IsmValidation::levels
                                                      : IsmValidation::every_step;
@@ -116,7 +114,7 @@ int run_map(const MapArgs& args) {
     if (build.features > 0) {
       // The partition's order and its lower bound on the stretch (null: not traced).
       const auto bound = [](double x) { return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x); };
-      j["path_order"] = build.path_order == PathOrder::longer ? "longer" : "a";
+      j["path_order"] = to_string(build.path_order);
       j["stretch_bound"] = {{"a", bound(build.stretch_bound_a_length)}, {"longer", bound(build.stretch_bound_longer)}};
     }
     j["certified"] = certificate.valid;

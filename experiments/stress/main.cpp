@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "algorithms/geodesic/steiner_graph.h"
 #include "experiments/runner/manifest.h"
 #include "experiments/runner/results.h"
 #include "experiments/stress/closest_point_truth.h"

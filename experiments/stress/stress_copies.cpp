@@ -1,5 +1,7 @@
 #include "experiments/stress/stress_copies.h"
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
 #include <cmath>
 
 #include "kernel/error.h"
@@ -33,20 +35,8 @@ Box bounding_box(const Mesh& mesh) {
 
 }  // namespace
 
-double mean_edge_length(const Mesh& mesh) {
-  if (mesh.number_of_edges() == 0) throw PreconditionError("mean_edge_length: the mesh has no edge");
-  double sum = 0;
-  for (Edge_index e : mesh.edges())
-    sum += std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
-  return sum / static_cast<double>(mesh.number_of_edges());
-}
-
 double remeshing_edge_length(const Mesh& mesh) {
-  double area = 0;
-  for (Face_index f : mesh.faces()) {
-    const auto c = face_corners(f, mesh);
-    area += std::sqrt(CGAL::squared_area(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])));
-  }
+  const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh));
   return std::sqrt(4 * area / (std::sqrt(3.0) * 0.6 * static_cast<double>(mesh.number_of_faces())));
 }
 

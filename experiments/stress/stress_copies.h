@@ -20,9 +20,6 @@
 
 namespace ism::experiments {
 
-// Mean length of the edges of `mesh`, in doubles. \pre the mesh has an edge.
-double mean_edge_length(const Mesh& mesh);
-
 // The edge length of equilateral triangles that cover the mesh's area with 60 % of its
 // face count: the remeshed copy's target, a coarser, new connectivity whatever the
 // triangles look like (a mean edge length would follow a thin tube's long edges).

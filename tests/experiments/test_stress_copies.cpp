@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "algorithms/geodesic/steiner_graph.h"
 #include "experiments/stress/closest_point_truth.h"
 #include "experiments/stress/feature_choice.h"
 #include "experiments/stress/ground_truth.h"

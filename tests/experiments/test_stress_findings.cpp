@@ -11,6 +11,8 @@
 //    handle (a Dehn twist), far longer than on A, and the map sent vertices 32 % of the
 //    diagonal from their partners. ISM's partition now orders candidates by the longer
 //    of their two scaled lengths (order_by_longer_length).
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -74,21 +76,13 @@ double scaled_length(const MeshPartition& partition, int s, std::size_t p, doubl
   return length / std::sqrt(area);
 }
 
-double area_of(const Mesh& mesh) {
-  double area = 0;
-  for (Face_index f : mesh.faces()) {
-    const auto c = face_corners(f, mesh);
-    area += std::sqrt(CGAL::squared_area(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])));
-  }
-  return area;
-}
-
 TEST_CASE("stress finding: ordered by the longer length, pipe's remeshed copy has no path 14 times as long on B",
           "[stress][partition]") {
   const Mesh a = read_mesh_to_map(test::shared_mesh("cgal/pipe.off"));
   const Mesh b = isotropically_remeshed(a, remeshing_edge_length(a));
   const FeaturePairs features = stress_features(a, b, closest_point_truth(a, b));
-  const double area_a = area_of(a), area_b = area_of(b);
+  const double area_a = CGAL::to_double(CGAL::Polygon_mesh_processing::area(a));
+  const double area_b = CGAL::to_double(CGAL::Polygon_mesh_processing::area(b));
   // The largest ratio of a path's scaled length on B to that on A (a copy of a mesh:
   // about 1 for a path that goes the same way on both).
   const auto worst_ratio = [&](bool longer, std::size_t& deferred) {
@@ -138,7 +132,7 @@ TEST_CASE("stress finding: ISM keeps pipe's partition with the lower stretch bou
   CHECK(forced.ism->optimization.stretch_final >= forced.stretch_bound_a_length - 1e-9);
 }
 
-TEST_CASE("a partition of a mesh with itself has stretch bound 1", "[partition]") {
+TEST_CASE("a partition of a mesh with itself or with its double has stretch bound 1", "[partition]") {
   const Mesh a = read_mesh_to_map(test::shared_mesh("cgal/pipe.off"));
   const FeaturePairs features = stress_features(a, a, same_vertex_truth(a, a));
   CertifiedPartitionOptions partition_options;
@@ -146,6 +140,16 @@ TEST_CASE("a partition of a mesh with itself has stretch bound 1", "[partition]"
   const MeshPartition partition = certified_partition(a, a, features, partition_options);
   REQUIRE(partition.legal());
   CHECK(std::abs(partition_stretch_lower_bound(partition) - 1) < 1e-12);
+  // Twice as large (exact in doubles, so the same paths): each patch keeps its share of
+  // its own surface, and the bound, which compares shares, stays 1.
+  Mesh twice = a;
+  for (Vertex_index v : twice.vertices()) {
+    const Point_3& p = twice.point(v);
+    twice.point(v) = Point_3(2 * p.x(), 2 * p.y(), 2 * p.z());
+  }
+  const MeshPartition scaled = certified_partition(a, twice, features, partition_options);
+  REQUIRE(scaled.legal());
+  CHECK(std::abs(partition_stretch_lower_bound(scaled) - 1) < 1e-12);
 }
 
 }  // namespace
