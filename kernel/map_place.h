@@ -47,7 +47,22 @@ WeightedCorners weighted_corners(const MapPlace& place, const std::vector<Triang
 // The place's homogeneous weights over the corners of face `face` (whose corners are
 // `corners`, in the file's order), zero on corners that carry none; nothing when the
 // place does not lie on that closed face.
-std::optional<std::array<double, 3>> weights_in_face(const MapPlace& place, const Triangle& corners,
-                                                     std::uint32_t face);
+// Inline: the certificate calls it for every node of every cell, twice per mesh.
+inline std::optional<std::array<double, 3>> weights_in_face(const MapPlace& place, const Triangle& corners,
+                                                            std::uint32_t face) {
+  if (place.kind == MapPlace::Kind::face) {
+    if (place.ids[0] != face) return std::nullopt;
+    return place.weights;
+  }
+  std::array<double, 3> out{0.0, 0.0, 0.0};
+  const int count = place.kind == MapPlace::Kind::edge ? 2 : 1;
+  for (int i = 0; i < count; ++i) {
+    int k = 0;
+    while (k < 3 && corners[k] != place.ids[i]) ++k;
+    if (k == 3) return std::nullopt;
+    out[k] = place.kind == MapPlace::Kind::vertex ? 1.0 : place.weights[i];
+  }
+  return out;
+}
 
 }  // namespace ism

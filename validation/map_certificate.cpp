@@ -202,6 +202,32 @@ bool forward_on_side(const Vec3& p, const Vec3& q, int k) {
   return det_sign(p, q, e) == Orientation::positive;
 }
 
+// Every cell edge once per cell as (key, cell), in std::sort's order. The key holds
+// the edge's two nodes: the lower first (undirected), or u then v where u -> v runs
+// along the cell's boundary (directed: the cell on the left of u -> v). A counting sort
+// on the key's upper half (a node), filled straight from the cells, then each node's
+// short bucket sorted: the global sort of these pairs, and the copies it allocated,
+// took two thirds of a partition's check. \pre every cell node is below nodes.size().
+std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const InterSurfaceMap& map, bool directed) {
+  const std::size_t nn = map.nodes.size(), nc = map.cell_count();
+  const auto each_edge = [&](auto&& visit) {
+    for (std::uint32_t c = 0; c < nc; ++c) {
+      const std::uint32_t b = map.cell_offsets[c], k = map.cell_offsets[c + 1] - b;
+      for (std::uint32_t j = 0; j < k; ++j) {
+        const std::uint32_t u = map.cell_nodes[b + j], v = map.cell_nodes[b + (j + 1) % k];
+        visit(directed ? std::uint64_t(u) << 32 | v : edge_key(u, v), c);
+      }
+    }
+  };
+  std::vector<std::uint32_t> next(nn + 1, 0);  // bucket starts, then (after filling) bucket ends
+  each_edge([&](std::uint64_t key, std::uint32_t) { ++next[(key >> 32) + 1]; });
+  for (std::size_t n = 0; n < nn; ++n) next[n + 1] += next[n];
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges(map.cell_nodes.size());
+  each_edge([&](std::uint64_t key, std::uint32_t c) { edges[next[key >> 32]++] = {key, c}; });
+  for (std::size_t n = 0; n < nn; ++n) std::sort(edges.begin() + (n == 0 ? 0 : next[n - 1]), edges.begin() + next[n]);
+  return edges;
+}
+
 // Runs body(begin, end, thread) over [0, n) in `threads` contiguous ranges.
 void parallel_ranges(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t, int)>& body) {
   if (threads <= 1 || n < 8192) {
@@ -214,6 +240,18 @@ void parallel_ranges(std::size_t n, int threads, const std::function<void(std::s
   for (std::thread& th : pool) th.join();
 }
 
+// Runs a and b, at once when threads >= 2 (the two meshes' independent passes).
+void both(int threads, const std::function<void()>& a, const std::function<void()>& b) {
+  if (threads <= 1) {
+    a();
+    b();
+    return;
+  }
+  std::thread other(b);
+  a();
+  other.join();
+}
+
 // The first set witness in range order.
 Witness first_of(std::vector<Witness>& per_thread) {
   for (Witness& w : per_thread)
@@ -223,6 +261,10 @@ Witness first_of(std::vector<Witness>& per_thread) {
 
 struct Counts {
   std::size_t fan = 0, paired = 0, segments = 0, tiled = 0;
+  Counts& operator+=(const Counts& o) {
+    fan += o.fan, paired += o.paired, segments += o.segments, tiled += o.tiled;
+    return *this;
+  }
 };
 
 class Certifier {
@@ -358,7 +400,7 @@ Witness Certifier::check_cells() {
   std::vector<Witness> located(threads_), hard(threads_), backward(threads_), one_sided(threads_);
   parallel_ranges(nc, threads_, [&](std::size_t begin, std::size_t end, int thread) {
     std::vector<Vec3> pa, pb;
-    Counts& counts = counts_[thread];
+    Counts counts;  // local, so that the threads' counters share no cache line
     for (std::size_t c = begin; c < end && !located[thread].set; ++c) {
       if (!cell_on_[c]) continue;
       const std::uint32_t *first = map_.cell_nodes.data() + map_.cell_offsets[c],
@@ -430,6 +472,7 @@ Witness Certifier::check_cells() {
         one_sided[thread].cell = static_cast<long long>(c), one_sided[thread].face = f;
       }
     }
+    counts_[thread] += counts;
   });
   for (std::vector<Witness>* kind : {&located, &hard, &backward, &one_sided}) {
     Witness w = first_of(*kind);
@@ -448,7 +491,7 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> inner;  // edge key, cell * 2 + (from > to)
     std::vector<std::array<std::uint32_t, 4>> segments;           // side, from, to, cell
     std::vector<Vec3> p;
-    Counts& counts = counts_[thread];
+    Counts counts;  // local, so that the threads' counters share no cache line
     Witness& w = found[thread];
     for (std::size_t f = begin; f < end && !w.set; ++f) {
       if (!m.face_on[f]) continue;
@@ -538,6 +581,7 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
       }
       if (!w.set) ++counts.tiled;
     }
+    counts_[thread] += counts;
   });
   return first_of(found);
 }
@@ -596,8 +640,12 @@ Witness Certifier::run(MapCertificate& out) {
 Witness Certifier::run_checks(MapCertificate& out) {
   if (Witness w = check_cell_structure(); w.set) return w;
   if (Witness w = check_places(); w.set) return w;
-  if (Witness w = locate_vertices(a_, true); w.set) return w;
-  if (Witness w = locate_vertices(b_, false); w.set) return w;
+  {
+    Witness wa, wb;
+    both(threads_, [&] { wa = locate_vertices(a_, true); }, [&] { wb = locate_vertices(b_, false); });
+    if (wa.set) return wa;
+    if (wb.set) return wb;
+  }
   out.vertices_located = a_.points->size() + b_.points->size();
   {
     std::vector<std::uint8_t> used(map_.nodes.size(), 0);
@@ -611,8 +659,7 @@ Witness Certifier::run_checks(MapCertificate& out) {
   }
   select_work();
   if (Witness w = check_cells(); w.set) return w;
-  group_cells(a_, map_.cell_face_a);
-  group_cells(b_, map_.cell_face_b);
+  both(threads_, [&] { group_cells(a_, map_.cell_face_a); }, [&] { group_cells(b_, map_.cell_face_b); });
   if (Witness w = tile_faces(a_, true); w.set) return w;
   if (Witness w = tile_faces(b_, false); w.set) return w;
   if (Witness w = check_edges(a_); w.set) return w;
@@ -661,14 +708,7 @@ Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uin
     }
   }
   // Directed cell edges (u << 32 | v, cell): the cell on the left of u -> v.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> directed;
-  directed.reserve(map_.cell_nodes.size());
-  for (std::size_t c = 0; c < map_.cell_count(); ++c) {
-    const std::uint32_t b = map_.cell_offsets[c], k = map_.cell_offsets[c + 1] - b;
-    for (std::uint32_t j = 0; j < k; ++j)
-      directed.emplace_back(std::uint64_t(map_.cell_nodes[b + j]) << 32 | map_.cell_nodes[b + (j + 1) % k], std::uint32_t(c));
-  }
-  std::sort(directed.begin(), directed.end());
+  const std::vector<std::pair<std::uint64_t, std::uint32_t>> directed = sorted_cell_edges(map_, true);
   const auto left_of = [&](std::uint32_t u, std::uint32_t v) {
     const std::uint64_t key = std::uint64_t(u) << 32 | v;
     const auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(key, std::uint32_t(0)));
@@ -710,14 +750,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
     if (n >= nn) return bad("a feature names node " + std::to_string(n) + ", out of range");
   if (part.cell_patch.size() != nc) return bad("the patch list does not name every cell");
   // Every cell edge once per cell: (key, cell), sorted.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
-  edges.reserve(map_.cell_nodes.size());
-  for (std::size_t c = 0; c < nc; ++c) {
-    const std::uint32_t b = map_.cell_offsets[c], k = map_.cell_offsets[c + 1] - b;
-    for (std::uint32_t j = 0; j < k; ++j)
-      edges.emplace_back(edge_key(map_.cell_nodes[b + j], map_.cell_nodes[b + (j + 1) % k]), std::uint32_t(c));
-  }
-  std::sort(edges.begin(), edges.end());
+  const std::vector<std::pair<std::uint64_t, std::uint32_t>> edges = sorted_cell_edges(map_, false);
   const auto is_cell_edge = [&](std::uint32_t u, std::uint32_t v) {
     const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(edge_key(u, v), std::uint32_t(0)));
     return it != edges.end() && it->first == edge_key(u, v);
@@ -853,19 +886,24 @@ MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3
   MapCertificate out;
   out.nodes = map.nodes.size();
   out.cells = map.cell_count();
-  out.hash_a = mesh_hash(points_a, tris_a);
-  out.hash_b = mesh_hash(points_b, tris_b);
   MeshTables a, b;
   a.name = 'A', a.points = &points_a, a.tris = &tris_a;
   b.name = 'B', b.points = &points_b, b.tris = &tris_b;
+  // Each mesh's hash and edge table at once; the verdict is the sequential one (the
+  // hashes first, then A's edges, then B's).
+  Witness edges_a, edges_b;
+  both(
+      options.threads,
+      [&] { out.hash_a = mesh_hash(points_a, tris_a), edges_a = build_edges(a); },
+      [&] { out.hash_b = mesh_hash(points_b, tris_b), edges_b = build_edges(b); });
   Witness w;
   if (out.hash_a != map.mesh_a.hash || out.hash_b != map.mesh_b.hash) {
     w = fail(MapCheck::meshes, std::string("mesh ") + (out.hash_a != map.mesh_a.hash ? "A" : "B") + " has hash " +
                                    hash_hex(out.hash_a != map.mesh_a.hash ? out.hash_a : out.hash_b) + ", the map was made for " +
                                    hash_hex(out.hash_a != map.mesh_a.hash ? map.mesh_a.hash : map.mesh_b.hash));
   }
-  if (!w.set) w = build_edges(a);
-  if (!w.set) w = build_edges(b);
+  if (!w.set) w = std::move(edges_a);
+  if (!w.set) w = std::move(edges_b);
   Certifier certifier(map, a, b, options);
   if (!w.set) w = certifier.run(out);
   if (!w.set) w = check_features(map, options.features, out);

@@ -1,8 +1,9 @@
 // Benchmark: map certification throughput (cells per second, reported as
 // items_per_second; issue 7 asks for >= 1 million on this 2-core machine). Maps: the
-// identity maps of the largest shared meshes, and the exact brute-force overlay of two
-// dense triangulations of the square (tests/brute_force_overlay.h), built outside the
-// timed loop. Each run also requires the map to certify. Rates are per wall-clock
+// identity maps of the largest shared meshes, the exact brute-force overlay of two
+// dense triangulations of the square (tests/brute_force_overlay.h), and a real tile
+// map with its partition (Kanai's, shared bob / donut from their landmarks: the
+// partition's checks run too), all built outside the timed loop. Each run also requires the map to certify. Rates are per wall-clock
 // second (UseRealTime), so the two-thread runs are not flattered by per-thread CPU time
 // and a loaded machine shows as slower.
 //
@@ -12,8 +13,11 @@
 #include <iostream>
 #include <map>
 
+#include "algorithms/partition/feature_input.h"
+#include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/bench/bench_support.h"
 #include "kernel/io/read_mesh.h"
+#include "kernel/mesh.h"
 #include "tests/brute_force_overlay.h"
 #include "validation/map_certificate.h"
 
@@ -33,6 +37,19 @@ const ism::InterSurfaceMap& identity_of(const std::string& file) {
   if (it != cache.end()) return it->second;
   const ism::TriangleSoup soup = ism::read_triangle_soup(shared_dir + "/data/meshes/" + file);
   return cache.emplace(file, ism::test::identity_map(soup.points, soup.triangles)).first->second;
+}
+
+const ism::InterSurfaceMap& bob_donut_tile_map() {
+  static const ism::InterSurfaceMap map = [] {
+    const std::string dir = shared_dir + "/data/meshes/HomologyInference/";
+    const ism::Mesh a = ism::read_mesh(dir + "bob_tri.obj"), b = ism::read_mesh(dir + "donut.obj");
+    const ism::FeaturePairs pairs = ism::pair_landmarks(ism::read_landmarks(dir + "bob_tri_donut.pinned"),
+                                                        ism::read_landmarks(dir + "donut_bob.pinned"), "donut_bob.pinned");
+    ism::MapPipelineOptions options;
+    options.method = ism::MapMethod::kanai;
+    return ism::compute_map(a, b, pairs, options).map;
+  }();
+  return map;
 }
 
 void run(benchmark::State& state, const ism::InterSurfaceMap& map, int threads) {
@@ -59,6 +76,8 @@ void certify_overlay(benchmark::State& state, int n, int m, int threads) {
   run(state, it->second, threads);
 }
 
+void certify_tile_map(benchmark::State& state, int threads) { run(state, bob_donut_tile_map(), threads); }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,6 +89,9 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
     benchmark::RegisterBenchmark(("certify_overlay/grid60_x_grid83" + suffix).c_str(), certify_overlay, 60, 83, threads)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("certify_tile_map/bob_donut_kanai" + suffix).c_str(), certify_tile_map, threads)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
