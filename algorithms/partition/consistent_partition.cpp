@@ -13,7 +13,9 @@
 #include <optional>
 #include <queue>
 #include <set>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 #include "algorithms/geodesic/shortest_path.h"
 #include "algorithms/partition/path_network.h"
@@ -91,23 +93,41 @@ struct Tracer {
   // Kanai mode: the control mesh's edges (smaller id first) and those traced so far.
   std::set<std::pair<int, int>> control_edges, traced_edges;
 
+  // The candidates: from every feature, the shortest paths on A to the features after
+  // it. The searches only read the graph, so they run on two threads (features
+  // alternating, since the first have the most targets); the queue is filled in
+  // feature order afterwards, so the result does not depend on the threads.
   void regenerate() {
     queue = {};
     const int n = static_cast<int>(parent.size());
-    for (int i = 0; i < n; ++i) {
-      std::vector<int> targets;
+    std::vector<std::vector<int>> targets(n);
+    for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
         if (options.simplicial_network && traced_edges.count({i, j})) continue;
-        if (control_edges.empty() || (control_edges.count({i, j}) && !traced_edges.count({i, j}))) targets.push_back(j);
+        if (control_edges.empty() || (control_edges.count({i, j}) && !traced_edges.count({i, j}))) targets[i].push_back(j);
       }
-      if (targets.empty()) continue;
-      const auto found = trace(0, i, targets, nullptr, nullptr, false);
-      for (std::size_t k = 0; k < targets.size(); ++k) {
-        if (!found[k]) continue;
+    graph_of(0);  // built here, before the threads read it
+    std::vector<std::vector<std::optional<TracedPath>>> found(n);
+    std::exception_ptr failed[2];
+    const auto search = [&](int first) {
+      try {
+        for (int i = first; i < n; i += 2)
+          if (!targets[i].empty()) found[i] = trace(0, i, targets[i], nullptr, nullptr, false);
+      } catch (...) {
+        failed[first] = std::current_exception();
+      }
+    };
+    std::thread other(search, 1);
+    search(0);
+    other.join();
+    for (const std::exception_ptr& e : failed)
+      if (e) std::rethrow_exception(e);
+    for (int i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < targets[i].size(); ++k) {
+        if (!found[i][k]) continue;
         ++counters.candidates;
-        queue.push({key(*found[k]), i, targets[k], *found[k], version});
+        queue.push({key(*found[i][k]), i, targets[i][k], *found[i][k], version});
       }
-    }
   }
 
   bool stale(const Candidate& c) const {

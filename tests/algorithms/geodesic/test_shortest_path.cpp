@@ -2,14 +2,19 @@
 // exact geodesic is the straight segment, so every traced path is at least as long,
 // and with the graph's two or three points per edge it is within a few percent; paths
 // are well formed (consecutive points on a common face, lengths that add up), avoid
-// blocked vertices, and are deterministic.
+// blocked vertices, are deterministic, and are the paths of a textbook Dijkstra (a
+// binary heap of (distance, node) entries with lazy deletion) bit for bit.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+#include <queue>
 
 #include "algorithms/geodesic/shortest_path.h"
+#include "kernel/io/read_mesh.h"
 #include "kernel/mesh.h"
 #include "tests/brute_force_overlay.h"
+#include "tests/test_paths.h"
 
 namespace ism {
 namespace {
@@ -39,7 +44,102 @@ std::optional<TracedPath> trace(const Mesh& m, int k, Vertex_index from, Vertex_
   return trace_shortest_paths(graph, query).at(0);
 }
 
+// The reference: settles nodes in (distance, node id) order from a lazy binary heap,
+// with the tracer's rules for targets (reached, never passed) and blocked vertices.
+// The node sequence of the shortest path to each target, or empty when unreached.
+std::vector<std::pair<double, std::vector<std::uint32_t>>> textbook_paths(const SteinerGraph& g, std::uint32_t source,
+                                                                          const std::vector<std::uint32_t>& targets,
+                                                                          const std::vector<char>& blocked, bool first_only) {
+  const std::size_t n = g.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> pred(n, std::numeric_limits<std::uint32_t>::max());
+  std::vector<char> done(n, 0), is_target(n, 0);
+  for (std::uint32_t t : targets) is_target[t] = 1;
+  std::size_t remaining = targets.size();
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  dist[source] = 0;
+  heap.push({0.0, source});
+  while (!heap.empty() && remaining > 0) {
+    const auto [d, u] = heap.top();
+    heap.pop();
+    if (done[u]) continue;
+    done[u] = 1;
+    if (u != source && is_target[u]) {
+      --remaining;
+      if (first_only) break;
+      continue;
+    }
+    for_each_arc(g, u, [&](const SteinerArc& arc) {
+      const std::uint32_t w = arc.to;
+      if (done[w] || (!is_target[w] && (w == source || (g.is_vertex(w) && blocked[w])))) return;
+      const double nd = d + std::sqrt(CGAL::squared_distance(g.node_position[u], g.node_position[w]));
+      if (nd < dist[w]) dist[w] = nd, pred[w] = u, heap.push({nd, w});
+    });
+  }
+  std::vector<std::pair<double, std::vector<std::uint32_t>>> out;
+  for (std::uint32_t t : targets) {
+    std::vector<std::uint32_t> nodes;
+    if (done[t])
+      for (std::uint32_t x = t; x != std::numeric_limits<std::uint32_t>::max(); x = pred[x]) nodes.insert(nodes.begin(), x);
+    out.emplace_back(dist[t], nodes);
+  }
+  return out;
+}
+
+// The graph node a path point is.
+std::uint32_t node_of(const SurfacePoint& p, const SteinerGraph& g) {
+  if (const auto* v = std::get_if<SurfacePoint::OnVertex>(&p.where)) return v->vertex.idx();
+  const auto& e = std::get<SurfacePoint::OnEdge>(p.where);
+  const Edge_index edge = g.mesh->edge(e.halfedge);
+  const std::uint32_t k = g.points[edge.idx()];
+  return g.first_node[edge.idx()] + static_cast<std::uint32_t>(std::lround(e.t * (k + 1))) - 1;
+}
+
+void require_textbook_paths(const Mesh& m, int points_per_edge, int queries) {
+  SteinerGraphOptions options;
+  options.max_points_per_edge = points_per_edge;
+  const SteinerGraph g = build_steiner_graph(m, {}, options);
+  const std::uint32_t nv = static_cast<std::uint32_t>(m.number_of_vertices());
+  std::vector<char> blocked(nv, 0);
+  for (std::uint32_t v = 0; v < nv; v += 7) blocked[v] = 1;  // a sprinkle of blocked vertices
+  for (int q = 0; q < queries; ++q) {
+    // Deterministic spread of sources and targets; some queries stop at the first target.
+    const std::uint32_t source = (q * 2654435761u) % nv | 1;
+    std::vector<std::uint32_t> targets;
+    for (int t = 1; t <= 1 + q % 4; ++t) {
+      const std::uint32_t target = (source + t * 40503u * (q + 1)) % nv;
+      if (target != source && std::find(targets.begin(), targets.end(), target) == targets.end()) targets.push_back(target);
+    }
+    const bool first_only = q % 2 == 0;
+    PathQuery query;
+    query.source = Vertex_index(source);
+    for (std::uint32_t t : targets) query.targets.push_back(Vertex_index(t));
+    query.blocked_vertex = &blocked;
+    query.stop_at_first_target = first_only;
+    const auto traced = trace_shortest_paths(g, query);
+    const auto reference = textbook_paths(g, source, targets, blocked, first_only);
+    REQUIRE(traced.size() == reference.size());
+    for (std::size_t t = 0; t < traced.size(); ++t) {
+      INFO("query " << q << ", target " << targets[t]);
+      REQUIRE(traced[t].has_value() == !reference[t].second.empty());
+      if (!traced[t]) continue;
+      CHECK(traced[t]->length == reference[t].first);  // bit for bit
+      std::vector<std::uint32_t> nodes;
+      for (const SurfacePoint& p : traced[t]->points) nodes.push_back(node_of(p, g));
+      CHECK(nodes == reference[t].second);
+    }
+  }
+}
+
 }  // namespace
+
+TEST_CASE("Steiner paths are a textbook Dijkstra's, bit for bit, ties included", "[algorithms][geodesic]") {
+  // A uniform grid has many paths of exactly equal length: the order ties are broken
+  // in (node id) decides which one is returned.
+  require_textbook_paths(flat_grid(12), 2, 40);
+  require_textbook_paths(read_mesh(test::shared_mesh("cgal/elephant.off")), 3, 24);
+}
 
 TEST_CASE("Steiner paths on a flat square: never shorter than the segment, within a few percent of it",
           "[algorithms][geodesic]") {
