@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <queue>
 #include <type_traits>
-#include <unordered_map>
 
 #include "algorithms/overlay/segment_trace.h"
 #include "kernel/error.h"
+#include "kernel/key_index_map.h"
 #include "kernel/predicates.h"
 
 namespace ism {
@@ -190,12 +190,12 @@ class Builder {
   // The node where A-halfedge ha and B-halfedge hb cross (created on first sight).
   std::uint32_t crossing_node(Halfedge_index ha, Halfedge_index hb) {
     const std::uint64_t key = pair_key(mesh(0).edge(ha).idx(), mesh(1).edge(hb).idx());
-    const auto [it, inserted] = crossing_of_.try_emplace(key, static_cast<std::uint32_t>(out_.nodes.size()));
+    const auto [node, inserted] = crossing_of_.try_emplace(key, static_cast<std::uint32_t>(out_.nodes.size()));
     if (inserted) {
       add_node({place_of(0, {MeshElement::Kind::edge, ha.idx()}), place_of(1, {MeshElement::Kind::edge, hb.idx()})});
       ++out_.crossings;
     }
-    return it->second;
+    return node;
   }
 
   std::uint32_t node_of_vertex(Side s, std::uint32_t v) const {
@@ -221,11 +221,11 @@ class Builder {
           } else if (s == 0) {
             next = crossing_node(h, Halfedge_index(st.index));
           } else {
-            const auto found = crossing_of_.find(pair_key(mesh(0).edge(Halfedge_index(st.index)).idx(), mesh(1).edge(h).idx()));
-            if (found == crossing_of_.end()) {
+            const std::uint32_t* found = crossing_of_.find(pair_key(mesh(0).edge(Halfedge_index(st.index)).idx(), mesh(1).edge(h).idx()));
+            if (found == nullptr) {
               throw PreconditionError("overlay_planar: a crossing seen from B was not seen from A (inconsistent input)");
             }
-            next = found->second;
+            next = *found;
           }
         }
         add_piece(previous, next, s, h, traces.buffers.pieces[first_piece + (k - first)], other);
@@ -235,7 +235,7 @@ class Builder {
   }
 
   void add_piece(std::uint32_t from, std::uint32_t to, Side s, Halfedge_index h, const TracePiece& piece, Side other) {
-    const auto [it, inserted] =
+    const auto [index, inserted] =
         piece_of_.try_emplace(pair_key(std::min(from, to), std::max(from, to)), static_cast<std::uint32_t>(pieces_.size()));
     if (inserted) {
       Piece p;
@@ -245,7 +245,7 @@ class Builder {
       p.carrier = h.idx();
       pieces_.push_back(p);
     }
-    Piece& p = pieces_[it->second];
+    Piece& p = pieces_[index];
     const bool same_way = (p.from == from);
     p.along[s] = (same_way ? h : mesh(s).opposite(h)).idx();
     if (piece.kind == MeshElement::Kind::face) {
@@ -266,9 +266,30 @@ class Builder {
     return (half_piece % 2 == 0) ? std::make_pair(a, b) : std::make_pair(b, a);
   }
 
-  // Sorts the half-pieces leaving node v counterclockwise.
+  // Sorts the half-pieces leaving node v counterclockwise (up to rotation: faces are
+  // traced from the cyclic order only).
   void sort_around(std::uint32_t v, std::vector<std::uint32_t>::iterator first, std::vector<std::uint32_t>::iterator last,
                    const std::vector<int>& quadrants) const {
+    const TessellationNode& node = out_.nodes[v];
+    if (node.is_crossing()) {
+      // Counterclockwise from the A-edge's forward end: the B end on its left, its
+      // backward end, the B end on its right. One orientation decides all four (most
+      // nodes of an overlay are crossings; sorting them by slopes took a seventh of it).
+      const Point& a0 = uv(0)[node.on_a.corners[0]];
+      const Point& a1 = uv(0)[node.on_a.corners[1]];
+      const Point& b1 = uv(1)[node.on_b.corners[1]];
+      bool b1_left;
+      if constexpr (planar) b1_left = orientation_2(a0, a1, b1) == Orientation::positive;
+      else b1_left = orientation_3_origin(a0, a1, b1) == Orientation::positive;
+      const auto rank = [&](std::uint32_t hp) {
+        const Point* target = direction(hp).second;
+        if (target == &a1) return 0;
+        if (target == &a0) return 2;
+        return (target == &b1) == b1_left ? 1 : 3;
+      };
+      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
+      return;
+    }
     if constexpr (planar) {
       std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
         if (quadrants[x] != quadrants[y]) return quadrants[x] < quadrants[y];
@@ -276,23 +297,6 @@ class Builder {
         return before_in_quadrant(*dx.first, *dx.second, *dy.first, *dy.second);
       });
     } else {
-      const TessellationNode& node = out_.nodes[v];
-      if (node.is_crossing()) {
-        // Counterclockwise from the A-arc's forward end: the B end on its left, its
-        // backward end, the B end on its right.
-        const Point_3& a0 = uv(0)[node.on_a.corners[0]];
-        const Point_3& a1 = uv(0)[node.on_a.corners[1]];
-        const Point_3& b1 = uv(1)[node.on_b.corners[1]];
-        const bool b1_left = orientation_3_origin(a0, a1, b1) == Orientation::positive;
-        const auto rank = [&](std::uint32_t hp) {
-          const Point_3* target = direction(hp).second;
-          if (target == &a1) return 0;
-          if (target == &a0) return 2;
-          return (target == &b1) == b1_left ? 1 : 3;
-        };
-        std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
-        return;
-      }
       // Around a vertex: half-turns relative to the first direction, then exact
       // orientation inside each half.
       const Point_3& centre = node.on_a.kind == MeshPlace::Kind::vertex ? uv(0)[node.on_a.corners[0]] : uv(1)[node.on_b.corners[0]];
@@ -354,16 +358,20 @@ class Builder {
     }
     const auto head = [&](std::uint32_t hp) { return hp % 2 == 0 ? pieces_[hp / 2].to : pieces_[hp / 2].from; };
     std::vector<bool> used(2 * pieces_.size(), false);
+    // Euler: about E - V + 1 cells. Each cell's nodes are gathered in one scratch
+    // buffer and copied once (growing every cell's own vector was a tenth of the time).
+    if (pieces_.size() > n) out_.cells.reserve(pieces_.size() - n + 2);
+    std::vector<std::uint32_t> nodes;
     for (std::uint32_t start = 0; start < 2 * pieces_.size(); ++start) {
       if (used[start]) continue;
-      TessellationCell cell;
+      nodes.clear();
       std::array<std::uint32_t, 2> face{none, none};
       bool outside = false;
       std::uint32_t hp = start;
       do {
         used[hp] = true;
         const Piece& p = pieces_[hp / 2];
-        cell.nodes.push_back(hp % 2 == 0 ? p.from : p.to);
+        nodes.push_back(hp % 2 == 0 ? p.from : p.to);
         for (Side s : {0, 1}) {
           if (p.inside[s] != none) {
             face[s] = p.inside[s];
@@ -379,6 +387,8 @@ class Builder {
         hp = around[k == begin[v] ? begin[v + 1] - 1 : k - 1];
       } while (hp != start);
       if (outside || face[0] == none || face[1] == none) continue;  // the outer face
+      TessellationCell cell;
+      cell.nodes.assign(nodes.begin(), nodes.end());
       cell.face_a = face[0];
       cell.face_b = face[1];
       out_.cells.push_back(std::move(cell));
@@ -388,8 +398,8 @@ class Builder {
   std::array<const Embedded<Point>*, 2> e_;
   MutualTessellation out_;
   std::vector<Piece> pieces_;
-  std::unordered_map<std::uint64_t, std::uint32_t> piece_of_;
-  std::unordered_map<std::uint64_t, std::uint32_t> crossing_of_;
+  KeyIndexMap piece_of_;     // node pair (lower first) -> piece
+  KeyIndexMap crossing_of_;  // (edge of A, edge of B) -> crossing node
 };
 
 }  // namespace
