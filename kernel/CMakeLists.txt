@@ -5,6 +5,7 @@ add_library(ism_kernel STATIC
   topology.cpp
   mesh.cpp
   mutual_tessellation.cpp
+  exact_det.cpp
   map_place.cpp
   surface_point.cpp
   boundary_loops.cpp

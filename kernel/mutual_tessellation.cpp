@@ -1,16 +1,14 @@
 #include "kernel/mutual_tessellation.h"
 
 #include "kernel/error.h"
+#include "kernel/exact_det.h"
 
 namespace ism {
 namespace {
 
 using Q = Exact_rational;
 
-Q det(const Point_2& a, const Point_2& b, const Point_2& c) {
-  const Q ax(a.x()), ay(a.y());
-  return (Q(b.x()) - ax) * (Q(c.y()) - ay) - (Q(b.y()) - ay) * (Q(c.x()) - ax);
-}
+Q det(const Point_2& a, const Point_2& b, const Point_2& c) { return exact_det_2(a, b, c); }
 
 const std::vector<Point_2>& uv_of(const MutualTessellation& m, int side) { return side == 0 ? m.uv_a : m.uv_b; }
 const MeshPlace& place_on(const TessellationNode& node, int side) { return side == 0 ? node.on_a : node.on_b; }

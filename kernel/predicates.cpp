@@ -1,7 +1,11 @@
 #include "kernel/predicates.h"
 
+#include <mpfr.h>
+
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <utility>
 
 namespace ism {
@@ -72,9 +76,11 @@ Orientation normal_agreement_3(const Point_3& a, const Point_3& b, const Point_3
   return static_cast<Orientation>(CGAL::sign(dot));
 }
 
-double round_to_double(const Exact_rational& x) {
-  // CGAL::to_double on a rational may truncate; round to nearest (ties to even) by
-  // comparing exactly with the midpoint of the enclosing double interval.
+namespace {
+
+// Round to nearest, ties to even, by comparing exactly with the midpoint of the
+// enclosing double interval (CGAL::to_double on a rational may truncate).
+double round_by_midpoint(const Exact_rational& x) {
   const std::pair<double, double> bounds = CGAL::to_interval(x);
   if (bounds.first == bounds.second) return bounds.first;
   const Exact_rational midpoint = (Exact_rational(bounds.first) + Exact_rational(bounds.second)) / 2;
@@ -84,6 +90,35 @@ double round_to_double(const Exact_rational& x) {
   std::int64_t low_bits = 0;
   std::memcpy(&low_bits, &bounds.first, sizeof low_bits);
   return (low_bits % 2 == 0) ? bounds.first : bounds.second;
+}
+
+// One MPFR number of 53 bits per thread.
+struct Mpfr53 {
+  mpfr_t value;
+  Mpfr53() { mpfr_init2(value, 53); }
+  ~Mpfr53() { mpfr_clear(value); }
+  Mpfr53(const Mpfr53&) = delete;
+  Mpfr53& operator=(const Mpfr53&) = delete;
+};
+
+}  // namespace
+
+double round_to_double(const Exact_rational& x) {
+  // MPFR rounds a rational correctly to 53 bits (to nearest, ties to even): the double
+  // nearest x whenever that 53-bit value is a normal double (tested on the value itself:
+  // just below the smallest normal double it can be a 53-bit number that is no double,
+  // which mpfr_get_d would round a second time). Near zero the midpoint comparison
+  // decides; beyond the largest double the result is infinite, as IEEE rounding
+  // overflows. Several times faster than the midpoint comparison alone: the map
+  // builder rounds every weight of every node.
+  static thread_local Mpfr53 scratch;
+  mpfr_set_q(scratch.value, x.get_mpq_t(), MPFR_RNDN);
+  if (mpfr_regular_p(scratch.value) && mpfr_get_exp(scratch.value) >= std::numeric_limits<double>::min_exponent &&
+      mpfr_get_exp(scratch.value) <= std::numeric_limits<double>::max_exponent)
+    return mpfr_get_d(scratch.value, MPFR_RNDN);  // a normal double: exact
+  if (mpfr_regular_p(scratch.value) && mpfr_get_exp(scratch.value) > std::numeric_limits<double>::max_exponent)
+    return std::copysign(std::numeric_limits<double>::infinity(), mpfr_sgn(scratch.value));  // IEEE's overflow
+  return round_by_midpoint(x);
 }
 double round_to_double(const Exact_kernel::FT& x) { return round_to_double(x.exact()); }
 Point_3 round_to_double(const Exact_point_3& p) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "kernel/boundary_loops.h"
+#include "kernel/exact_det.h"
 #include "kernel/predicates.h"
 #include "kernel/surface_point.h"
 
@@ -18,11 +19,7 @@ bool angle_less(const Point_2& o, const Point_2& a, const Point_2& b) {
   return orientation_2(o, a, b) == Orientation::positive;
 }
 
-Exact_rational twice_signed_area(const Point_2& a, const Point_2& b, const Point_2& c) {
-  const Exact_rational ax(a.x()), ay(a.y());
-  return (Exact_rational(b.x()) - ax) * (Exact_rational(c.y()) - ay) -
-         (Exact_rational(b.y()) - ay) * (Exact_rational(c.x()) - ax);
-}
+Exact_rational twice_signed_area(const Point_2& a, const Point_2& b, const Point_2& c) { return exact_det_2(a, b, c); }
 
 Exact_rational determinant(const Point_3& u, const Point_3& v, const Point_3& w) {
   const Exact_rational ux(u.x()), uy(u.y()), uz(u.z()), vx(v.x()), vy(v.y()), vz(v.z()), wx(w.x()), wy(w.y()), wz(w.z());

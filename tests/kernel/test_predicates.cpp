@@ -2,10 +2,13 @@
 // naive double determinant gets the sign wrong.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
+#include "kernel/exact_det.h"
 #include "kernel/predicates.h"
 
 namespace {
@@ -113,6 +116,84 @@ TEST_CASE("round_to_double rounds to the nearest double", "[kernel][numbers]") {
   // Just above halfway rounds up.
   CHECK(ism::round_to_double(Exact_rational(1) + half_ulp + half_ulp / 1024) ==
         std::nextafter(1.0, 2.0));
+}
+
+// The reference rounding: the enclosing double interval, then the exact comparison
+// with its midpoint (ties to the even double).
+double nearest_double(const Exact_rational& x) {
+  const std::pair<double, double> b = CGAL::to_interval(x);
+  if (b.first == b.second) return b.first;
+  const int side = sign_of(x - (Exact_rational(b.first) + Exact_rational(b.second)) / 2);
+  if (side != 0) return side < 0 ? b.first : b.second;
+  std::int64_t bits = 0;
+  std::memcpy(&bits, &b.first, sizeof bits);
+  return bits % 2 == 0 ? b.first : b.second;
+}
+
+TEST_CASE("round_to_double is the nearest double on ties, subnormals, huge and random rationals", "[kernel][numbers]") {
+  std::mt19937_64 rng(7);
+  std::vector<Exact_rational> values{0, 1, -1};
+  const double tiny = std::numeric_limits<double>::min(), huge = std::numeric_limits<double>::max();
+  for (double d : {1.0, 0.1, -3.75, tiny, -tiny, tiny / 3, 4.9e-324, huge, -huge, 1e-300, 1e300}) {
+    const double up = std::nextafter(d, std::numeric_limits<double>::infinity());
+    values.push_back(Exact_rational(d));
+    if (std::isfinite(up)) {
+      const Exact_rational mid = (Exact_rational(d) + Exact_rational(up)) / 2;  // a tie
+      values.push_back(mid);
+      values.push_back(mid + (Exact_rational(up) - Exact_rational(d)) / 1000000);
+      values.push_back(mid - (Exact_rational(up) - Exact_rational(d)) / 1000000);
+    }
+  }
+  std::uniform_int_distribution<long long> big(-(1LL << 62), 1LL << 62);
+  std::uniform_int_distribution<int> shift(-1100, 900);
+  for (int i = 0; i < 4000; ++i) {
+    Exact_rational x(static_cast<long>(big(rng)));
+    x /= Exact_rational(static_cast<long>(big(rng) | 1));
+    const int k = shift(rng);
+    mpq_ptr q = x.get_mpq_t();
+    if (k >= 0) mpz_mul_2exp(mpq_numref(q), mpq_numref(q), static_cast<mp_bitcnt_t>(k));
+    else mpz_mul_2exp(mpq_denref(q), mpq_denref(q), static_cast<mp_bitcnt_t>(-k));
+    mpq_canonicalize(q);
+    values.push_back(x);
+  }
+  // Beyond the largest double: DBL_MAX up to half an ulp above it, infinity from there.
+  const Exact_rational ulp_of_max = Exact_rational(huge) - Exact_rational(std::nextafter(huge, 0.0));
+  CHECK(ism::round_to_double(Exact_rational(huge) + ulp_of_max / 3) == huge);
+  CHECK(ism::round_to_double(Exact_rational(huge) + ulp_of_max / 2) == std::numeric_limits<double>::infinity());
+  CHECK(ism::round_to_double(-Exact_rational(huge) * 4) == -std::numeric_limits<double>::infinity());
+  for (const Exact_rational& x : values) {
+    INFO(x);
+    const double expected = nearest_double(x), got = ism::round_to_double(x);
+    CHECK(std::memcmp(&expected, &got, sizeof got) == 0);
+  }
+}
+
+TEST_CASE("exact_det_2 is the rational determinant, bit for bit", "[kernel][numbers]") {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-1070, 1000), pick(0, 5);
+  const auto reference = [](const Point_2& a, const Point_2& b, const Point_2& c) -> Exact_rational {
+    const Exact_rational ax(a.x()), ay(a.y());
+    return (Exact_rational(b.x()) - ax) * (Exact_rational(c.y()) - ay) - (Exact_rational(b.y()) - ay) * (Exact_rational(c.x()) - ax);
+  };
+  for (int i = 0; i < 3000; ++i) {
+    std::array<double, 6> v;
+    for (double& x : v) {
+      switch (pick(rng)) {
+        case 0: x = 0; break;
+        case 1: x = std::ldexp(unit(rng), exponent(rng)); break;  // any magnitude, subnormals included
+        case 2: x = 0.5 + std::ldexp(unit(rng), -50); break;     // nearly equal coordinates
+        default: x = unit(rng);
+      }
+    }
+    const Point_2 a(v[0], v[1]), b(v[2], v[3]), c(v[4], v[5]);
+    CHECK(ism::exact_det_2(a, b, c) == reference(a, b, c));
+    // Collinear on a line the doubles cannot hold exactly: the sign must still be exact.
+    const Point_2 p(0.5, 0.5), q(12, 12), r(24 + std::ldexp(1.0, -48) * (i % 3 - 1), 24);
+    CHECK(ism::exact_det_2(p, q, r) == reference(p, q, r));
+  }
+  CHECK(ism::exact_det_2(Point_2(0, 0), Point_2(0, 0), Point_2(0, 0)) == 0);
+  CHECK(ism::exact_det_2(Point_2(0, 0), Point_2(1, 0), Point_2(0, 1)) == 1);
 }
 
 TEST_CASE("normal_agreement_3 agrees with exact constructions where doubles do not", "[kernel][predicates]") {
