@@ -1,6 +1,7 @@
 #include "algorithms/map/map_builder.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 #include "kernel/error.h"
@@ -24,15 +25,28 @@ Point_3 frame_coordinates(const MapPlace& place, const Triangle& face, std::uint
   return {(*w)[0], (*w)[1], (*w)[2]};
 }
 
-// The bytes of a node's fields (not of the struct, whose padding is indeterminate).
-std::string node_key(const MapNode& node) {
-  std::string key;
+// A hash of a node's fields (not of the struct, whose padding is indeterminate), and
+// their equality, bit for bit.
+std::uint64_t node_hash(const MapNode& node) {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  const auto mix = [&h](std::uint64_t x) {
+    h ^= x + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+  };
   for (const MapPlace* place : {&node.on_a, &node.on_b}) {
-    key += static_cast<char>(place->kind);
-    key.append(reinterpret_cast<const char*>(place->ids.data()), sizeof place->ids);
-    key.append(reinterpret_cast<const char*>(place->weights.data()), sizeof place->weights);
+    mix(static_cast<std::uint64_t>(place->kind));
+    mix(std::uint64_t(place->ids[0]) << 32 | place->ids[1]);
+    for (double w : place->weights) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &w, sizeof bits);
+      mix(bits);
+    }
   }
-  return key;
+  return h ^ (h >> 29);
+}
+
+bool same_place(const MapPlace& p, const MapPlace& q) {
+  return p.kind == q.kind && p.ids == q.ids && std::memcmp(p.weights.data(), q.weights.data(), sizeof p.weights) == 0;
 }
 
 }  // namespace
@@ -53,7 +67,17 @@ void add_scaled(ExactSurfacePoint::InFace& out, const ExactSurfacePoint::InFace&
     if (CGAL::sign(p.weights[j]) == 0) continue;
     const auto slot = std::find(frame.begin(), frame.end(), from[j]);
     if (slot == frame.end()) throw PreconditionError("a place does not lie on the face it is written in");
-    out.weights[slot - frame.begin()] += scale * p.weights[j];
+    // The same sums, without rational products by one and additions to zero (each
+    // normalizes by a gcd): most places sit on original vertices, weight one.
+    Exact_rational& w = out.weights[slot - frame.begin()];
+    const bool unit = p.weights[j] == 1;
+    if (CGAL::sign(w) == 0) {
+      if (unit) w = scale;
+      else w = scale * p.weights[j];
+    } else {
+      if (unit) w += scale;
+      else w += scale * p.weights[j];
+    }
   }
 }
 
@@ -96,9 +120,24 @@ std::uint32_t MapBuilder::add_node(const ExactSurfacePoint::InFace& on_a, const 
   // places are one node (places are canonical, so equal points give equal keys).
   // WARNING: two exact points that round to the same doubles on both meshes merge
   // too; the cells using both then degenerate and the certificate rejects the map.
-  std::string key = node_key(node);
-  const auto [found, is_new] = node_index_.emplace(std::move(key), static_cast<std::uint32_t>(map_.nodes.size()));
-  if (!is_new) return found->second;
+  if (2 * (map_.nodes.size() + 1) > node_slots_.size()) {
+    std::size_t capacity = 64;  // a power of two, at most half full
+    while (capacity < 4 * (map_.nodes.size() + 1)) capacity *= 2;
+    std::vector<std::uint32_t> slots(capacity, 0);
+    for (std::uint32_t i = 0; i < map_.nodes.size(); ++i) {
+      std::size_t s = node_hash(map_.nodes[i]) & (slots.size() - 1);
+      while (slots[s] != 0) s = (s + 1) & (slots.size() - 1);
+      slots[s] = i + 1;
+    }
+    node_slots_ = std::move(slots);
+  }
+  const std::size_t mask = node_slots_.size() - 1;
+  std::size_t s = node_hash(node) & mask;
+  for (; node_slots_[s] != 0; s = (s + 1) & mask) {
+    const MapNode& other = map_.nodes[node_slots_[s] - 1];
+    if (same_place(other.on_a, node.on_a) && same_place(other.on_b, node.on_b)) return node_slots_[s] - 1;
+  }
+  node_slots_[s] = static_cast<std::uint32_t>(map_.nodes.size()) + 1;
   map_.nodes.push_back(node);
   return static_cast<std::uint32_t>(map_.nodes.size() - 1);
 }

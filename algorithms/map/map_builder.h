@@ -20,7 +20,6 @@
 #include <array>
 #include <cstdint>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "kernel/inter_surface_map.h"
@@ -76,7 +75,9 @@ class MapBuilder {
 
   InterSurfaceMap map_;
   std::vector<PendingCell> cells_;
-  std::unordered_map<std::string, std::uint32_t> node_index_;
+  // Open addressing on a hash of the node's fields: node index + 1 per slot, 0 empty
+  // (a std::unordered_map keyed by the fields' bytes allocated a string per node).
+  std::vector<std::uint32_t> node_slots_;
   std::vector<std::uint32_t> cell_tags_;
   std::size_t centroid_splits_ = 0;
 };
