@@ -11,6 +11,7 @@
 #include <thread>
 #include <tuple>
 
+#include "algorithms/ism/piece_metric.h"
 #include "algorithms/map/tile_map.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
@@ -80,41 +81,6 @@ double overlap_area(const Triangle_2& t, const Triangle_2& clip) {
   double area = 0;
   for (std::size_t i = 0; i + 2 < n && n >= 3; ++i) area += signed_area(in[0], in[i + 1], in[i + 2]);
   return area;
-}
-
-// The first fundamental form, in chart coordinates, of the affine map from a chart
-// triangle to its 3D triangle: G = E^-T (P^T P) E^-1, E and P the edge matrices.
-struct Metric {
-  double g11 = 0, g12 = 0, g22 = 0;
-  double det() const { return g11 * g22 - g12 * g12; }
-};
-
-std::optional<Metric> metric(const Triangle_2& chart, const std::array<Point_3, 3>& space) {
-  const double e11 = chart[1].x() - chart[0].x(), e21 = chart[1].y() - chart[0].y();
-  const double e12 = chart[2].x() - chart[0].x(), e22 = chart[2].y() - chart[0].y();
-  const double det_e = e11 * e22 - e12 * e21;
-  if (!(det_e > 0)) return std::nullopt;
-  const Vector_3 a = space[1] - space[0], b = space[2] - space[0];
-  const double m11 = a * a, m12 = a * b, m22 = b * b;
-  // E^-1 = [e22 -e12; -e21 e11] / det_e.
-  const double i11 = e22 / det_e, i12 = -e12 / det_e, i21 = -e21 / det_e, i22 = e11 / det_e;
-  // G = I^T M I.
-  const double t11 = m11 * i11 + m12 * i21, t12 = m11 * i12 + m12 * i22;
-  const double t21 = m12 * i11 + m22 * i21, t22 = m12 * i12 + m22 * i22;
-  return Metric{i11 * t11 + i21 * t21, i11 * t12 + i21 * t22, i12 * t12 + i22 * t22};
-}
-
-// The metric of a piece that can carry energy: positive in the chart and in space.
-std::optional<Metric> metric_of(const Triangle_2& chart, const std::array<Point_3, 3>& space) {
-  const std::optional<Metric> g = metric(chart, space);
-  if (!g || !(g->det() > 0)) return std::nullopt;
-  return g;
-}
-
-// tr(G^-1 H).
-double trace_of_quotient(const Metric& g, const Metric& h) {
-  const double d = g.det();
-  return (g.g22 * h.g11 - 2 * g.g12 * h.g12 + g.g11 * h.g22) / d;
 }
 
 // ---------------------------------------------------------------------------------

@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   ism::bench::TimeKeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::cout << "\nSpeed-up of ISM's overlay over CGAL::overlay (same pair, same run; >= 5 is the target):\n";
+  std::cout << "\nSpeed-up of ISM's overlay over CGAL::overlay (same pair, same run; issue 12's target >= 20):\n";
   for (const auto& pair : pairs) {
     const auto ours = reporter.time_of("ism_overlay/" + label(pair));
     const auto cgal = reporter.time_of("cgal_overlay/" + label(pair));
