@@ -240,9 +240,10 @@ void parallel_ranges(std::size_t n, int threads, const std::function<void(std::s
   for (std::thread& th : pool) th.join();
 }
 
-// Runs a and b, at once when threads >= 2 (the two meshes' independent passes).
-void both(int threads, const std::function<void()>& a, const std::function<void()>& b) {
-  if (threads <= 1) {
+// Runs a and b, at once when threads >= 2 and there is enough work to pay for a thread
+// (`work`: elements the two passes touch; small maps are certified in loops).
+void both(int threads, std::size_t work, const std::function<void()>& a, const std::function<void()>& b) {
+  if (threads <= 1 || work < 8192) {
     a();
     b();
     return;
@@ -642,7 +643,7 @@ Witness Certifier::run_checks(MapCertificate& out) {
   if (Witness w = check_places(); w.set) return w;
   {
     Witness wa, wb;
-    both(threads_, [&] { wa = locate_vertices(a_, true); }, [&] { wb = locate_vertices(b_, false); });
+    both(threads_, map_.nodes.size(), [&] { wa = locate_vertices(a_, true); }, [&] { wb = locate_vertices(b_, false); });
     if (wa.set) return wa;
     if (wb.set) return wb;
   }
@@ -659,7 +660,7 @@ Witness Certifier::run_checks(MapCertificate& out) {
   }
   select_work();
   if (Witness w = check_cells(); w.set) return w;
-  both(threads_, [&] { group_cells(a_, map_.cell_face_a); }, [&] { group_cells(b_, map_.cell_face_b); });
+  both(threads_, map_.cell_count(), [&] { group_cells(a_, map_.cell_face_a); }, [&] { group_cells(b_, map_.cell_face_b); });
   if (Witness w = tile_faces(a_, true); w.set) return w;
   if (Witness w = tile_faces(b_, false); w.set) return w;
   if (Witness w = check_edges(a_); w.set) return w;
@@ -893,7 +894,7 @@ MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3
   // hashes first, then A's edges, then B's).
   Witness edges_a, edges_b;
   both(
-      options.threads,
+      options.threads, tris_a.size() + tris_b.size(),
       [&] { out.hash_a = mesh_hash(points_a, tris_a), edges_a = build_edges(a); },
       [&] { out.hash_b = mesh_hash(points_b, tris_b), edges_b = build_edges(b); });
   Witness w;

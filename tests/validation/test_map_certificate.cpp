@@ -448,6 +448,27 @@ TEST_CASE("two threads report the same first witness as one", "[map_certificate]
   }
 }
 
+TEST_CASE("two threads name the same mesh when both meshes are broken", "[map_certificate]") {
+  // The two meshes' edge tables are built at once on two threads; the verdict must
+  // still be A's, as on one thread.
+  const ism::TriangleSoup soup = ism::read_triangle_soup(ism::test::shared_mesh("libigl-tutorial-data/camelhead.off"));
+  InterSurfaceMap map = identity_map(soup.points, soup.triangles);
+  REQUIRE(map.mesh_a.triangles.size() + map.mesh_b.triangles.size() >= 8192);  // enough work for two threads
+  for (auto* mesh : {&map.mesh_a, &map.mesh_b}) {
+    ism::Triangle& t = mesh->triangles[mesh == &map.mesh_a ? 5000 : 100];
+    std::swap(t[0], t[1]);  // one face against its neighbours: not oriented
+    mesh->hash = ism::mesh_hash(mesh->points, mesh->triangles);
+  }
+  for (int threads : {1, 2}) {
+    ism::MapCertifyOptions options;
+    options.threads = threads;
+    const ism::MapCertificate c = ism::certify_map(map, options);
+    CHECK_FALSE(c.valid);
+    CHECK(c.check == MapCheck::meshes);
+    CHECK(c.message.find(" of A ") != std::string::npos);
+  }
+}
+
 TEST_CASE("a crossing seen from one face of its edge only is named", "[map_certificate]") {
   // The square's two triangles share the diagonal {0, 2}; node 4 sits on it and splits
   // triangle 0 into two cells, but triangle 1 stays one cell: a T-junction. Each face
