@@ -13,11 +13,9 @@
 #include <iostream>
 #include <map>
 
-#include "algorithms/partition/feature_input.h"
-#include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/bench/bob_donut_map.h"
 #include "kernel/io/read_mesh.h"
-#include "kernel/mesh.h"
 #include "tests/brute_force_overlay.h"
 #include "validation/map_certificate.h"
 
@@ -40,15 +38,7 @@ const ism::InterSurfaceMap& identity_of(const std::string& file) {
 }
 
 const ism::InterSurfaceMap& bob_donut_tile_map() {
-  static const ism::InterSurfaceMap map = [] {
-    const std::string dir = shared_dir + "/data/meshes/HomologyInference/";
-    const ism::Mesh a = ism::read_mesh(dir + "bob_tri.obj"), b = ism::read_mesh(dir + "donut.obj");
-    const ism::FeaturePairs pairs = ism::pair_landmarks(ism::read_landmarks(dir + "bob_tri_donut.pinned"),
-                                                        ism::read_landmarks(dir + "donut_bob.pinned"), "donut_bob.pinned");
-    ism::MapPipelineOptions options;
-    options.method = ism::MapMethod::kanai;
-    return ism::compute_map(a, b, pairs, options).map;
-  }();
+  static const ism::InterSurfaceMap map = ism::bench::bob_donut_kanai_map(shared_dir);
   return map;
 }
 

@@ -11,12 +11,10 @@
 #include <iomanip>
 #include <iostream>
 
-#include "algorithms/partition/feature_input.h"
-#include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/bench/bob_donut_map.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/map_file_binary.h"
-#include "kernel/mesh.h"
 #include "tests/brute_force_overlay.h"
 
 namespace {
@@ -34,13 +32,7 @@ const Forms& forms(const std::string& name) {
   if (it != cache.end()) return it->second;
   Forms f;
   if (name == "bob_donut") {
-    const std::string dir = shared_dir + "/data/meshes/HomologyInference/";
-    const ism::Mesh a = ism::read_mesh(dir + "bob_tri.obj"), b = ism::read_mesh(dir + "donut.obj");
-    const ism::FeaturePairs pairs = ism::pair_landmarks(ism::read_landmarks(dir + "bob_tri_donut.pinned"),
-                                                        ism::read_landmarks(dir + "donut_bob.pinned"), "donut_bob.pinned");
-    ism::MapPipelineOptions options;
-    options.method = ism::MapMethod::kanai;
-    f.map = ism::compute_map(a, b, pairs, options).map;
+    f.map = ism::bench::bob_donut_kanai_map(shared_dir);
   } else {
     f.map = ism::test::overlay_map(60, 83);
   }
