@@ -12,6 +12,7 @@ namespace ism {
 namespace {
 
 using Q = Exact_rational;
+constexpr std::uint32_t none = ~std::uint32_t(0);
 
 MapMesh embed(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles) {
   return {points, triangles, mesh_hash(points, triangles)};
@@ -42,7 +43,8 @@ std::uint64_t node_hash(const MapNode& node) {
       mix(bits);
     }
   }
-  return h ^ (h >> 29);
+  h ^= h >> 29;
+  return h == ~std::uint64_t(0) ? 0 : h;  // all ones is KeyIndexMap's empty slot
 }
 
 bool same_place(const MapPlace& p, const MapPlace& q) {
@@ -59,6 +61,11 @@ bool lies_on_face(const ExactSurfacePoint::InFace& p, std::uint32_t face, const 
   return true;
 }
 
+void add_exact(Exact_rational& sum, const Exact_rational& term) {
+  if (CGAL::sign(sum) == 0) sum = term;
+  else sum += term;
+}
+
 void add_scaled(ExactSurfacePoint::InFace& out, const ExactSurfacePoint::InFace& p, const Exact_rational& scale,
                 const std::vector<Triangle>& triangles) {
   const Triangle& frame = triangles.at(out.face.idx());
@@ -67,17 +74,10 @@ void add_scaled(ExactSurfacePoint::InFace& out, const ExactSurfacePoint::InFace&
     if (CGAL::sign(p.weights[j]) == 0) continue;
     const auto slot = std::find(frame.begin(), frame.end(), from[j]);
     if (slot == frame.end()) throw PreconditionError("a place does not lie on the face it is written in");
-    // The same sums, without rational products by one and additions to zero (each
-    // normalizes by a gcd): most places sit on original vertices, weight one.
+    // No rational product by one (most places sit on original vertices, weight one).
     Exact_rational& w = out.weights[slot - frame.begin()];
-    const bool unit = p.weights[j] == 1;
-    if (CGAL::sign(w) == 0) {
-      if (unit) w = scale;
-      else w = scale * p.weights[j];
-    } else {
-      if (unit) w += scale;
-      else w += scale * p.weights[j];
-    }
+    if (p.weights[j] == 1) add_exact(w, scale);
+    else add_exact(w, scale * p.weights[j]);
   }
 }
 
@@ -120,24 +120,18 @@ std::uint32_t MapBuilder::add_node(const ExactSurfacePoint::InFace& on_a, const 
   // places are one node (places are canonical, so equal points give equal keys).
   // WARNING: two exact points that round to the same doubles on both meshes merge
   // too; the cells using both then degenerate and the certificate rejects the map.
-  if (2 * (map_.nodes.size() + 1) > node_slots_.size()) {
-    std::size_t capacity = 64;  // a power of two, at most half full
-    while (capacity < 4 * (map_.nodes.size() + 1)) capacity *= 2;
-    std::vector<std::uint32_t> slots(capacity, 0);
-    for (std::uint32_t i = 0; i < map_.nodes.size(); ++i) {
-      std::size_t s = node_hash(map_.nodes[i]) & (slots.size() - 1);
-      while (slots[s] != 0) s = (s + 1) & (slots.size() - 1);
-      slots[s] = i + 1;
+  const std::uint32_t fresh = static_cast<std::uint32_t>(map_.nodes.size());
+  const auto [first, inserted] = node_by_hash_.try_emplace(node_hash(node), fresh);
+  if (!inserted) {
+    std::uint32_t i = first;
+    for (;; i = next_same_hash_[i]) {
+      const MapNode& other = map_.nodes[i];
+      if (same_place(other.on_a, node.on_a) && same_place(other.on_b, node.on_b)) return i;
+      if (next_same_hash_[i] == none) break;
     }
-    node_slots_ = std::move(slots);
+    next_same_hash_[i] = fresh;  // a different node with the same hash
   }
-  const std::size_t mask = node_slots_.size() - 1;
-  std::size_t s = node_hash(node) & mask;
-  for (; node_slots_[s] != 0; s = (s + 1) & mask) {
-    const MapNode& other = map_.nodes[node_slots_[s] - 1];
-    if (same_place(other.on_a, node.on_a) && same_place(other.on_b, node.on_b)) return node_slots_[s] - 1;
-  }
-  node_slots_[s] = static_cast<std::uint32_t>(map_.nodes.size()) + 1;
+  next_same_hash_.push_back(none);
   map_.nodes.push_back(node);
   return static_cast<std::uint32_t>(map_.nodes.size() - 1);
 }

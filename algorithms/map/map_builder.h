@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "kernel/inter_surface_map.h"
+#include "kernel/key_index_map.h"
 #include "kernel/kernels.h"
 #include "kernel/surface_point.h"
 
@@ -33,6 +34,10 @@ namespace ism {
 
 // Whether every vertex carrying weight in `p` is a corner of face `face`.
 bool lies_on_face(const ExactSurfacePoint::InFace& p, std::uint32_t face, const std::vector<Triangle>& triangles);
+
+// sum += term, assigned when sum is zero: every rational operation normalizes by a gcd,
+// and the sums of exact places mostly start from zero.
+void add_exact(Exact_rational& sum, const Exact_rational& term);
 
 // out += scale * p, p's weights moved to the slots of the same vertices in out's face
 // (how a place of one face is written in the frame of another face holding it).
@@ -75,9 +80,11 @@ class MapBuilder {
 
   InterSurfaceMap map_;
   std::vector<PendingCell> cells_;
-  // Open addressing on a hash of the node's fields: node index + 1 per slot, 0 empty
-  // (a std::unordered_map keyed by the fields' bytes allocated a string per node).
-  std::vector<std::uint32_t> node_slots_;
+  // Equal nodes are found by a hash of their fields (a std::unordered_map keyed by the
+  // fields' bytes allocated a string per node): the first node with each hash, then
+  // per node the next one with the same hash (none: -1), compared field by field.
+  KeyIndexMap node_by_hash_;
+  std::vector<std::uint32_t> next_same_hash_;
   std::vector<std::uint32_t> cell_tags_;
   std::size_t centroid_splits_ = 0;
 };

@@ -21,10 +21,7 @@ ExactSurfacePoint::InFace over_face(const Mesh& mesh, Face_index f, const std::a
   const auto corners = face_corners(f, mesh);
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k)
-      if (corners[k].idx() == ids[i]) {
-        if (CGAL::sign(out.weights[k]) == 0) out.weights[k] = w[i];  // no rational addition to zero
-        else out.weights[k] += w[i];
-      }
+      if (corners[k].idx() == ids[i]) add_exact(out.weights[k], w[i]);
   return out;
 }
 

@@ -342,15 +342,17 @@ class Builder {
       around[fill[pieces_[i].to]++] = 2 * i + 1;
     }
     std::vector<std::uint32_t> position(2 * pieces_.size());
+    // Quadrants of the half-pieces leaving each vertex node (crossings are ordered
+    // without them; every half-piece leaves exactly one node).
     std::vector<int> quadrants;
-    if constexpr (planar) {
-      quadrants.resize(2 * pieces_.size());
-      for (std::uint32_t hp = 0; hp < 2 * pieces_.size(); ++hp) {
-        const auto d = direction(hp);
-        quadrants[hp] = direction_quadrant(*d.first, *d.second);
-      }
-    }
+    if constexpr (planar) quadrants.resize(2 * pieces_.size());
     for (std::size_t v = 0; v < n; ++v) {
+      if constexpr (planar)
+        if (!out_.nodes[v].is_crossing())
+          for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) {
+            const auto d = direction(around[k]);
+            quadrants[around[k]] = direction_quadrant(*d.first, *d.second);
+          }
       if (begin[v + 1] > begin[v]) {
         sort_around(static_cast<std::uint32_t>(v), around.begin() + begin[v], around.begin() + begin[v + 1], quadrants);
       }
