@@ -1,6 +1,7 @@
 # algorithms: parameterization, overlay, partition, ism, morph, transfer.
 # Depends on kernel only.
 add_library(ism_algorithms STATIC
+  geodesic/path_shortening.cpp
   geodesic/shortest_path.cpp
   geodesic/steiner_graph.cpp
   ism/coarse_to_fine.cpp

@@ -38,7 +38,8 @@ SteinerGraph build_steiner_graph(const Mesh& mesh, const std::vector<char>& bloc
     const Point_3& a = mesh.point(mesh.source(h));
     const Point_3& b = mesh.point(mesh.target(h));
     const double len = std::sqrt(CGAL::squared_distance(a, b));
-    const int k = std::clamp(static_cast<int>(std::lround(2.0 * len / mean)), 1, std::max(1, options.max_points_per_edge));
+    const int most = std::max(0, options.max_points_per_edge);
+    const int k = std::clamp(static_cast<int>(std::lround(2.0 * len / mean)), std::min(1, most), most);
     g.points[e.idx()] = static_cast<std::uint8_t>(k);
     for (int i = 1; i <= k; ++i) {
       const double t = static_cast<double>(i) / (k + 1);

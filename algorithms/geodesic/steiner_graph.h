@@ -4,7 +4,8 @@
 // (never two points of one edge unless they are neighbours along it), weighted by their
 // Euclidean 3D distance. Arcs are enumerated on the fly, nothing is stored per arc.
 //
-// k = clamp(round(2 len / mean), 1, max_points_per_edge) for an edge of length len,
+// k = clamp(round(2 len / mean), 1, max_points_per_edge) for an edge of length len
+// (max_points_per_edge = 0: no Steiner point, the graph of the mesh's edges),
 // where mean is the mean edge length of the ORIGINAL mesh (passed in, so that a refined
 // mesh keeps the original density instead of refining forever). Points are spaced
 // evenly, t = i / (k + 1) along halfedge(e).

@@ -3,7 +3,9 @@
 // (Xin and Wang's exact algorithm, here on the Epick kernel), from one source to a fixed
 // set of targets, with k = 1 ... 8 Steiner points on every edge. Prints, from one run,
 // the relative length error of each k against CGAL and its time against CGAL's (issue
-// 12's target: within 1 % of the exact length at >= 50 times less time).
+// 12's target: within 1 % of the exact length at >= 50 times less time), and the same
+// paths shortened to locally shortest geodesics (path_shortening.h) from k = 0 (the
+// edge graph), 1 and 2, the shortening included in their time.
 //
 // Both sides answer the same question: the distance from the source vertex to each of
 // the targets. CGAL builds its sequence tree once and queries each target; the Steiner
@@ -21,6 +23,7 @@
 #include <map>
 #include <random>
 
+#include "algorithms/geodesic/path_shortening.h"
 #include "algorithms/geodesic/shortest_path.h"
 #include "experiments/bench/bench_support.h"
 #include "kernel/mesh.h"
@@ -71,15 +74,25 @@ ism::SteinerGraph graph_with(const ism::Mesh& mesh, int k) {
 
 // One Dijkstra from the source to all targets. Targets are never passed through (the
 // tracer's rule), which can only lengthen a path: the errors below are upper bounds.
-std::vector<double> steiner_distances(const ism::SteinerGraph& graph, const Problem& p) {
+std::vector<double> steiner_distances(const ism::SteinerGraph& graph, const Problem& p, bool shorten) {
   ism::PathQuery query;
   query.source = p.source;
   query.targets = p.targets;
   query.stop_at_first_target = false;
   std::vector<double> out;
-  for (const auto& path : ism::trace_shortest_paths(graph, query))
-    out.push_back(path ? path->length : std::numeric_limits<double>::infinity());
+  for (const auto& path : ism::trace_shortest_paths(graph, query)) {
+    if (!path)
+      out.push_back(std::numeric_limits<double>::infinity());
+    else
+      out.push_back(shorten ? ism::shorten_path(*graph.mesh, *path).path.length : path->length);
+  }
   return out;
+}
+
+constexpr int shortened_up_to = 2;  // k = 0 ... 2 are also run shortened
+
+std::string name_of(const std::string& file, int k, bool shorten) {
+  return "steiner_k" + std::to_string(k) + (shorten ? "_shortened/" : "/") + file;
 }
 
 void exact(benchmark::State& state, const std::string& file) {
@@ -94,10 +107,10 @@ void exact(benchmark::State& state, const std::string& file) {
   }
 }
 
-void steiner(benchmark::State& state, const std::string& file, int k) {
+void steiner(benchmark::State& state, const std::string& file, int k, bool shorten) {
   const Problem& p = problem(file);
   const ism::SteinerGraph graph = graph_with(p.mesh, k);
-  for (auto _ : state) benchmark::DoNotOptimize(steiner_distances(graph, p));
+  for (auto _ : state) benchmark::DoNotOptimize(steiner_distances(graph, p, shorten));
 }
 
 }  // namespace
@@ -107,7 +120,10 @@ int main(int argc, char** argv) {
   for (const std::string& file : meshes) {
     benchmark::RegisterBenchmark(("cgal_exact/" + file).c_str(), exact, file)->Unit(benchmark::kMillisecond);
     for (int k = 1; k <= 8; ++k)
-      benchmark::RegisterBenchmark(("steiner_k" + std::to_string(k) + "/" + file).c_str(), steiner, file, k)
+      benchmark::RegisterBenchmark(name_of(file, k, false).c_str(), steiner, file, k, false)
+          ->Unit(benchmark::kMillisecond);
+    for (int k = 0; k <= shortened_up_to; ++k)
+      benchmark::RegisterBenchmark(name_of(file, k, true).c_str(), steiner, file, k, true)
           ->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
@@ -122,17 +138,19 @@ int main(int argc, char** argv) {
     const Problem& p = problem(file);
     std::cout << "  " << file << " (" << p.mesh.number_of_faces() << " faces), CGAL " << std::fixed
               << std::setprecision(1) << *reference << " ms:\n";
-    for (int k = 1; k <= 8; ++k) {
-      const auto time = reporter.time_of("steiner_k" + std::to_string(k) + "/" + file);
+    for (int run = 0; run < 8 + shortened_up_to + 1; ++run) {
+      const bool shorten = run >= 8;
+      const int k = shorten ? run - 8 : run + 1;
+      const auto time = reporter.time_of(name_of(file, k, shorten));
       if (!time) continue;
-      const std::vector<double> d = steiner_distances(graph_with(p.mesh, k), p);
+      const std::vector<double> d = steiner_distances(graph_with(p.mesh, k), p, shorten);
       double mean = 0, worst = 0;
       for (std::size_t i = 0; i < d.size(); ++i) {
         const double error = (d[i] - p.exact[i]) / p.exact[i];
         mean += error / static_cast<double>(d.size());
         worst = std::max(worst, std::abs(error));
       }
-      std::cout << "    k = " << k << ": mean error " << std::setprecision(3) << 100 * mean << " %, max "
+      std::cout << "    k = " << k << (shorten ? ", shortened" : "") << ": mean error " << std::setprecision(3) << 100 * mean << " %, max "
                 << 100 * worst << " %, " << std::setprecision(1) << *reference / *time << "x less time\n";
     }
   }

@@ -14,6 +14,7 @@
 #include "kernel/io/read_mesh.h"
 #include "kernel/mesh.h"
 #include "tests/brute_force_overlay.h"
+#include "tests/algorithms/geodesic/traced_paths.h"
 #include "tests/test_paths.h"
 
 namespace ism {
@@ -25,24 +26,8 @@ Mesh flat_grid(int n) {
   return build_mesh(soup);
 }
 
-Point_3 position(const SurfacePoint& p, const Mesh& m) {
-  if (const auto* v = std::get_if<SurfacePoint::OnVertex>(&p.where)) return m.point(v->vertex);
-  const auto& e = std::get<SurfacePoint::OnEdge>(p.where);
-  const Point_3 &a = m.point(m.source(e.halfedge)), &b = m.point(m.target(e.halfedge));
-  return {a.x() + e.t * (b.x() - a.x()), a.y() + e.t * (b.y() - a.y()), a.z() + e.t * (b.z() - a.z())};
-}
-
-std::optional<TracedPath> trace(const Mesh& m, int k, Vertex_index from, Vertex_index to,
-                                const std::vector<char>* blocked = nullptr) {
-  SteinerGraphOptions options;
-  options.max_points_per_edge = k;
-  const SteinerGraph graph = build_steiner_graph(m, {}, options);
-  PathQuery query;
-  query.source = from;
-  query.targets = {to};
-  query.blocked_vertex = blocked;
-  return trace_shortest_paths(graph, query).at(0);
-}
+using test::position;
+using test::trace;
 
 // The reference: settles nodes in (distance, node id) order from a lazy binary heap,
 // with the tracer's rules for targets (reached, never passed) and blocked vertices.
@@ -139,6 +124,31 @@ TEST_CASE("Steiner paths are a textbook Dijkstra's, bit for bit, ties included",
   // in (node id) decides which one is returned.
   require_textbook_paths(flat_grid(12), 2, 40);
   require_textbook_paths(read_mesh(test::shared_mesh("cgal/elephant.off")), 3, 24);
+}
+
+TEST_CASE("with no Steiner point the graph is the mesh's edge graph", "[algorithms][geodesic]") {
+  const Mesh m = read_mesh(test::shared_mesh("cgal/elephant.off"));
+  SteinerGraphOptions options;
+  options.max_points_per_edge = 0;
+  const SteinerGraph g = build_steiner_graph(m, {}, options);
+  REQUIRE(g.size() == m.number_of_vertices());
+  for (Vertex_index v : m.vertices()) {
+    std::vector<std::uint32_t> reached, neighbours;
+    for_each_arc(g, v.idx(), [&](const SteinerArc& arc) {
+      CHECK(arc.face == Face_index());
+      CHECK(m.source(arc.along) == v);
+      reached.push_back(arc.to);
+    });
+    for (Vertex_index w : CGAL::vertices_around_target(m.halfedge(v), m)) neighbours.push_back(w.idx());
+    std::sort(reached.begin(), reached.end());
+    std::sort(neighbours.begin(), neighbours.end());
+    CHECK(reached == neighbours);
+  }
+  require_textbook_paths(m, 0, 24);
+  const auto path = trace(m, 0, Vertex_index(0), Vertex_index(100));
+  REQUIRE(path.has_value());
+  for (const SurfacePoint& p : path->points) CHECK(p.is_vertex());
+  for (Halfedge_index h : path->along) CHECK(h != Halfedge_index());
 }
 
 TEST_CASE("Steiner paths on a flat square: never shorter than the segment, within a few percent of it",
