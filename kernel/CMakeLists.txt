@@ -6,6 +6,7 @@ add_library(ism_kernel STATIC
   mesh.cpp
   mutual_tessellation.cpp
   exact_det.cpp
+  rounded_mean.cpp
   map_place.cpp
   surface_point.cpp
   boundary_loops.cpp

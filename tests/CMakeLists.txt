@@ -1,6 +1,7 @@
 add_executable(ism_tests
   manifest.cpp
   kernel/test_predicates.cpp
+  kernel/test_rounded_mean.cpp
   kernel/test_key_index_map.cpp
   kernel/test_mesh_io.cpp
   kernel/test_topology.cpp

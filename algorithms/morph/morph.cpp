@@ -1,23 +1,21 @@
 #include "algorithms/morph/morph.h"
 
 #include "kernel/error.h"
+#include "kernel/rounded_mean.h"
 
 namespace ism {
 
 Point_3 place_position(const MapPlace& place, const MapMesh& mesh) {
-  using Q = Exact_rational;
   if (place.kind == MapPlace::Kind::vertex) return mesh.points.at(place.ids[0]);
   const WeightedCorners c = weighted_corners(place, mesh.triangles);
-  Q sum = 0, x = 0, y = 0, z = 0;
+  std::array<std::array<double, 3>, 3> coordinate{};  // by axis, then corner
   for (int k = 0; k < c.count; ++k) {
-    const Q w(c.weights[k]);
     const Point_3& p = mesh.points.at(c.vertices[k]);
-    sum += w;
-    x += w * Q(p.x());
-    y += w * Q(p.y());
-    z += w * Q(p.z());
+    for (int axis = 0; axis < 3; ++axis) coordinate[axis][k] = p[axis];
   }
-  return {round_to_double(x / sum), round_to_double(y / sum), round_to_double(z / sum)};
+  return {rounded_weighted_mean(c.weights, coordinate[0], c.count),
+          rounded_weighted_mean(c.weights, coordinate[1], c.count),
+          rounded_weighted_mean(c.weights, coordinate[2], c.count)};
 }
 
 MorphMesh morph_mesh(const InterSurfaceMap& map) {

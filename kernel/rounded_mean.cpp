@@ -1,0 +1,161 @@
+#include "kernel/rounded_mean.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include "kernel/error.h"
+#include "kernel/kernels.h"
+
+namespace ism {
+namespace {
+
+// A sum of doubles held exactly: components nonoverlapping, in increasing magnitude,
+// zeros dropped (Shewchuk 1997), so its sign is the sign of the last component.
+struct Expansion {
+  std::array<double, 24> e;  // at most 6 + 12 are used below
+  int n = 0;
+
+  // Adds b exactly (Grow-Expansion with zero elimination).
+  void add(double b) {
+    double q = b;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const double s = q + e[i];
+      const double bv = s - q;
+      const double h = (q - (s - bv)) + (e[i] - bv);
+      q = s;
+      if (h != 0.0) e[m++] = h;
+    }
+    if (q != 0.0) e[m++] = q;
+    n = m;
+  }
+  // Adds a * b exactly: the product and its remainder by Dekker's product (Veltkamp
+  // splits; exact when no overflow or underflow occurs, see safe()), inline where a
+  // std::fma would be a library call unless the build targets FMA.
+  void add_product(double a, double b) {
+    const double p = a * b;
+    const auto split = [](double v, double& hi, double& lo) {
+      const double t = 134217729.0 * v;  // 2^27 + 1
+      hi = t - (t - v);
+      lo = v - hi;
+    };
+    double ah, al, bh, bl;
+    split(a, ah, al);
+    split(b, bh, bl);
+    add(al * bl - (((p - ah * bh) - al * bh) - ah * bl));
+    add(p);
+  }
+  int sign() const { return n == 0 ? 0 : (e[n - 1] > 0.0 ? 1 : -1); }
+  // The value rounded about (within a few ulps: the components are summed in doubles).
+  double approximate() const {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += e[i];
+    return sum;
+  }
+};
+
+// Inside this range every product and remainder below is exact (no overflow, and
+// fma remainders far above the subnormals).
+bool safe(double v) {
+  const double a = std::abs(v);
+  return a == 0.0 || (a >= 0x1p-300 && a <= 0x1p300);
+}
+
+// The neighbouring doubles of a finite nonzero v.
+double next_up(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits = v > 0.0 ? bits + 1 : bits - 1;
+  std::memcpy(&v, &bits, sizeof bits);
+  return v;
+}
+double next_down(double v) { return -next_up(-v); }
+
+bool is_even(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return (bits & 1) == 0;
+}
+
+double rational_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
+  Exact_rational sum = 0, numerator = 0;
+  for (int k = 0; k < n; ++k) {
+    sum += Exact_rational(w[k]);
+    numerator += Exact_rational(w[k]) * Exact_rational(x[k]);
+  }
+  return round_to_double(Exact_rational(numerator / sum));
+}
+
+}  // namespace
+
+double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
+  if (n < 1 || n > 3) throw PreconditionError("rounded_weighted_mean: 1 to 3 terms");
+  for (int k = 0; k < n; ++k)
+    if (!(w[k] > 0.0) || !std::isfinite(w[k]) || !std::isfinite(x[k]))
+      throw PreconditionError("rounded_weighted_mean: weights must be finite and positive, values finite");
+  bool all_zero = true;
+  for (int k = 0; k < n; ++k) {
+    if (!safe(w[k]) || !safe(x[k])) return rational_mean(w, x, n);
+    all_zero = all_zero && x[k] == 0.0;
+  }
+  if (all_zero) return 0.0;
+  Expansion numerator, denominator;
+  for (int k = 0; k < n; ++k) {
+    numerator.add_product(w[k], x[k]);
+    denominator.add(w[k]);
+  }
+  if (numerator.sign() == 0) return 0.0;  // the rational zero rounds to +0
+  // Proposal: q1 = N / D in doubles, corrected by c ~ (N - q1 D) / D, the residual
+  // taken exactly and then rounded: v = N / D = q1 + (N - q1 D) / D exactly.
+  const double q1 = numerator.approximate() / denominator.approximate();
+  Expansion residual = numerator;
+  for (int i = 0; i < denominator.n; ++i) residual.add_product(-q1, denominator.e[i]);
+  const double c = residual.approximate() / denominator.approximate();
+  // r + e = q1 + c exactly. c is (N - q1 D) / D with a relative error below 42 u (u =
+  // 2^-53: at most 12 residual and 3 denominator components summed, one division), so
+  // |v - (r + e)| < 64 u |c|. When r + e is farther than that from both midpoints
+  // around r, r is the correctly rounded v; otherwise (ties, and a chance of about
+  // 1e-14) the midpoints are compared with v exactly below.
+  double r = q1 + c;
+  {
+    const double bv = r - q1;
+    const double e = (q1 - (r - bv)) + (c - bv);
+    if (safe(r) && r != 0.0) {
+      const double bound = 0x1p-47 * std::abs(c);
+      const double up = next_up(r), down = next_down(r);
+      if (e + bound < 0.5 * (up - r) && e - bound > -0.5 * (r - down)) return r;
+    }
+  }
+  // sign(N / D - (r + s) / 2) = sign(2 N - (r + s) D), since D > 0.
+  const auto side_of_midpoint = [&](double s) {
+    Expansion e;
+    for (int i = 0; i < numerator.n; ++i) e.add(2.0 * numerator.e[i]);
+    for (int i = 0; i < denominator.n; ++i) {
+      e.add_product(-r, denominator.e[i]);
+      e.add_product(-s, denominator.e[i]);
+    }
+    return e.sign();
+  };
+  for (int step = 0; step < 4; ++step) {
+    if (!safe(r) || r == 0.0) break;
+    const double up = next_up(r), down = next_down(r);
+    const int above = side_of_midpoint(up);
+    if (above > 0) {
+      r = up;
+      continue;
+    }
+    const int below = side_of_midpoint(down);
+    if (below < 0) {
+      r = down;
+      continue;
+    }
+    if (above == 0) return is_even(r) ? r : up;  // a tie: to even
+    if (below == 0) return is_even(r) ? r : down;
+    return r;
+  }
+  return rational_mean(w, x, n);
+}
+
+}  // namespace ism
