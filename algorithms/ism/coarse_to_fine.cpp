@@ -86,12 +86,19 @@ double overlap_area(const Triangle_2& t, const Triangle_2& clip) {
 // ---------------------------------------------------------------------------------
 // A uniform grid of face ids over the chart square [-1.01, 1.01]^2, one per patch and
 // side, so that a triangle finds the other mesh's triangles it overlaps.
-
+//
+// A face is listed once in every cell of its range, and remembers its index in each
+// (`slots`, in the order the range is walked), so that erasing it is constant time per
+// cell: distorted drawings crowd thousands of faces into one cell, where a linear search
+// for the face took a seventh of the optimization's time. The lists change exactly as
+// with a search (the last entry moves into the hole), so candidates come in the same
+// order and the maps are the same.
 class FaceGrid {
  public:
+  using Range = std::array<int, 4>;
   explicit FaceGrid(int resolution = 1) : n_(resolution), cells_(static_cast<std::size_t>(n_) * n_) {}
 
-  std::array<int, 4> range(const Triangle_2& t) const {
+  Range range(const Triangle_2& t) const {
     double x0 = t[0].x(), x1 = x0, y0 = t[0].y(), y1 = y0;
     for (int k = 1; k < 3; ++k) {
       x0 = std::min(x0, t[k].x()), x1 = std::max(x1, t[k].x());
@@ -99,23 +106,37 @@ class FaceGrid {
     }
     return {cell(x0), cell(x1), cell(y0), cell(y1)};
   }
-  void insert(std::uint32_t face, const std::array<int, 4>& r) {
-    for (int i = r[0]; i <= r[1]; ++i)
-      for (int j = r[2]; j <= r[3]; ++j) cells_[static_cast<std::size_t>(i) * n_ + j].push_back(face);
-  }
-  void erase(std::uint32_t face, const std::array<int, 4>& r) {
+  // ranges and slots are by face id, shared by the grids of one side.
+  void insert(std::uint32_t face, const std::vector<Range>& ranges, std::vector<std::vector<std::uint32_t>>& slots) {
+    const Range& r = ranges[face];
+    std::vector<std::uint32_t>& mine = slots[face];
+    mine.clear();
     for (int i = r[0]; i <= r[1]; ++i)
       for (int j = r[2]; j <= r[3]; ++j) {
         auto& list = cells_[static_cast<std::size_t>(i) * n_ + j];
-        const auto it = std::find(list.begin(), list.end(), face);
-        if (it != list.end()) {
-          *it = list.back();
-          list.pop_back();
-        }
+        mine.push_back(static_cast<std::uint32_t>(list.size()));
+        list.push_back(face);
       }
   }
+  void erase(std::uint32_t face, const std::vector<Range>& ranges, std::vector<std::vector<std::uint32_t>>& slots) {
+    const Range& r = ranges[face];
+    std::size_t k = 0;
+    for (int i = r[0]; i <= r[1]; ++i)
+      for (int j = r[2]; j <= r[3]; ++j, ++k) {
+        auto& list = cells_[static_cast<std::size_t>(i) * n_ + j];
+        const std::uint32_t at = slots[face][k];
+        const std::uint32_t moved = list.back();
+        list[at] = moved;
+        list.pop_back();
+        if (moved != face) {  // its slot for this cell is now `at`
+          const Range& q = ranges[moved];
+          slots[moved][static_cast<std::size_t>((i - q[0]) * (q[3] - q[2] + 1) + (j - q[2]))] = at;
+        }
+      }
+    slots[face].clear();
+  }
   template <class Visit>
-  void query(const std::array<int, 4>& r, Visit&& visit) const {
+  void query(const Range& r, Visit&& visit) const {
     for (int i = r[0]; i <= r[1]; ++i)
       for (int j = r[2]; j <= r[3]; ++j)
         for (const std::uint32_t f : cells_[static_cast<std::size_t>(i) * n_ + j]) visit(f);
@@ -263,6 +284,7 @@ class Drawing {
     for (std::size_t p = 0; p < frames.size(); ++p)
       grids_.emplace_back(std::clamp(static_cast<int>(std::sqrt(static_cast<double>(patch_faces[p]))), 1, 128));
     face_range_.assign(s_.pm.faces.size(), {0, -1, 0, -1});
+    face_slots_.resize(s_.pm.faces.size());
     for (const auto& [f, corners] : level_.live_face_list()) {
       (void)corners;
       register_face(f);
@@ -322,11 +344,11 @@ class Drawing {
   void register_face(std::uint32_t f) {
     drawn_[f].valid = false;
     face_range_[f] = grids_[static_cast<std::size_t>(patch_of_face(f))].range(drawn_bounds(f));
-    grids_[static_cast<std::size_t>(patch_of_face(f))].insert(f, face_range_[f]);
+    grids_[static_cast<std::size_t>(patch_of_face(f))].insert(f, face_range_, face_slots_);
   }
   void unregister_face(std::uint32_t f) {
     drawn_[f].valid = false;
-    grids_[static_cast<std::size_t>(patch_of_face(f))].erase(f, face_range_[f]);
+    grids_[static_cast<std::size_t>(patch_of_face(f))].erase(f, face_range_, face_slots_);
     face_range_[f] = {0, -1, 0, -1};
   }
 
@@ -701,7 +723,8 @@ class Drawing {
   std::vector<double> fraction_;
   std::vector<int> vertex_patch_;
   std::vector<FaceGrid> grids_;
-  std::vector<std::array<int, 4>> face_range_;
+  std::vector<FaceGrid::Range> face_range_;
+  std::vector<std::vector<std::uint32_t>> face_slots_;  // by face: its index in each cell of its range
   std::vector<std::set<std::pair<double, std::uint32_t>>> alive_on_path_;  // by path: (fraction, vertex)
   std::vector<std::set<std::size_t>> alive_index_;                        // by path: alive chain entries
   const std::vector<std::vector<std::uint32_t>>* chains_ = nullptr;       // by path: the refined chain
