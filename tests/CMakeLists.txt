@@ -70,6 +70,10 @@ if(TARGET ism_bench_geodesic)
   add_test(NAME bench.geodesic_smoke
     COMMAND ism_bench_geodesic --benchmark_filter=bunny --benchmark_min_time=0.01)
 endif()
+if(TARGET ism_bench_morph)
+  # Also the bit-for-bit check of the rounded positions against rationals on a real map.
+  add_test(NAME bench.morph_smoke COMMAND ism_bench_morph --benchmark_min_time=0.01)
+endif()
 if(TARGET ism_bench_map_file)
   add_test(NAME bench.map_file_smoke
     COMMAND ism_bench_map_file --benchmark_filter=grid --benchmark_min_time=0.01)
