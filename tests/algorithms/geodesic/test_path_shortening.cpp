@@ -7,6 +7,7 @@
 
 #include <CGAL/Surface_mesh_shortest_path.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -189,6 +190,36 @@ TEST_CASE("shortened paths are never shorter than CGAL's exact geodesics, and ha
       CHECK(flips > 0);
       CHECK(mean < 2e-3);
       CHECK(worst < 2e-2);
+    }
+  }
+}
+
+TEST_CASE("shortened paths are well formed and never longer on a mesh with boundary and on genus 4",
+          "[geodesic]") {
+  for (const char* file : {"cgal/nefertiti.off", "libigl-tutorial-data/fertility.off"}) {
+    const Mesh m = read_mesh(test::shared_mesh(file));
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(m.number_of_vertices() - 1));
+    for (int k : {0, 1}) {
+      SteinerGraphOptions options;
+      options.max_points_per_edge = k;
+      const SteinerGraph graph = build_steiner_graph(m, {}, options);
+      PathQuery query;
+      query.source = Vertex_index(pick(rng));
+      query.stop_at_first_target = false;
+      while (query.targets.size() < 30) {
+        const Vertex_index v(pick(rng));
+        if (v != query.source && std::find(query.targets.begin(), query.targets.end(), v) == query.targets.end())
+          query.targets.push_back(v);
+      }
+      const auto paths = trace_shortest_paths(graph, query);
+      for (std::size_t t = 0; t < paths.size(); ++t) {
+        INFO(file << ", k = " << k << ", target " << query.targets[t].idx());
+        REQUIRE(paths[t].has_value());
+        const ShortenedPath shortened = shorten_path(m, *paths[t]);
+        CHECK(shortened.path.length <= paths[t]->length * (1 + 1e-12));
+        check_well_formed(shortened.path, m, query.source, query.targets[t]);
+      }
     }
   }
 }
