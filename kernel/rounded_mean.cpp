@@ -48,10 +48,17 @@ struct Expansion {
     add(p);
   }
   int sign() const { return n == 0 ? 0 : (e[n - 1] > 0.0 ? 1 : -1); }
-  // The value rounded about (within a few ulps: the components are summed in doubles).
+  // The components summed in doubles, smallest first: within (n - 1) u magnitude()
+  // of the value (recursive summation), however much the components cancel.
   double approximate() const {
     double sum = 0.0;
     for (int i = 0; i < n; ++i) sum += e[i];
+    return sum;
+  }
+  // The sum of the components' magnitudes (rounded down by at most n u).
+  double magnitude() const {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += std::abs(e[i]);
     return sum;
   }
 };
@@ -112,18 +119,22 @@ double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<do
   const double q1 = numerator.approximate() / denominator.approximate();
   Expansion residual = numerator;
   for (int i = 0; i < denominator.n; ++i) residual.add_product(-q1, denominator.e[i]);
-  const double c = residual.approximate() / denominator.approximate();
-  // r + e = q1 + c exactly. c is (N - q1 D) / D with a relative error below 42 u (u =
-  // 2^-53: at most 12 residual and 3 denominator components summed, one division), so
-  // |v - (r + e)| < 64 u |c|. When r + e is farther than that from both midpoints
-  // around r, r is the correctly rounded v; otherwise (ties, and a chance of about
-  // 1e-14) the midpoints are compared with v exactly below.
+  const double ad = denominator.approximate(), c = residual.approximate() / ad;
+  // r + e = q1 + c exactly, and |v - (r + e)| = |R / D - c| is bounded from the
+  // summation errors of R and D (below 2 n u times their magnitudes: recursive
+  // summation, with room for the magnitudes' own rounding) and the division's u. When
+  // r + e is farther than twice that from both midpoints around r, r is the correctly
+  // rounded v; otherwise (ties, and a chance of about 1e-14) the midpoints are compared
+  // with v exactly below. D is a sum of positive weights, so ad is accurate.
   double r = q1 + c;
   {
+    constexpr double u = 0x1p-53;
+    const double error_r = 2.0 * residual.n * u * residual.magnitude() * (1 + 0x1p-40);
+    const double error_d = 2.0 * denominator.n * u * denominator.magnitude() * (1 + 0x1p-40);
     const double bv = r - q1;
     const double e = (q1 - (r - bv)) + (c - bv);
-    if (safe(r) && r != 0.0) {
-      const double bound = 0x1p-47 * std::abs(c);
+    if (safe(r) && r != 0.0 && ad > 0.0 && error_d <= 0.01 * ad) {
+      const double bound = 2.0 * ((error_r + std::abs(c) * error_d) / (ad - error_d) + 2.0 * u * std::abs(c));
       const double up = next_up(r), down = next_down(r);
       if (e + bound < 0.5 * (up - r) && e - bound > -0.5 * (r - down)) return r;
     }
