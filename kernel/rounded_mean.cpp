@@ -86,7 +86,9 @@ bool is_even(double v) {
   return (bits & 1) == 0;
 }
 
-double rational_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
+}  // namespace
+
+double rational_weighted_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
   Exact_rational sum = 0, numerator = 0;
   for (int k = 0; k < n; ++k) {
     sum += Exact_rational(w[k]);
@@ -95,8 +97,6 @@ double rational_mean(const std::array<double, 3>& w, const std::array<double, 3>
   return round_to_double(Exact_rational(numerator / sum));
 }
 
-}  // namespace
-
 double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
   if (n < 1 || n > 3) throw PreconditionError("rounded_weighted_mean: 1 to 3 terms");
   for (int k = 0; k < n; ++k)
@@ -104,7 +104,7 @@ double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<do
       throw PreconditionError("rounded_weighted_mean: weights must be finite and positive, values finite");
   bool all_zero = true;
   for (int k = 0; k < n; ++k) {
-    if (!safe(w[k]) || !safe(x[k])) return rational_mean(w, x, n);
+    if (!safe(w[k]) || !safe(x[k])) return rational_weighted_mean(w, x, n);
     all_zero = all_zero && x[k] == 0.0;
   }
   if (all_zero) return 0.0;
@@ -166,7 +166,7 @@ double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<do
     if (below == 0) return is_even(r) ? r : down;
     return r;
   }
-  return rational_mean(w, x, n);
+  return rational_weighted_mean(w, x, n);
 }
 
 }  // namespace ism

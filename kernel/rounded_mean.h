@@ -23,4 +23,9 @@ namespace ism {
 // PreconditionError otherwise.
 double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n);
 
+// The same value through GMP rationals rounded by MPFR: the path taken outside the
+// error-free range, and the reference the tests and ism_bench_morph compare with.
+// \pre as above, unchecked.
+double rational_weighted_mean(const std::array<double, 3>& w, const std::array<double, 3>& x, int n);
+
 }  // namespace ism

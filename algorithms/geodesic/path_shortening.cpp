@@ -32,9 +32,8 @@ double distance_3(const Mesh& m, Vertex_index a, Vertex_index b) {
 }
 
 bool has_corner(const Mesh& m, Face_index f, Vertex_index v) {
-  for (Vertex_index c : CGAL::vertices_around_face(m.halfedge(f), m))
-    if (c == v) return true;
-  return false;
+  const auto corners = face_corners(f, m);
+  return std::find(corners.begin(), corners.end(), v) != corners.end();
 }
 
 // The halfedge of f whose opposite lies in g, or null.
@@ -266,6 +265,10 @@ int flip_bends(const Mesh& m, const Shortest& s, std::vector<Face_index>& strip,
     const double inside = pi + std::abs(std::atan2(cross(in, out), dot(in, out)));
     auto cached = std::find_if(angles.begin(), angles.end(), [w](const auto& a) { return a.first == w; });
     if (cached == angles.end()) cached = angles.insert(angles.end(), {w, total_angle(m, w)});
+    // Angles are sums of atan2 in doubles, so this only chooses which strip the next
+    // funnel is tried on (the margin spares flips around straight passes, which would
+    // not shorten anything); a reroute is kept only if the length falls, and no side,
+    // crossing or order of anything is read from it.
     if (cached->second - inside >= pi - 1e-12) continue;
     // The faces of the strip around w at this bend: first .. last.
     std::size_t first = bend.portal - 1, last = bend.portal;

@@ -14,6 +14,7 @@
 #include "algorithms/morph/morph.h"
 #include "experiments/bench/bench_support.h"
 #include "experiments/bench/bob_donut_map.h"
+#include "kernel/rounded_mean.h"
 
 namespace {
 
@@ -24,18 +25,16 @@ const ism::InterSurfaceMap& map() {
   return m;
 }
 
-// The reference: the exact rational point of the place, rounded by MPFR.
+// The reference: the place's point through rationals, rounded by MPFR.
 ism::Point_3 rational_position(const ism::MapPlace& place, const ism::MapMesh& mesh) {
-  using Q = ism::Exact_rational;
   if (place.kind == ism::MapPlace::Kind::vertex) return mesh.points.at(place.ids[0]);
   const ism::WeightedCorners c = ism::weighted_corners(place, mesh.triangles);
-  Q sum = 0, x = 0, y = 0, z = 0;
-  for (int k = 0; k < c.count; ++k) {
-    const Q w(c.weights[k]);
-    const ism::Point_3& p = mesh.points.at(c.vertices[k]);
-    sum += w, x += w * Q(p.x()), y += w * Q(p.y()), z += w * Q(p.z());
-  }
-  return {ism::round_to_double(Q(x / sum)), ism::round_to_double(Q(y / sum)), ism::round_to_double(Q(z / sum))};
+  std::array<std::array<double, 3>, 3> coordinate{};  // by axis, then corner
+  for (int k = 0; k < c.count; ++k)
+    for (int axis = 0; axis < 3; ++axis) coordinate[axis][k] = mesh.points.at(c.vertices[k])[axis];
+  return {ism::rational_weighted_mean(c.weights, coordinate[0], c.count),
+          ism::rational_weighted_mean(c.weights, coordinate[1], c.count),
+          ism::rational_weighted_mean(c.weights, coordinate[2], c.count)};
 }
 
 template <class Position>

@@ -10,20 +10,10 @@
 #include <random>
 
 #include "kernel/error.h"
-#include "kernel/kernels.h"
 #include "kernel/rounded_mean.h"
 
 namespace ism {
 namespace {
-
-double reference(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
-  Exact_rational sum = 0, numerator = 0;
-  for (int k = 0; k < n; ++k) {
-    sum += Exact_rational(w[k]);
-    numerator += Exact_rational(w[k]) * Exact_rational(x[k]);
-  }
-  return round_to_double(Exact_rational(numerator / sum));
-}
 
 std::uint64_t bits(double v) {
   std::uint64_t b;
@@ -32,7 +22,7 @@ std::uint64_t bits(double v) {
 }
 
 void require_same(const std::array<double, 3>& w, const std::array<double, 3>& x, int n) {
-  const double got = rounded_weighted_mean(w, x, n), want = reference(w, x, n);
+  const double got = rounded_weighted_mean(w, x, n), want = rational_weighted_mean(w, x, n);
   INFO("n " << n << ", w " << w[0] << " " << w[1] << " " << w[2] << ", x " << x[0] << " " << x[1] << " " << x[2]
             << ": got " << got << ", want " << want);
   REQUIRE(bits(got) == bits(want));
