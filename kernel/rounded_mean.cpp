@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "kernel/error.h"
+#include "kernel/error_free.h"
 #include "kernel/kernels.h"
 
 namespace ism {
@@ -22,29 +23,20 @@ struct Expansion {
     double q = b;
     int m = 0;
     for (int i = 0; i < n; ++i) {
-      const double s = q + e[i];
-      const double bv = s - q;
-      const double h = (q - (s - bv)) + (e[i] - bv);
+      double s, h;
+      two_sum(q, e[i], s, h);
       q = s;
       if (h != 0.0) e[m++] = h;
     }
     if (q != 0.0) e[m++] = q;
     n = m;
   }
-  // Adds a * b exactly: the product and its remainder by Dekker's product (Veltkamp
-  // splits; exact when no overflow or underflow occurs, see safe()), inline where a
-  // std::fma would be a library call unless the build targets FMA.
+  // Adds a * b exactly: the product and its remainder (exact when no overflow or
+  // underflow occurs, see safe()).
   void add_product(double a, double b) {
-    const double p = a * b;
-    const auto split = [](double v, double& hi, double& lo) {
-      const double t = 134217729.0 * v;  // 2^27 + 1
-      hi = t - (t - v);
-      lo = v - hi;
-    };
-    double ah, al, bh, bl;
-    split(a, ah, al);
-    split(b, bh, bl);
-    add(al * bl - (((p - ah * bh) - al * bh) - ah * bl));
+    double p, r;
+    two_product(a, b, p, r);
+    add(r);
     add(p);
   }
   int sign() const { return n == 0 ? 0 : (e[n - 1] > 0.0 ? 1 : -1); }
