@@ -7,6 +7,7 @@ add_library(ism_kernel STATIC
   mutual_tessellation.cpp
   exact_det.cpp
   rounded_mean.cpp
+  bounded_real.cpp
   map_place.cpp
   surface_point.cpp
   boundary_loops.cpp

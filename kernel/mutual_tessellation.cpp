@@ -1,5 +1,7 @@
 #include "kernel/mutual_tessellation.h"
 
+#include <string>
+
 #include "kernel/error.h"
 #include "kernel/exact_det.h"
 
@@ -12,6 +14,22 @@ Q det(const Point_2& a, const Point_2& b, const Point_2& c) { return exact_det_2
 
 const std::vector<Point_2>& uv_of(const MutualTessellation& m, int side) { return side == 0 ? m.uv_a : m.uv_b; }
 const MeshPlace& place_on(const TessellationNode& node, int side) { return side == 0 ? node.on_a : node.on_b; }
+
+// The points that decide where a planar node lies on its edge p0 p1 of `side`: the
+// other mesh's edge q0 q1 that crosses it, or the other mesh's vertex c on it (q0).
+struct EdgeNodePoints {
+  const Point_2 *p0, *p1, *q0, *q1;  // q1 null: a vertex
+};
+
+EdgeNodePoints edge_node_points(const MutualTessellation& m, const TessellationNode& node, int side, const char* caller) {
+  const MeshPlace& here = place_on(node, side);
+  if (here.kind != MeshPlace::Kind::edge) throw PreconditionError(std::string(caller) + ": the node is not on an edge there");
+  const MeshPlace& there = place_on(node, 1 - side);
+  const std::vector<Point_2>& uv = uv_of(m, side);
+  const std::vector<Point_2>& other = uv_of(m, 1 - side);
+  return {&uv[here.corners[0]], &uv[here.corners[1]], &other[there.corners[0]],
+          there.kind == MeshPlace::Kind::edge ? &other[there.corners[1]] : nullptr};
+}
 
 using Q3 = std::array<Q, 3>;
 Q3 rational(const Point_3& p) { return {Q(p.x()), Q(p.y()), Q(p.z())}; }
@@ -37,22 +55,36 @@ std::array<Exact_rational, 3> exact_direction(const MutualTessellation& m, const
 }
 
 Exact_rational exact_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side) {
-  const MeshPlace& here = place_on(node, side);
-  if (here.kind != MeshPlace::Kind::edge) throw PreconditionError("exact_edge_parameter: the node is not on an edge there");
-  const Point_2& p0 = uv_of(m, side)[here.corners[0]];
-  const Point_2& p1 = uv_of(m, side)[here.corners[1]];
-  const MeshPlace& there = place_on(node, 1 - side);
-  if (there.kind == MeshPlace::Kind::edge) {
+  const EdgeNodePoints e = edge_node_points(m, node, side, "exact_edge_parameter");
+  const Point_2 &p0 = *e.p0, &p1 = *e.p1;
+  if (e.q1) {
     // A crossing: where the other edge's line cuts this one.
-    const Point_2& q0 = uv_of(m, 1 - side)[there.corners[0]];
-    const Point_2& q1 = uv_of(m, 1 - side)[there.corners[1]];
-    const Q d0 = det(q0, q1, p0), d1 = det(q0, q1, p1);
+    const Q d0 = det(*e.q0, *e.q1, p0), d1 = det(*e.q0, *e.q1, p1);
     return d0 / (d0 - d1);
   }
   // A vertex of the other mesh on this edge: its projection parameter.
-  const Point_2& c = uv_of(m, 1 - side)[there.corners[0]];
+  const Point_2& c = *e.q0;
   const Q dx = Q(p1.x()) - Q(p0.x()), dy = Q(p1.y()) - Q(p0.y());
   return ((Q(c.x()) - Q(p0.x())) * dx + (Q(c.y()) - Q(p0.y())) * dy) / (dx * dx + dy * dy);
+}
+
+std::array<BoundedReal, 2> bounded_edge_weights(const MutualTessellation& m, const TessellationNode& node, int side) {
+  const EdgeNodePoints e = edge_node_points(m, node, side, "bounded_edge_weights");
+  const Point_2 &p0 = *e.p0, &p1 = *e.p1;
+  if (e.q1) {
+    // t = d0 / (d0 - d1) and 1 - t = -d1 / (d0 - d1), as exact_edge_parameter.
+    const BoundedReal d0 = bounded_det_2(*e.q0, *e.q1, p0), d1 = bounded_det_2(*e.q0, *e.q1, p1);
+    const BoundedReal whole = d0 - d1;
+    return {BoundedReal{-d1.hi, -d1.lo, d1.error} / whole, d0 / whole};
+  }
+  // t = (c - p0).d / d.d and 1 - t = (p1 - c).d / d.d, d = p1 - p0.
+  const Point_2& c = *e.q0;
+  const BoundedReal dx = BoundedReal::difference(p1.x(), p0.x()), dy = BoundedReal::difference(p1.y(), p0.y());
+  const BoundedReal length = dx * dx + dy * dy;
+  const BoundedReal from_p0 =
+      BoundedReal::difference(c.x(), p0.x()) * dx + BoundedReal::difference(c.y(), p0.y()) * dy;
+  const BoundedReal to_p1 = BoundedReal::difference(p1.x(), c.x()) * dx + BoundedReal::difference(p1.y(), c.y()) * dy;
+  return {to_p1 / length, from_p0 / length};
 }
 
 Exact_rational exact_sphere_edge_parameter(const MutualTessellation& m, const TessellationNode& node, int side) {
@@ -89,6 +121,16 @@ std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, co
   const Point_2 &p0 = uv[place.corners[0]], &p1 = uv[place.corners[1]], &p2 = uv[place.corners[2]];
   const Q whole = det(p0, p1, p2);
   return {det(p1, p2, point) / whole, det(p2, p0, point) / whole, det(p0, p1, point) / whole};
+}
+
+std::array<BoundedReal, 3> bounded_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
+                                                const Point_2& point) {
+  if (place.kind != MeshPlace::Kind::face) throw PreconditionError("bounded_face_weights: the place is not a face");
+  const std::vector<Point_2>& uv = uv_of(m, side);
+  const Point_2 &p0 = uv[place.corners[0]], &p1 = uv[place.corners[1]], &p2 = uv[place.corners[2]];
+  const BoundedReal whole = bounded_det_2(p0, p1, p2);
+  return {bounded_det_2(p1, p2, point) / whole, bounded_det_2(p2, p0, point) / whole,
+          bounded_det_2(p0, p1, point) / whole};
 }
 
 std::array<Exact_rational, 3> exact_sphere_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "kernel/bounded_real.h"
 #include "kernel/kernels.h"
 #include "kernel/mesh_element.h"
 
@@ -77,6 +78,15 @@ Exact_rational exact_sphere_edge_parameter(const MutualTessellation& m, const Te
 // over the face's corners (they sum to one). `place` is from a_vertex_in_b (side 1) or
 // b_vertex_in_a (side 0), `point` the vertex's position.
 std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
+                                                const Point_2& point);
+
+// The weights (1 - t, t) of exact_edge_parameter and the weights of exact_face_weights
+// in double-double arithmetic with a rigorous error bound (kernel/bounded_real.h), for
+// the map builder's filtered path: each weight from determinants of the doubles, 1 - t
+// as its own ratio (no cancellation near t = 1). Planar overlays only. Where a bound
+// proves nothing the caller evaluates the exact ones.
+std::array<BoundedReal, 2> bounded_edge_weights(const MutualTessellation& m, const TessellationNode& node, int side);
+std::array<BoundedReal, 3> bounded_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
                                                 const Point_2& point);
 
 // The same for sphere overlays, where a direction r (a ray) lies in a face: the

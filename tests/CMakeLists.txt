@@ -2,6 +2,7 @@ add_executable(ism_tests
   manifest.cpp
   kernel/test_predicates.cpp
   kernel/test_rounded_mean.cpp
+  kernel/test_bounded_real.cpp
   kernel/test_key_index_map.cpp
   kernel/test_mesh_io.cpp
   kernel/test_topology.cpp
@@ -21,6 +22,8 @@ add_executable(ism_tests
   algorithms/overlay/test_sphere_overlay.cpp
   algorithms/map/test_map_from_overlay.cpp
   algorithms/map/test_tile_map.cpp
+  algorithms/map/test_filtered_places.cpp
+  algorithms/map/test_map_hashes.cpp
   validation/test_embedding_certificate.cpp
   algorithms/partition/test_partition.cpp
   algorithms/partition/test_refined_mesh.cpp
@@ -77,6 +80,11 @@ endif()
 if(TARGET ism_bench_map_file)
   add_test(NAME bench.map_file_smoke
     COMMAND ism_bench_map_file --benchmark_filter=grid --benchmark_min_time=0.01)
+endif()
+if(TARGET ism_bench_map_build)
+  # Also the byte-for-byte check of the filtered map against the exact path's.
+  add_test(NAME bench.map_build_smoke
+    COMMAND ism_bench_map_build --benchmark_filter=bob_donut)
 endif()
 if(TARGET ism_bench_certify)
   add_test(NAME bench.certify_smoke

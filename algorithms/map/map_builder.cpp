@@ -87,30 +87,76 @@ MapBuilder::MapBuilder(const std::vector<Point_3>& points_a, const std::vector<T
   map_.mesh_b = embed(points_b, triangles_b);
 }
 
-MapPlace MapBuilder::canonical(const ExactSurfacePoint::InFace& place, const std::vector<Triangle>& triangles) const {
-  const Triangle& corners = triangles.at(place.face.idx());
+namespace {
+
+// The canonical place of weights over face `face` (corners `corners`) that are zero
+// where sign[k] == 0 and positive elsewhere, where rounded(k) is weight k rounded.
+template <class Rounded>
+MapPlace canonical_place(const Triangle& corners, std::uint32_t face, const std::array<int, 3>& sign,
+                         const Rounded& rounded) {
   std::array<int, 3> nonzero{};
   int count = 0;
-  for (int k = 0; k < 3; ++k) {
-    if (CGAL::sign(place.weights[k]) < 0) throw PreconditionError("MapBuilder: negative place weight");
-    if (CGAL::sign(place.weights[k]) > 0) nonzero[count++] = k;
-  }
-  if (count == 0) throw PreconditionError("MapBuilder: place weights are all zero");
+  for (int k = 0; k < 3; ++k)
+    if (sign[k] > 0) nonzero[count++] = k;
   if (count == 1) return MapPlace::vertex(corners[nonzero[0]]);
   if (count == 2) {
     // Edges are written with the smaller vertex first, so the same point reached from
     // either face gets the same text.
     int first = nonzero[0], second = nonzero[1];
     if (corners[first] > corners[second]) std::swap(first, second);
-    return MapPlace::edge(corners[first], corners[second], round_to_double(place.weights[first]),
-                          round_to_double(place.weights[second]));
+    return MapPlace::edge(corners[first], corners[second], rounded(first), rounded(second));
   }
-  return MapPlace::face(place.face.idx(), round_to_double(place.weights[0]), round_to_double(place.weights[1]),
-                        round_to_double(place.weights[2]));
+  return MapPlace::face(face, rounded(0), rounded(1), rounded(2));
+}
+
+}  // namespace
+
+std::optional<MapPlace> rounded_canonical_place(std::uint32_t face, const std::array<BoundedReal, 3>& weights,
+                                                const std::vector<Triangle>& triangles) {
+  std::array<int, 3> sign{};
+  std::array<double, 3> value{};
+  int count = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (weights[k].is_exact_zero()) continue;
+    if (!weights[k].certainly_positive()) return std::nullopt;
+    sign[k] = 1;
+    ++count;
+  }
+  if (count == 0) return std::nullopt;
+  if (count > 1)  // a vertex's one weight is not written
+    for (int k = 0; k < 3; ++k) {
+      if (sign[k] == 0) continue;
+      const std::optional<double> r = weights[k].rounded();
+      if (!r) return std::nullopt;
+      value[k] = *r;
+    }
+  return canonical_place(triangles.at(face), face, sign, [&](int k) { return value[k]; });
+}
+
+MapPlace MapBuilder::canonical(const ExactSurfacePoint::InFace& place, const std::vector<Triangle>& triangles) const {
+  std::array<int, 3> sign{};
+  int count = 0;
+  for (int k = 0; k < 3; ++k) {
+    sign[k] = CGAL::sign(place.weights[k]);
+    if (sign[k] < 0) throw PreconditionError("MapBuilder: negative place weight");
+    count += sign[k];
+  }
+  if (count == 0) throw PreconditionError("MapBuilder: place weights are all zero");
+  return canonical_place(triangles.at(place.face.idx()), place.face.idx(), sign,
+                         [&](int k) { return round_to_double(place.weights[k]); });
 }
 
 std::uint32_t MapBuilder::add_node(const ExactSurfacePoint::InFace& on_a, const ExactSurfacePoint::InFace& on_b) {
-  MapNode node{canonical(on_a, map_.mesh_a.triangles), canonical(on_b, map_.mesh_b.triangles)};
+  ++nodes_exact_;
+  return insert(MapNode{canonical(on_a, map_.mesh_a.triangles), canonical(on_b, map_.mesh_b.triangles)});
+}
+
+std::uint32_t MapBuilder::add_node(const MapNode& node) {
+  ++nodes_filtered_;
+  return insert(node);
+}
+
+std::uint32_t MapBuilder::insert(const MapNode& node) {
   // A rounded weight can underflow to zero only for absurdly small exact weights; such
   // a place is not canonical and the certificate would refuse it, so say so here.
   for (const MapPlace* place : {&node.on_a, &node.on_b})

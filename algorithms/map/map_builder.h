@@ -19,9 +19,11 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "kernel/bounded_real.h"
 #include "kernel/inter_surface_map.h"
 #include "kernel/key_index_map.h"
 #include "kernel/kernels.h"
@@ -45,6 +47,14 @@ void add_exact(Exact_rational& sum, const Exact_rational& term);
 void add_scaled(ExactSurfacePoint::InFace& out, const ExactSurfacePoint::InFace& p, const Exact_rational& scale,
                 const std::vector<Triangle>& triangles);
 
+// The canonical rounded place of weights over the corners of `face` given with error
+// bounds (kernel/bounded_real.h), when the bounds prove which weights are zero (only
+// exact zeros count), that the others are positive and how each rounds; nothing
+// otherwise. Equal, when given, to what MapBuilder::add_node makes of the exact
+// weights.
+std::optional<MapPlace> rounded_canonical_place(std::uint32_t face, const std::array<BoundedReal, 3>& weights,
+                                                const std::vector<Triangle>& triangles);
+
 class MapBuilder {
  public:
   // The meshes the places refer to (embedded in the map, hashed).
@@ -54,6 +64,17 @@ class MapBuilder {
   // Adds a node and returns its index; a node whose canonical places equal an earlier
   // node's is that node. \pre weights non-negative, summing to one.
   std::uint32_t add_node(const ExactSurfacePoint::InFace& on_a, const ExactSurfacePoint::InFace& on_b);
+  // The same for a node whose places are already canonical and rounded, e.g. by
+  // rounded_canonical_place below (the same doubles as the exact entry would give).
+  std::uint32_t add_node(const MapNode& node);
+
+  // Whether add_overlay may take the filtered path (rounded_canonical_place) before the
+  // exact one; on by default, off to compare the two. Nodes given to each entry are
+  // counted (nodes_filtered: given rounded).
+  void set_filtered_places(bool on) { filtered_places_ = on; }
+  bool filtered_places() const { return filtered_places_; }
+  std::size_t nodes_filtered() const { return nodes_filtered_; }
+  std::size_t nodes_exact() const { return nodes_exact_; }
 
   // Adds a cell lying in face_a of A and face_b of B, nodes counterclockwise; `tag`
   // (e.g. the cell's patch) follows the cell, and its pieces, into cell_tags().
@@ -76,6 +97,7 @@ class MapBuilder {
     std::uint32_t tag;
   };
   MapPlace canonical(const ExactSurfacePoint::InFace& place, const std::vector<Triangle>& triangles) const;
+  std::uint32_t insert(const MapNode& node);  // checked, deduplicated
   bool fan_is_positive(const PendingCell& cell, std::size_t first) const;
 
   InterSurfaceMap map_;
@@ -87,6 +109,8 @@ class MapBuilder {
   std::vector<std::uint32_t> next_same_hash_;
   std::vector<std::uint32_t> cell_tags_;
   std::size_t centroid_splits_ = 0;
+  bool filtered_places_ = true;
+  std::size_t nodes_filtered_ = 0, nodes_exact_ = 0;
 };
 
 }  // namespace ism

@@ -1,5 +1,8 @@
 #include "algorithms/map/map_from_overlay.h"
 
+#include <algorithm>
+#include <optional>
+
 #include "kernel/error.h"
 
 namespace ism {
@@ -68,6 +71,92 @@ ExactSurfacePoint::InFace to_original(const ExactSurfacePoint::InFace& place, co
   return out;
 }
 
+// A refinement's vertex places with error-bounded weights (exact zeros stay exact).
+struct BoundedPlace {
+  std::uint32_t face = 0;
+  std::array<BoundedReal, 3> weights;
+};
+
+std::vector<BoundedPlace> bounded_places(const Refinement& refine) {
+  std::vector<BoundedPlace> out;
+  out.reserve(refine.vertex_place.size());
+  for (const ExactSurfacePoint::InFace& p : refine.vertex_place)
+    out.push_back({static_cast<std::uint32_t>(p.face.idx()),
+                   {BoundedReal::of(p.weights[0]), BoundedReal::of(p.weights[1]), BoundedReal::of(p.weights[2])}});
+  return out;
+}
+
+void accumulate(BoundedReal& sum, const BoundedReal& term) { sum = sum.is_exact_zero() ? term : sum + term; }
+bool is_one(const BoundedReal& x) { return x.hi == 1.0 && x.lo == 0.0 && x.error == 0.0; }
+
+// The filtered path of to_original(place_on_tessellated(...)) for a planar overlay: the
+// same steps on error-bounded weights, then the canonical rounded place when the
+// bounds prove it (MapBuilder's rounded_canonical_place); nothing otherwise.
+std::optional<MapPlace> filtered_place(const MutualTessellation& m, const TessellationNode& node, int side,
+                                       const Mesh& mesh, const Refinement& refine,
+                                       const std::vector<BoundedPlace>& bounded,
+                                       const std::vector<Triangle>& original_triangles) {
+  const MeshPlace& place = side == 0 ? node.on_a : node.on_b;
+  Face_index face;
+  std::array<std::uint32_t, 3> ids{};
+  std::array<BoundedReal, 3> given{};
+  int count = 0;
+  switch (place.kind) {
+    case MeshPlace::Kind::vertex:
+      face = face_at(mesh, Vertex_index(place.corners[0]));
+      ids[0] = place.corners[0];
+      given[0] = BoundedReal::exact(1.0);
+      count = 1;
+      break;
+    case MeshPlace::Kind::edge: {
+      Halfedge_index h(place.index);
+      if (mesh.is_border(h)) h = mesh.opposite(h);
+      face = mesh.face(h);
+      const std::array<BoundedReal, 2> w = bounded_edge_weights(m, node, side);
+      ids = {place.corners[0], place.corners[1], 0};
+      given = {w[0], w[1], BoundedReal{}};
+      count = 2;
+      break;
+    }
+    case MeshPlace::Kind::face: {
+      const MeshPlace& there = side == 0 ? node.on_b : node.on_a;
+      const Point_2& p = (side == 0 ? m.uv_b : m.uv_a)[there.corners[0]];
+      face = Face_index(place.index);
+      ids = place.corners;
+      given = bounded_face_weights(m, place, side, p);
+      count = 3;
+      break;
+    }
+  }
+  // Over the tessellated face's corners (over_face), then carried to the original face
+  // that holds it (to_original).
+  const auto corners = face_corners(face, mesh);
+  std::array<BoundedReal, 3> on_face{};
+  for (int i = 0; i < count; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (corners[k].idx() == ids[i]) accumulate(on_face[k], given[i]);
+  const std::uint32_t original = refine.face_original.at(face.idx());
+  const Triangle& frame = original_triangles.at(original);
+  std::array<BoundedReal, 3> out{};
+  for (int i = 0; i < 3; ++i) {
+    if (on_face[i].is_exact_zero()) continue;
+    if (!on_face[i].certainly_positive()) return std::nullopt;
+    const BoundedPlace& p = bounded.at(corners[i].idx());
+    const Triangle& from = original_triangles.at(p.face);
+    for (int j = 0; j < 3; ++j) {
+      if (p.weights[j].is_exact_zero()) continue;
+      const auto slot = std::find(frame.begin(), frame.end(), from[j]);
+      if (slot == frame.end()) return std::nullopt;  // the exact path names the error
+      // Products by an exact one are skipped, so that an exact place stays exact (its
+      // rounding is then decided even at a tie, which places such as 1 - t often are).
+      const BoundedReal& w = on_face[i];
+      const BoundedReal term = is_one(w) ? p.weights[j] : is_one(p.weights[j]) ? w : w * p.weights[j];
+      accumulate(out[slot - frame.begin()], term);
+    }
+  }
+  return rounded_canonical_place(original, out, original_triangles);
+}
+
 }  // namespace
 
 ExactSurfacePoint::InFace exact_place(const SurfacePoint& point, const Mesh& mesh) {
@@ -111,7 +200,24 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   const std::vector<Triangle>& original_b = builder.triangles_b();
   std::vector<std::uint32_t> index;
   index.reserve(m.nodes.size());
+  // The filtered path first (planar overlays); the exact one for every node whose
+  // bounds prove nothing, and for sphere overlays.
+  const bool filtered = builder.filtered_places() && domain == OverlayDomain::planar;
+  std::vector<BoundedPlace> bounded_a, bounded_b;
+  if (filtered) {
+    bounded_a = bounded_places(refine_a);
+    bounded_b = bounded_places(refine_b);
+  }
   for (const TessellationNode& node : m.nodes) {
+    if (filtered) {
+      const std::optional<MapPlace> a = filtered_place(m, node, 0, mesh_a, refine_a, bounded_a, original_a);
+      const std::optional<MapPlace> b = a ? filtered_place(m, node, 1, mesh_b, refine_b, bounded_b, original_b)
+                                          : std::nullopt;
+      if (a && b) {
+        index.push_back(builder.add_node(MapNode{*a, *b}));
+        continue;
+      }
+    }
     const ExactSurfacePoint::InFace a =
         to_original(place_on_tessellated(m, node, 0, domain, mesh_a), mesh_a, refine_a, original_a);
     const ExactSurfacePoint::InFace b =

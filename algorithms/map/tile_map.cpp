@@ -11,6 +11,7 @@
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
+#include "kernel/stopwatch.h"
 #include "kernel/topology.h"
 
 namespace ism {
@@ -390,6 +391,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   const std::array<const Mesh*, 2> original{&original_a, &original_b};
   MapBuilder builder(mesh_points(original_a), mesh_triangles(original_a), mesh_points(original_b),
                      mesh_triangles(original_b));
+  builder.set_filtered_places(options.filtered_places);
   const std::array<const std::vector<Triangle>*, 2> triangles{&builder.triangles_a(), &builder.triangles_b()};
 
   // Exact places of every refined vertex, and which refined edges carry paths.
@@ -479,8 +481,10 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
       options.progress("tile " + std::to_string(patch + 1) + "/" + std::to_string(partition.patches.size()) + ": " + std::to_string(tile[0].mesh.number_of_faces()) + " + " +
                        std::to_string(tile[1].mesh.number_of_faces()) + " faces, " + std::to_string(m.cells.size()) +
                        " cells, " + std::to_string(m.crossings) + " crossings");
+    const Stopwatch building;
     add_overlay(builder, m, OverlayDomain::planar, tile[0].mesh, tile[0].refine, tile[1].mesh, tile[1].refine,
                 static_cast<std::uint32_t>(patch));
+    result.build_seconds += building.seconds();
     ++result.tiles;
   }
 
@@ -499,8 +503,12 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
     for (const PathSample& sample : samples[p]) path.nodes.push_back(builder.add_node(sample.place[0], sample.place[1]));
     map_partition.paths.push_back(std::move(path));
   }
+  const Stopwatch finishing;
   result.map = builder.finish(std::move(options_json));
+  result.build_seconds += finishing.seconds();
   result.centroid_splits = builder.centroid_splits();
+  result.nodes_filtered = builder.nodes_filtered();
+  result.nodes_exact = builder.nodes_exact();
   map_partition.cell_patch = builder.cell_tags();
   map_partition.patches = partition.patches.size();
   result.map.partition = std::move(map_partition);

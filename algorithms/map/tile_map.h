@@ -75,6 +75,9 @@ struct TileMapOptions {
   // fraction (ISM slides path vertices along their paths): the boundary correspondence
   // of both tiles of every path. Checked as PathFractions requires (PreconditionError).
   const PathFractions* path_fractions = nullptr;
+  // Round nodes through the error-bounded filter first (MapBuilder::set_filtered_places);
+  // off only to compare with the exact path, which gives the same map.
+  bool filtered_places = true;
 };
 
 struct TileMapResult {
@@ -85,6 +88,10 @@ struct TileMapResult {
   std::vector<std::string> fallbacks;  // per tile side, repair steps of the disk maps
   std::size_t custom_fallbacks = 0;    // tile sides whose custom embedding was refused
   std::size_t embeddings_certified = 0;  // tile sides certified by certify_embedding
+  // Nodes rounded through the filter and from exact rationals, and the seconds spent
+  // turning the tile overlays into the map (add_overlay and MapBuilder::finish).
+  std::size_t nodes_filtered = 0, nodes_exact = 0;
+  double build_seconds = 0;
 };
 
 // The tile layout, shared with every embedding drawn in it (algorithms/ism): the

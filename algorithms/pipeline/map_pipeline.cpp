@@ -118,6 +118,7 @@ void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const 
     out.map = std::move(tiles.map);
     out.crossings = tiles.crossings;
     out.centroid_splits = tiles.centroid_splits;
+    out.nodes_rounded_exactly = tiles.nodes_exact;
   } catch (const PreconditionError& e) {
     throw MapPipelineError(Stage::tiles, 1, e.what());
   }
@@ -213,6 +214,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
     out.map = std::move(tiles.map);
     out.crossings = tiles.crossings;
     out.centroid_splits = tiles.centroid_splits;
+    out.nodes_rounded_exactly = tiles.nodes_exact;
     ism.tile_fallbacks = tiles.custom_fallbacks;
   } catch (const PreconditionError& e) {
     throw MapPipelineError(Stage::tiles, 1, e.what());
@@ -255,6 +257,7 @@ void build_sphere(const Mesh& a, const Mesh& b, const MapPipelineOptions& option
   recorded["sphere_method"] = to_string(options.sphere_method);
   try {
     out.map = map_from_overlay(m, OverlayDomain::sphere, a, b, recorded.dump(), &out.centroid_splits);
+    out.nodes_rounded_exactly = m.nodes.size() + out.centroid_splits;  // no filter on the sphere
   } catch (const PreconditionError& e) {
     throw MapPipelineError(Stage::sphere_overlay, 1, e.what());
   }

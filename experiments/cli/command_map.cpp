@@ -111,6 +111,7 @@ int run_map(const MapArgs& args) {
     j["paths"] = build.map.has_partition ? build.map.partition.paths.size() : 0;
     j["inserted_features"] = build.inserted_features;
     j["centroid_splits"] = build.centroid_splits;
+    j["nodes_rounded_exactly"] = build.nodes_rounded_exactly;
     if (build.features > 0) {
       // The partition's order and its lower bound on the stretch (null: not traced).
       const auto bound = [](double x) { return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x); };
