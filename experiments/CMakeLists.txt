@@ -100,4 +100,7 @@ if(ISM_BUILD_BENCHMARKS)
     target_compile_definitions(${bench} PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()
+  # The overlay benchmark also times the `ism overlay` command end to end.
+  target_compile_definitions(ism_bench_overlay PRIVATE ISM_BINARY="$<TARGET_FILE:ism>")
+  add_dependencies(ism_bench_overlay ism)
 endif()

@@ -3,7 +3,14 @@
 // ISM's sphere overlay against CGAL's arrangement of the same geodesic arcs. The
 // pairs are shared disk meshes mapped onto the unit square by a certified Tutte map
 // (so both cover exactly the same domain). CGAL's arrangements of each mesh are built
-// outside the timed loop; only CGAL::overlay is timed against ISM's whole overlay.
+// outside the timed loop; only CGAL::overlay is timed against ISM's whole overlay,
+// and once more with both arrangements built in the timed loop.
+//
+// End to end, on camelhead + face: the `ism overlay` command as a user runs it (a
+// child process: read both meshes and their square maps from OBJ files, certify both
+// embeddings, overlay, build and certify the map, write both interpolation meshes)
+// against a CGAL harness that reads the same two map files (CGAL::IO::read_OBJ),
+// builds both arrangements and overlays them, writing nothing.
 //
 // Usage: ism_bench_overlay [--shared DIR] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
@@ -14,14 +21,21 @@
 #include <CGAL/Arrangement_on_surface_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
+#include <CGAL/IO/OBJ.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "algorithms/overlay/overlay.h"
 #include "experiments/bench/bench_support.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "kernel/io/read_mesh.h"
+#include "kernel/io/write_mesh.h"
 
 namespace {
 
@@ -154,6 +168,94 @@ void cgal_overlay(benchmark::State& state, const std::pair<std::string, std::str
   state.counters["cells"] = static_cast<double>(faces);
 }
 
+void cgal_arrangements_overlay(benchmark::State& state, const std::pair<std::string, std::string>& pair) {
+  const Embedded& a = embedded(pair.first);
+  const Embedded& b = embedded(pair.second);
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const Arrangement arrangement_a = arrangement_of(a), arrangement_b = arrangement_of(b);
+    Arrangement result;
+    CGAL::overlay(arrangement_a, arrangement_b, result);
+    faces = result.number_of_faces() - 1;
+  }
+  state.counters["cells"] = static_cast<double>(faces);
+}
+
+// The end-to-end inputs: each mesh's square map written once as an OBJ (x y 0), as
+// `ism param --boundary square` writes it, in a fresh folder of the system's temp dir.
+struct EndToEnd {
+  std::filesystem::path dir;
+  std::string mesh_a, mesh_b, uv_a, uv_b;
+};
+
+std::map<std::pair<std::string, std::string>, EndToEnd> end_to_end_inputs;  // removed at the end
+
+const EndToEnd& end_to_end(const std::pair<std::string, std::string>& pair) {
+  auto it = end_to_end_inputs.find(pair);
+  if (it != end_to_end_inputs.end()) return it->second;
+  EndToEnd e;
+  e.dir = std::filesystem::temp_directory_path() / ("ism_bench_overlay_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(e.dir);
+  e.mesh_a = shared_dir + "/data/meshes/" + pair.first;
+  e.mesh_b = shared_dir + "/data/meshes/" + pair.second;
+  e.uv_a = (e.dir / "a_uv.obj").string();
+  e.uv_b = (e.dir / "b_uv.obj").string();
+  for (const auto& [file, out] : {std::pair{pair.first, e.uv_a}, std::pair{pair.second, e.uv_b}}) {
+    const Embedded& m = embedded(file);
+    std::vector<ism::Point_3> points;
+    for (const ism::Point_2& p : m.uv) points.emplace_back(p.x(), p.y(), 0.0);
+    ism::write_obj(out, points, ism::mesh_triangles(m.mesh));
+  }
+  return end_to_end_inputs.emplace(pair, std::move(e)).first->second;
+}
+
+void ism_command(benchmark::State& state, const std::pair<std::string, std::string>& pair) {
+  const EndToEnd& e = end_to_end(pair);
+  const std::filesystem::path merged = e.dir / "merged.obj", merged_b = e.dir / "merged.b.obj";
+  const std::string command = std::string("'") + ISM_BINARY + "' overlay '" + e.uv_a + "' '" + e.uv_b + "' --meshes '" +
+                              e.mesh_a + "' '" + e.mesh_b + "' --out '" + merged.string() + "' >/dev/null 2>&1";
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::filesystem::remove(merged);  // the command refuses to overwrite
+    std::filesystem::remove(merged_b);
+    state.ResumeTiming();
+    if (std::system(command.c_str()) != 0) {
+      state.SkipWithError("ism overlay failed");
+      return;
+    }
+  }
+}
+
+// CGAL's side: read both map files, build the arrangement of each one's edges, overlay.
+Arrangement arrangement_from_obj(const std::string& file) {
+  std::vector<ism::Exact_kernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> faces;
+  if (!CGAL::IO::read_OBJ(file, points, faces)) throw std::runtime_error(file + ": CGAL cannot read it");
+  std::set<std::pair<std::size_t, std::size_t>> edges;
+  for (const auto& face : faces)
+    for (std::size_t k = 0; k < face.size(); ++k)
+      edges.emplace(std::min(face[k], face[(k + 1) % face.size()]), std::max(face[k], face[(k + 1) % face.size()]));
+  std::vector<Traits::X_monotone_curve_2> segments;
+  segments.reserve(edges.size());
+  for (const auto& [u, v] : edges)
+    segments.emplace_back(ism::Exact_point_2(points[u].x(), points[u].y()), ism::Exact_point_2(points[v].x(), points[v].y()));
+  Arrangement arrangement;
+  CGAL::insert_non_intersecting_curves(arrangement, segments.begin(), segments.end());
+  return arrangement;
+}
+
+void cgal_read_arrangements_overlay(benchmark::State& state, const std::pair<std::string, std::string>& pair) {
+  const EndToEnd& e = end_to_end(pair);
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    const Arrangement a = arrangement_from_obj(e.uv_a), b = arrangement_from_obj(e.uv_b);
+    Arrangement result;
+    CGAL::overlay(a, b, result);
+    faces = result.number_of_faces() - 1;
+  }
+  state.counters["cells"] = static_cast<double>(faces);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,7 +263,17 @@ int main(int argc, char** argv) {
   for (const auto& pair : pairs) {
     benchmark::RegisterBenchmark(("ism_overlay/" + label(pair)).c_str(), ism_overlay, pair)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("cgal_overlay/" + label(pair)).c_str(), cgal_overlay, pair)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("cgal_arrangements_overlay/" + label(pair)).c_str(), cgal_arrangements_overlay, pair)
+        ->Unit(benchmark::kMillisecond);
   }
+  const auto& camel_face = pairs.back();
+  benchmark::RegisterBenchmark(("ism_command/" + label(camel_face)).c_str(), ism_command, camel_face)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark(("cgal_read_arrangements_overlay/" + label(camel_face)).c_str(),
+                               cgal_read_arrangements_overlay, camel_face)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (const auto& pair : sphere_pairs) {
     benchmark::RegisterBenchmark(("ism_sphere_overlay/" + label(pair)).c_str(), ism_sphere_overlay, pair)
         ->Unit(benchmark::kMillisecond);
@@ -175,8 +287,17 @@ int main(int argc, char** argv) {
   for (const auto& pair : pairs) {
     const auto ours = reporter.time_of("ism_overlay/" + label(pair));
     const auto cgal = reporter.time_of("cgal_overlay/" + label(pair));
-    if (ours && cgal) std::cout << "  " << label(pair) << ": " << *cgal / *ours << "x\n";
+    const auto built = reporter.time_of("cgal_arrangements_overlay/" + label(pair));
+    if (ours && cgal) std::cout << "  " << label(pair) << ": " << *cgal / *ours << "x";
+    if (ours && built) std::cout << "; " << *built / *ours << "x over arrangements + overlay (target >= 50)";
+    if (ours && (cgal || built)) std::cout << "\n";
   }
+  const auto command = reporter.time_of("ism_command/" + label(camel_face));
+  const auto harness = reporter.time_of("cgal_read_arrangements_overlay/" + label(camel_face));
+  if (command && harness)
+    std::cout << "`ism overlay` end to end against CGAL's read + arrangements + overlay, " << label(camel_face) << ": "
+              << *harness / *command << "x (issue 12's target >= 10)\n";
+  for (const auto& [pair, e] : end_to_end_inputs) std::filesystem::remove_all(e.dir);
   std::cout << "Speed-up of ISM's sphere overlay over CGAL's arrangement of geodesic arcs (same run):\n";
   for (const auto& pair : sphere_pairs) {
     const auto ours = reporter.time_of("ism_sphere_overlay/" + label(pair));
