@@ -1,6 +1,7 @@
 #include "kernel/topology.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <string>
 #include <tuple>
@@ -118,8 +119,13 @@ TopologyReport analyze_topology(const TriangleSoup& soup) {
   DisjointSets corner_sets(3 * triangles.size());  // corners (t, k) joined across shared edges
   DisjointSets boundary_sets(n_vertices);
   std::vector<bool> on_boundary(n_vertices, false);
-  // Interior edge adjacency for orientability: (neighbour triangle, same direction?).
-  std::vector<std::vector<std::pair<std::size_t, bool>>> adjacent(triangles.size());
+  // Interior edge adjacency for orientability: (neighbour triangle, same direction?),
+  // flat: each of a triangle's three edge uses adds at most one entry to it.
+  std::vector<std::pair<std::size_t, bool>> adjacent(3 * triangles.size());
+  std::vector<std::uint8_t> adjacent_count(triangles.size(), 0);
+  const auto add_adjacent = [&](std::size_t t, std::size_t u, bool same_direction) {
+    adjacent[3 * t + adjacent_count[t]++] = {u, same_direction};
+  };
   for (std::size_t begin = 0; begin < uses.size();) {
     std::size_t end = begin;
     while (end < uses.size() && uses[end].lo == uses[begin].lo && uses[end].hi == uses[begin].hi) ++end;
@@ -139,8 +145,8 @@ TopologyReport analyze_topology(const TriangleSoup& soup) {
       const EdgeUse& b = uses[begin + 1];
       const bool same_direction = a.forward == b.forward;
       if (same_direction) ++report.inconsistently_oriented_edges;
-      adjacent[a.triangle].emplace_back(b.triangle, same_direction);
-      adjacent[b.triangle].emplace_back(a.triangle, same_direction);
+      add_adjacent(a.triangle, b.triangle, same_direction);
+      add_adjacent(b.triangle, a.triangle, same_direction);
     }
     // Triangles sharing an edge are in the same fan of both its endpoints (as in
     // mesh_stats.py, also across a non-manifold edge, which is reported by itself).
@@ -193,7 +199,8 @@ TopologyReport analyze_topology(const TriangleSoup& soup) {
     while (!stack.empty()) {
       const std::size_t t = stack.back();
       stack.pop_back();
-      for (const auto& [u, same_direction] : adjacent[t]) {
+      for (std::size_t i = 3 * t; i < 3 * t + adjacent_count[t]; ++i) {
+        const auto [u, same_direction] = adjacent[i];
         const signed char wanted = static_cast<signed char>(flip[t] ^ (same_direction ? 1 : 0));
         if (flip[u] < 0) {
           flip[u] = wanted;

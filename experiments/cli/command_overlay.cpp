@@ -3,8 +3,10 @@
 // written as Kanai's interpolation mesh: merged.obj carries the geometry on A's
 // surface, merged.b.obj the same connectivity on B's surface. The overlay is certified
 // as a map between the two meshes (exit 1 when it does not certify) before it is written.
+#include <array>
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -86,21 +88,31 @@ std::string second_geometry_path(const std::string& out) {
   return path.string() + ".b" + (extension.empty() ? ".obj" : extension);
 }
 
+// f(0) and f(1) at once, on this thread and another: A's and B's halves of reading,
+// checking and writing share nothing. A's result (or error) comes first, as when they
+// ran one after the other, whichever finishes first.
+template <class F>
+auto on_both(const F& f) {
+  auto b = std::async(std::launch::async, f, 1);
+  auto a = f(0);
+  return std::make_pair(std::move(a), b.get());
+}
+
 int run_overlay(const OverlayArgs& args) {
   const auto start = std::chrono::steady_clock::now();
-  const Mesh mesh_a = read_mesh(args.meshes.at(0));
-  const Mesh mesh_b = read_mesh(args.meshes.at(1));
+  const auto [mesh_a, mesh_b] = on_both([&args](int side) { return read_mesh(args.meshes.at(side)); });
+  const std::array<const std::string*, 2> embedding{&args.uv_a, &args.uv_b};
+  const std::array<const Mesh*, 2> mesh{&mesh_a, &mesh_b};
   MutualTessellation m;
   std::optional<BoundaryMergedPair> merged;  // set when the boundaries had to be merged
   try {
     if (args.sphere) {
-      const std::vector<Point_3> xyz_a = read_sphere_embedding(args.uv_a, mesh_a);
-      const std::vector<Point_3> xyz_b = read_sphere_embedding(args.uv_b, mesh_b);
+      const auto [xyz_a, xyz_b] =
+          on_both([&](int side) { return read_sphere_embedding(*embedding[side], *mesh[side]); });
       std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces on the sphere\n";
       m = overlay_sphere({mesh_a, xyz_a}, {mesh_b, xyz_b});
     } else {
-      const std::vector<Point_2> uv_a = read_planar_embedding(args.uv_a, mesh_a);
-      const std::vector<Point_2> uv_b = read_planar_embedding(args.uv_b, mesh_b);
+      const auto [uv_a, uv_b] = on_both([&](int side) { return read_planar_embedding(*embedding[side], *mesh[side]); });
       std::cerr << "overlay: " << mesh_a.number_of_faces() << " + " << mesh_b.number_of_faces() << " faces\n";
       try {
         m = overlay_planar({mesh_a, uv_a}, {mesh_b, uv_b});
@@ -138,8 +150,11 @@ int run_overlay(const OverlayArgs& args) {
     const InterpolationMesh f_c = interpolation_mesh(map, node_of, centroids);
     triangles = f_c.triangles.size();
     const std::string out_b = second_geometry_path(args.out);
-    write_obj(args.out, f_c.on_a, f_c.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[0]});
-    write_obj(out_b, f_c.on_b, f_c.triangles, {"ism overlay: interpolation mesh, geometry on " + args.meshes[1]});
+    on_both([&](int side) {
+      write_obj(side == 0 ? args.out : out_b, side == 0 ? f_c.on_a : f_c.on_b, f_c.triangles,
+                {"ism overlay: interpolation mesh, geometry on " + args.meshes[side]});
+      return side;
+    });
     outputs = {args.out, out_b};
   }
   const double overlay_seconds = std::chrono::duration<double>(overlaid - start).count();
