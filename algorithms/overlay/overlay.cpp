@@ -124,8 +124,10 @@ class Builder {
     const Traces ta = trace_all(*e_[0], *e_[1]);
     const Traces tb = trace_all(*e_[1], *e_[0]);
     make_vertex_nodes(ta, tb);
-    pieces_.reserve(2 * (ta.buffers.pieces.size() + tb.buffers.pieces.size()) / 3 + 16);
-    piece_of_.reserve(pieces_.capacity());
+    // Every traced piece adds at most one piece (shared ones only once): reserving the
+    // sum never reallocates, and the part left unused is never touched.
+    const std::size_t traced = ta.buffers.pieces.size() + tb.buffers.pieces.size();
+    pieces_.reserve(traced);
     crossing_of_.reserve(ta.buffers.stations.size());
     add_pieces(ta, 0);
     add_pieces(tb, 1);
@@ -235,8 +237,14 @@ class Builder {
   }
 
   void add_piece(std::uint32_t from, std::uint32_t to, Side s, Halfedge_index h, const TracePiece& piece, Side other) {
+    // Only a piece along an edge of the other mesh can be met again, from that mesh
+    // (the tracing decides "along" exactly, from both sides alike); a piece inside a
+    // face of the other mesh is new, and skips the table.
+    const bool shared = piece.kind != MeshElement::Kind::face;
     const auto [index, inserted] =
-        piece_of_.try_emplace(pair_key(std::min(from, to), std::max(from, to)), static_cast<std::uint32_t>(pieces_.size()));
+        shared ? piece_of_.try_emplace(pair_key(std::min(from, to), std::max(from, to)),
+                                       static_cast<std::uint32_t>(pieces_.size()))
+               : std::pair<std::uint32_t, bool>{static_cast<std::uint32_t>(pieces_.size()), true};
     if (inserted) {
       Piece p;
       p.from = from;
