@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
@@ -282,6 +283,7 @@ class Certifier {
   Witness locate_vertices(MeshTables& m, bool on_a);
   void select_work();
   void group_cells(MeshTables& m, const std::vector<std::uint32_t>& cell_face);
+  Witness check_geometry();
   Witness check_cells();
   Witness tile_faces(MeshTables& m, bool on_a);
   Witness check_edges(MeshTables& m);
@@ -638,6 +640,18 @@ Witness Certifier::run(MapCertificate& out) {
   return w;
 }
 
+// Cells, face tilings, edges and boundaries, in this order (the first failure).
+Witness Certifier::check_geometry() {
+  select_work();
+  if (Witness w = check_cells(); w.set) return w;
+  both(threads_, map_.cell_count(), [&] { group_cells(a_, map_.cell_face_a); }, [&] { group_cells(b_, map_.cell_face_b); });
+  if (Witness w = tile_faces(a_, true); w.set) return w;
+  if (Witness w = tile_faces(b_, false); w.set) return w;
+  if (Witness w = check_edges(a_); w.set) return w;
+  if (Witness w = check_edges(b_); w.set) return w;
+  return check_boundaries();
+}
+
 Witness Certifier::run_checks(MapCertificate& out) {
   if (Witness w = check_cell_structure(); w.set) return w;
   if (Witness w = check_places(); w.set) return w;
@@ -658,16 +672,21 @@ Witness Certifier::run_checks(MapCertificate& out) {
       return w;
     }
   }
-  select_work();
-  if (Witness w = check_cells(); w.set) return w;
-  both(threads_, map_.cell_count(), [&] { group_cells(a_, map_.cell_face_a); }, [&] { group_cells(b_, map_.cell_face_b); });
-  if (Witness w = tile_faces(a_, true); w.set) return w;
-  if (Witness w = tile_faces(b_, false); w.set) return w;
-  if (Witness w = check_edges(a_); w.set) return w;
-  if (Witness w = check_edges(b_); w.set) return w;
-  if (Witness w = check_boundaries(); w.set) return w;
-  if (map_.has_partition)
-    if (Witness w = check_partition(out); w.set) return w;
+  // The partition's checks read only the cells' node lists and the partition (whose
+  // indices they check themselves; the nodes' were checked above), so on two threads
+  // they run beside the geometric checks. The verdict is still the sequential one: a
+  // geometric failure comes first, and the partition's counts are kept only after it.
+  const bool partition_beside = map_.has_partition && threads_ >= 2 && map_.cell_count() >= 8192;
+  MapCertificate partition_counts;
+  std::future<Witness> partition;
+  if (partition_beside)
+    partition = std::async(std::launch::async, [this, &partition_counts] { return check_partition(partition_counts); });
+  const Witness geometric = check_geometry();
+  Witness w = partition_beside ? partition.get() : Witness{};
+  if (geometric.set) return geometric;
+  if (map_.has_partition && !partition_beside) w = check_partition(partition_counts);
+  if (w.set) return w;
+  out.paths = partition_counts.paths, out.patches = partition_counts.patches;
   if (!map_.has_partition) {
     // A map built from features carries its partition (docs/map-format.md).
     const nlohmann::json options = nlohmann::json::parse(map_.options_json, nullptr, false);

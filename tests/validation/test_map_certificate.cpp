@@ -448,6 +448,53 @@ TEST_CASE("two threads report the same first witness as one", "[map_certificate]
   }
 }
 
+TEST_CASE("two threads check the partition beside the geometry and report what one thread reports",
+          "[map_certificate]") {
+  // bob / donut's tile map (66 K cells, 9 landmarks): on two threads the partition's
+  // checks run beside the geometric ones; a geometric failure must still come first.
+  const std::string dir = "HomologyInference/";
+  const ism::Mesh a = ism::read_mesh(ism::test::shared_mesh(dir + "bob_tri.obj"));
+  const ism::Mesh b = ism::read_mesh(ism::test::shared_mesh(dir + "donut.obj"));
+  ism::MapPipelineOptions pipeline;
+  pipeline.method = ism::MapMethod::kanai;
+  const InterSurfaceMap map =
+      ism::compute_map(a, b,
+                       ism::pair_landmarks(ism::read_landmarks(ism::test::shared_mesh(dir + "bob_tri_donut.pinned")),
+                                           ism::read_landmarks(ism::test::shared_mesh(dir + "donut_bob.pinned")),
+                                           "donut_bob.pinned"),
+                       pipeline)
+          .map;
+  REQUIRE(map.has_partition);
+  REQUIRE(map.cell_count() > 16384);
+  const auto both_agree = [](const InterSurfaceMap& m) {
+    ism::MapCertifyOptions options;
+    options.threads = 1;
+    const ism::MapCertificate one = ism::certify_map(m, options);
+    options.threads = 2;
+    const ism::MapCertificate two = ism::certify_map(m, options);
+    CHECK(one.valid == two.valid);
+    CHECK(one.message == two.message);
+    CHECK(one.cell == two.cell);
+    CHECK(one.paths == two.paths);
+    CHECK(one.patches == two.patches);
+    return one;
+  };
+  const ism::MapCertificate valid = both_agree(map);
+  CHECK(valid.valid);
+  CHECK(valid.patches == map.partition.patches);
+  // The partition alone broken: a cell moved to another patch.
+  InterSurfaceMap moved = map;
+  moved.partition.cell_patch[1000] = (moved.partition.cell_patch[1000] + 1) % std::uint32_t(moved.partition.patches);
+  const ism::MapCertificate partition_only = both_agree(moved);
+  CHECK(partition_only.check == MapCheck::partition);
+  CHECK(partition_only.paths == 0);  // counts of a failed partition are not reported
+  // Both broken: the flipped cell (geometry) is the verdict, not the partition.
+  flip_cell(moved, 20000);
+  const ism::MapCertificate geometric = both_agree(moved);
+  CHECK(geometric.check == MapCheck::cell_orientation);
+  CHECK(geometric.cell == 20000);
+}
+
 TEST_CASE("two threads name the same mesh when both meshes are broken", "[map_certificate]") {
   // The two meshes' edge tables are built at once on two threads; the verdict must
   // still be A's, as on one thread.
