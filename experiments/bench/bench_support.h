@@ -29,6 +29,9 @@ class TimeKeepingReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
       // By the registered name: suffixes such as "/iterations:1/real_time" are left off.
+      // With --benchmark_repetitions the median (reported after the repetitions) is the
+      // time kept; the other aggregates (mean, stddev) are not times of a run.
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
       if (!run.error_occurred && run.iterations > 0) seconds_[run.run_name.function_name] = run.GetAdjustedRealTime();
     }
     ConsoleReporter::ReportRuns(runs);
