@@ -184,15 +184,26 @@ std::uint32_t MapBuilder::insert(const MapNode& node) {
 
 void MapBuilder::add_cell(std::uint32_t face_a, std::uint32_t face_b, const std::vector<std::uint32_t>& nodes_ccw,
                           std::uint32_t tag) {
-  cells_.push_back({face_a, face_b, nodes_ccw, tag});
+  const std::size_t begin = pending_nodes_.size();
+  pending_nodes_.insert(pending_nodes_.end(), nodes_ccw.begin(), nodes_ccw.end());
+  cells_.push_back({face_a, face_b, tag, begin, pending_nodes_.size()});
+}
+
+void MapBuilder::reserve(std::size_t nodes, std::size_t cells, std::size_t corners) {
+  map_.nodes.reserve(nodes);
+  next_same_hash_.reserve(nodes);
+  node_by_hash_.reserve(nodes);
+  cells_.reserve(cells);
+  pending_nodes_.reserve(corners);
 }
 
 bool MapBuilder::fan_is_positive(const PendingCell& cell, std::size_t first) const {
-  const std::size_t n = cell.nodes.size();
+  const std::size_t n = cell.end - cell.begin;
+  const std::uint32_t* nodes = pending_nodes_.data() + cell.begin;
   for (int side = 0; side < 2; ++side) {
     const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
     const auto coordinates = [&](std::size_t k) {
-      const MapNode& node = map_.nodes[cell.nodes[(first + k) % n]];
+      const MapNode& node = map_.nodes[nodes[(first + k) % n]];
       return frame_coordinates(side == 0 ? node.on_a : node.on_b, face, side == 0 ? cell.face_a : cell.face_b);
     };
     const Point_3 apex = coordinates(0);
@@ -204,14 +215,17 @@ bool MapBuilder::fan_is_positive(const PendingCell& cell, std::size_t first) con
 
 InterSurfaceMap MapBuilder::finish(std::string options_json) {
   map_.options_json = std::move(options_json);
+  std::vector<std::uint32_t> rotated;
   for (const PendingCell& cell : cells_) {
-    const std::size_t n = cell.nodes.size();
+    const std::size_t n = cell.end - cell.begin;
+    // add_node (a centroid split, below) grows map_.nodes only: this view stays valid.
+    const std::uint32_t* nodes = pending_nodes_.data() + cell.begin;
     std::size_t first = n;
     for (std::size_t k = 0; k < n && first == n; ++k)
       if (fan_is_positive(cell, k)) first = k;
     if (first < n) {
-      std::vector<std::uint32_t> rotated(n);
-      for (std::size_t k = 0; k < n; ++k) rotated[k] = cell.nodes[(first + k) % n];
+      rotated.resize(n);
+      for (std::size_t k = 0; k < n; ++k) rotated[k] = nodes[(first + k) % n];
       map_.add_cell(cell.face_a, cell.face_b, rotated);
       cell_tags_.push_back(cell.tag);
       continue;
@@ -223,7 +237,8 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
                                                     ExactSurfacePoint::InFace{Face_index(cell.face_b), {0, 0, 0}}};
     for (int side = 0; side < 2; ++side) {
       const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
-      for (std::uint32_t node : cell.nodes) {
+      for (const std::uint32_t* node_at = nodes; node_at != nodes + n; ++node_at) {
+        const std::uint32_t node = *node_at;
         const Point_3 w = frame_coordinates(side == 0 ? map_.nodes[node].on_a : map_.nodes[node].on_b, face,
                                             side == 0 ? cell.face_a : cell.face_b);
         const Q sum = Q(w.x()) + Q(w.y()) + Q(w.z());
@@ -234,12 +249,13 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
     }
     const std::uint32_t middle = add_node(centre[0], centre[1]);
     for (std::size_t k = 0; k < n; ++k) {
-      map_.add_cell(cell.face_a, cell.face_b, {middle, cell.nodes[k], cell.nodes[(k + 1) % n]});
+      map_.add_cell(cell.face_a, cell.face_b, {middle, nodes[k], nodes[(k + 1) % n]});
       cell_tags_.push_back(cell.tag);
     }
     ++centroid_splits_;
   }
   cells_.clear();
+  pending_nodes_.clear();
   return std::move(map_);
 }
 

@@ -68,6 +68,9 @@ class MapBuilder {
   // rounded_canonical_place below (the same doubles as the exact entry would give).
   std::uint32_t add_node(const MapNode& node);
 
+  // Room for this many nodes, cells and cell corners without growing.
+  void reserve(std::size_t nodes, std::size_t cells, std::size_t corners);
+
   // Whether add_overlay may take the filtered path (rounded_canonical_place) before the
   // exact one; on by default, off to compare the two. Nodes given to each entry are
   // counted (nodes_filtered: given rounded).
@@ -91,10 +94,11 @@ class MapBuilder {
   const std::vector<Triangle>& triangles_b() const { return map_.mesh_b.triangles; }
 
  private:
+  // A cell added but not yet rotated into place: its nodes are
+  // pending_nodes_[begin, end) (one array for all, not a vector per cell).
   struct PendingCell {
-    std::uint32_t face_a, face_b;
-    std::vector<std::uint32_t> nodes;
-    std::uint32_t tag;
+    std::uint32_t face_a, face_b, tag;
+    std::size_t begin, end;
   };
   MapPlace canonical(const ExactSurfacePoint::InFace& place, const std::vector<Triangle>& triangles) const;
   std::uint32_t insert(const MapNode& node);  // checked, deduplicated
@@ -102,6 +106,7 @@ class MapBuilder {
 
   InterSurfaceMap map_;
   std::vector<PendingCell> cells_;
+  std::vector<std::uint32_t> pending_nodes_;
   // Equal nodes are found by a hash of their fields (a std::unordered_map keyed by the
   // fields' bytes allocated a string per node): the first node with each hash, then
   // per node the next one with the same hash (none: -1), compared field by field.

@@ -237,6 +237,9 @@ InterSurfaceMap map_from_overlay(const MutualTessellation& m, OverlayDomain doma
                                  const Mesh& mesh_b, std::string options_json, std::size_t* centroid_splits,
                                  std::vector<std::uint32_t>* node_of) {
   MapBuilder builder(mesh_points(mesh_a), mesh_triangles(mesh_a), mesh_points(mesh_b), mesh_triangles(mesh_b));
+  std::size_t corners = 0;
+  for (const TessellationCell& c : m.cells) corners += c.nodes.size();
+  builder.reserve(m.nodes.size(), m.cells.size(), corners);
   std::vector<std::uint32_t> index =
       add_overlay(builder, m, domain, mesh_a, identity_refinement(mesh_a), mesh_b, identity_refinement(mesh_b));
   if (node_of) *node_of = std::move(index);
