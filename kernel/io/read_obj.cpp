@@ -1,6 +1,8 @@
 // Wavefront OBJ: `v x y z [w | r g b]` and `f` (also `fo`) statements with corners
 // `i`, `i/t`, `i//n` or `i/t/n`; every other statement (vt, vn, g, o, s, usemtl,
 // mtllib, l, ...) carries nothing ISM uses and is skipped.
+#include <cstddef>
+#include <string>
 #include <vector>
 
 #include "kernel/error.h"
@@ -11,9 +13,11 @@
 namespace ism::io {
 namespace {
 
-struct PendingFace {
-  std::vector<long long> corners;  // 0-based, still to be range-checked
-  std::string where;
+// Faces read so far, their corners 0-based and still to be range-checked, in one array
+// (a vector per face cost an allocation each).
+struct PendingFaces {
+  std::vector<long long> corners;
+  std::vector<std::size_t> end, line;  // per face: its corners end here; its line
 };
 
 // OBJ indices are 1-based; negative ones count back from the last vertex read so far.
@@ -36,7 +40,7 @@ long long resolve_obj_index(std::string_view corner, std::size_t vertices_so_far
 TriangleSoup read_obj(std::string_view text, const std::string& file) {
   reject_binary_bytes(text, file);
   SoupBuilder builder(file);
-  std::vector<PendingFace> faces;
+  PendingFaces faces;
   LineScanner lines(text, '#');
   std::string_view line;
   while (lines.next_nonblank(line)) {
@@ -48,17 +52,21 @@ TriangleSoup read_obj(std::string_view text, const std::string& file) {
       const double z = parse_finite_double(next_token(line), file, where);
       builder.add_point(x, y, z, where);
     } else if (keyword == "f" || keyword == "fo") {
-      PendingFace face{{}, lines.where()};
-      while (has_token(line)) {
-        face.corners.push_back(
-            resolve_obj_index(next_token(line), builder.point_count(), file, face.where));
-      }
-      faces.push_back(std::move(face));
+      const std::string where = lines.where();
+      while (has_token(line))
+        faces.corners.push_back(resolve_obj_index(next_token(line), builder.point_count(), file, where));
+      faces.end.push_back(faces.corners.size());
+      faces.line.push_back(lines.line_number());
     }
   }
   // Positive indices may name vertices defined later in the file, so faces are
   // range-checked only once every vertex is known.
-  for (const PendingFace& face : faces) builder.add_face(face.corners, face.where);
+  std::vector<long long> corners;
+  for (std::size_t f = 0; f < faces.end.size(); ++f) {
+    corners.assign(faces.corners.begin() + static_cast<std::ptrdiff_t>(f == 0 ? 0 : faces.end[f - 1]),
+                   faces.corners.begin() + static_cast<std::ptrdiff_t>(faces.end[f]));
+    builder.add_face(corners, "line " + std::to_string(faces.line[f]));
+  }
   return builder.finish();
 }
 
