@@ -32,3 +32,7 @@ add_library(ism_kernel STATIC
 )
 target_include_directories(ism_kernel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ism_kernel PUBLIC CGAL::CGAL PRIVATE TinyGLTF::TinyGLTF PNG::PNG ism_warnings)
+
+# The error-free transformations (kernel/error_free.h) are exact only without fused
+# multiply-adds the compiler invents (GCC contracts by default where the target has FMA).
+set_source_files_properties(rounded_mean.cpp bounded_real.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -2,6 +2,7 @@
 
 #include <gmp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -112,7 +113,9 @@ BoundedReal BoundedReal::of(const Exact_rational& q) {
   mpq_clear(rest);
   double hi, lo;
   fast_two_sum(h, l, hi, lo);  // exact: |l| < ulp(h)
-  return make(hi, lo, exact_sum ? 0.0 : std::abs(l) * 0x1p-51);
+  // Truncating a normal tail errs by at most ulp(l) <= 2^-52 |l|; a subnormal (or
+  // vanished) one by at most 2^-1074, which |l| 2^-51 may not cover.
+  return make(hi, lo, exact_sum ? 0.0 : std::max(std::abs(l) * 0x1p-51, 0x1p-1074));
 }
 
 bool BoundedReal::certainly_positive() const {

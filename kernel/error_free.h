@@ -2,7 +2,14 @@
 // product of two doubles as a rounded result plus the exact remainder, both doubles.
 // Exact when nothing overflows or lands among the subnormals; callers keep their
 // operands inside a safe range and take an exact path outside it.
+//
+// WARNING: exact only if the compiler does not contract a * b + c into one fused
+// operation (GCC does by default in C++ when the target has FMA, and then Veltkamp's
+// split below is wrong). Every file using these is compiled with -ffp-contract=off
+// (kernel/CMakeLists.txt); where the target has a fast FMA the product uses it.
 #pragma once
+
+#include <cmath>
 
 namespace ism {
 
@@ -19,10 +26,13 @@ inline void fast_two_sum(double a, double b, double& s, double& e) {
   e = b - (s - a);
 }
 
-// p + e == a * b exactly, p = fl(a * b): Dekker's product with Veltkamp splits, inline
-// where std::fma would be a library call unless the build targets FMA.
+// p + e == a * b exactly, p = fl(a * b): with a hardware FMA its remainder, otherwise
+// Dekker's product with Veltkamp splits (std::fma would be a slow library call).
 inline void two_product(double a, double b, double& p, double& e) {
   p = a * b;
+#if defined(__FP_FAST_FMA)
+  e = std::fma(a, b, -p);
+#else
   const auto split = [](double v, double& hi, double& lo) {
     const double t = 134217729.0 * v;  // 2^27 + 1
     hi = t - (t - v);
@@ -32,6 +42,7 @@ inline void two_product(double a, double b, double& p, double& e) {
   split(a, ah, al);
   split(b, bh, bl);
   e = al * bl - (((p - ah * bh) - al * bh) - ah * bl);
+#endif
 }
 
 }  // namespace ism

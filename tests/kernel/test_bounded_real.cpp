@@ -115,6 +115,15 @@ TEST_CASE("bounded reals prove no rounding at or next to a tie, and none out of 
   }
   CHECK(BoundedReal::of(Q(1)).error == 0.0);
   CHECK(BoundedReal::of(Q(0)).is_exact_zero());
+  // A tail below the smallest normal (or below every double) is not exact: the bound
+  // still encloses the rational, and a value just above one is not taken for one.
+  for (const int k : {670, 700}) {
+    Q tiny(1);
+    for (int i = 0; i < k; ++i) tiny /= 3;
+    const Pair p{BoundedReal::of(Q(1) + tiny), Q(1) + tiny};
+    check(p);
+    CHECK(p.bounded.error > 0.0);
+  }
   // Out of the safe range, or a divisor that may be zero: nothing is proven.
   CHECK_FALSE(BoundedReal::exact(1e-310).rounded().has_value());
   CHECK_FALSE(BoundedReal::exact(1e300).rounded().has_value());
