@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <limits>
 
 #include "kernel/error_free.h"
@@ -26,40 +24,11 @@ constexpr double slack = 1.0 + 0x1p-40;
 // >= |hi + lo|, since |lo| <= ulp(hi) / 2 <= u |hi|.
 double magnitude(const BoundedReal& x) { return std::abs(x.hi) * (1.0 + 0x1p-50); }
 
-// Zero, or a magnitude where every error-free transformation below is exact and no
-// bound underflows.
-bool in_range(double v) {
-  const double a = std::abs(v);
-  return a == 0.0 || (a >= 0x1p-300 && a <= 0x1p300);
-}
-
-// The gap from |v| to the next double up; v finite and nonzero.
-double ulp(double v) {
-  double a = std::abs(v);
-  std::uint64_t bits;
-  std::memcpy(&bits, &a, sizeof bits);
-  ++bits;
-  double up;
-  std::memcpy(&up, &bits, sizeof bits);
-  return up - a;
-}
-
-// The gap below |v|, to the next double down.
-double ulp_below(double v) {
-  double a = std::abs(v);
-  std::uint64_t bits;
-  std::memcpy(&bits, &a, sizeof bits);
-  --bits;
-  double down;
-  std::memcpy(&down, &bits, sizeof bits);
-  return a - down;
-}
-
 // A value with the invariant checked: out of range or not normalized, nothing is known.
 BoundedReal make(double hi, double lo, double error) {
   BoundedReal r{hi, lo, error};
-  const bool normalized = hi == 0.0 ? lo == 0.0 : std::isfinite(lo) && std::abs(lo) <= 0.5 * ulp(hi);
-  if (!in_range(hi) || !normalized || !(error >= 0.0)) r.error = unknown;
+  const bool normalized = hi == 0.0 ? lo == 0.0 : std::isfinite(lo) && std::abs(lo) <= 0.5 * (next_up(std::abs(hi)) - std::abs(hi));
+  if (!in_error_free_range(hi) || !normalized || !(error >= 0.0)) r.error = unknown;
   return r;
 }
 
@@ -84,7 +53,7 @@ void dd_mul(const BoundedReal& x, const BoundedReal& y, double& zh, double& zl) 
 BoundedReal BoundedReal::exact(double v) { return make(v, 0.0, 0.0); }
 
 BoundedReal BoundedReal::difference(double a, double b) {
-  if (!in_range(a) || !in_range(b)) return {a - b, 0.0, unknown};
+  if (!in_error_free_range(a) || !in_error_free_range(b)) return {a - b, 0.0, unknown};
   double s, e;
   two_sum(a, -b, s, e);
   return make(s, e, 0.0);
@@ -97,7 +66,7 @@ BoundedReal BoundedReal::of(const Exact_rational& q) {
   // mpq_get_d truncates, so it is faithful: each part is within one ulp of what it
   // approximates, and the second part's ulp is at most 2^-52 of it.
   const double h = mpq_get_d(value);
-  if (h == 0.0 || !in_range(h)) return {h, 0.0, unknown};
+  if (h == 0.0 || !in_error_free_range(h)) return {h, 0.0, unknown};
   mpq_t rest;
   mpq_init(rest);
   mpq_set_d(rest, h);
@@ -128,7 +97,7 @@ std::optional<double> BoundedReal::rounded() const {
   if (is_exact_zero()) return 0.0;
   if (hi == 0.0) return std::nullopt;
   const double r = hi + lo;  // the centre correctly rounded, ties to even
-  if (!in_range(r) || r == 0.0) return std::nullopt;
+  if (!in_error_free_range(r) || r == 0.0) return std::nullopt;
   if (error == 0.0) return r;  // the value is the centre
   // The centre is r + delta; hi - r is exact (r and hi are within an ulp of each other)
   // and the sum with lo is off by at most 2^-53 of delta.
@@ -137,7 +106,7 @@ std::optional<double> BoundedReal::rounded() const {
   // Every point within `reach` of the centre rounds to r when it stays strictly inside
   // (r - gap_down / 2, r + gap_up / 2), the gaps to the neighbouring doubles (they differ
   // at powers of two); the 2^-50 covers this test's own rounding.
-  const double gap_up = r > 0.0 ? ulp(r) : ulp_below(r), gap_down = r > 0.0 ? ulp_below(r) : ulp(r);
+  const double gap_up = next_up(r) - r, gap_down = r - next_down(r);
   if (delta + reach < 0.5 * gap_up * (1.0 - 0x1p-50) && reach - delta < 0.5 * gap_down * (1.0 - 0x1p-50)) return r;
   return std::nullopt;
 }

@@ -10,8 +10,27 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace ism {
+
+// Zero, or a magnitude inside which every transformation below is exact and the error
+// bounds their callers compute stay far above the subnormals (no overflow either).
+inline bool in_error_free_range(double v) {
+  const double a = std::abs(v);
+  return a == 0.0 || (a >= 0x1p-300 && a <= 0x1p300);
+}
+
+// The neighbouring doubles of a finite nonzero v (towards +infinity, -infinity).
+inline double next_up(double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits = v > 0.0 ? bits + 1 : bits - 1;
+  std::memcpy(&v, &bits, sizeof bits);
+  return v;
+}
+inline double next_down(double v) { return -next_up(-v); }
 
 // s + e == a + b exactly, s = fl(a + b).
 inline void two_sum(double a, double b, double& s, double& e) {

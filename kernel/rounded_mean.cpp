@@ -32,7 +32,7 @@ struct Expansion {
     n = m;
   }
   // Adds a * b exactly: the product and its remainder (exact when no overflow or
-  // underflow occurs, see safe()).
+  // underflow occurs, see in_error_free_range()).
   void add_product(double a, double b) {
     double p, r;
     two_product(a, b, p, r);
@@ -54,23 +54,6 @@ struct Expansion {
     return sum;
   }
 };
-
-// Inside this range every product and remainder below is exact (no overflow, and
-// fma remainders far above the subnormals).
-bool safe(double v) {
-  const double a = std::abs(v);
-  return a == 0.0 || (a >= 0x1p-300 && a <= 0x1p300);
-}
-
-// The neighbouring doubles of a finite nonzero v.
-double next_up(double v) {
-  std::uint64_t bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  bits = v > 0.0 ? bits + 1 : bits - 1;
-  std::memcpy(&v, &bits, sizeof bits);
-  return v;
-}
-double next_down(double v) { return -next_up(-v); }
 
 bool is_even(double v) {
   std::uint64_t bits;
@@ -96,7 +79,7 @@ double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<do
       throw PreconditionError("rounded_weighted_mean: weights must be finite and positive, values finite");
   bool all_zero = true;
   for (int k = 0; k < n; ++k) {
-    if (!safe(w[k]) || !safe(x[k])) return rational_weighted_mean(w, x, n);
+    if (!in_error_free_range(w[k]) || !in_error_free_range(x[k])) return rational_weighted_mean(w, x, n);
     all_zero = all_zero && x[k] == 0.0;
   }
   if (all_zero) return 0.0;
@@ -112,23 +95,22 @@ double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<do
   Expansion residual = numerator;
   for (int i = 0; i < denominator.n; ++i) residual.add_product(-q1, denominator.e[i]);
   const double ad = denominator.approximate(), c = residual.approximate() / ad;
-  // r + e = q1 + c exactly, and |v - (r + e)| = |R / D - c| is bounded from the
+  // r + tail = q1 + c exactly, and |v - (r + tail)| = |R / D - c| is bounded from the
   // summation errors of R and D (below 2 n u times their magnitudes: recursive
   // summation, with room for the magnitudes' own rounding) and the division's u. When
-  // r + e is farther than twice that from both midpoints around r, r is the correctly
+  // r + tail is farther than twice that from both midpoints around r, r is the correctly
   // rounded v; otherwise (ties, and a chance of about 1e-14) the midpoints are compared
   // with v exactly below. D is a sum of positive weights, so ad is accurate.
-  double r = q1 + c;
+  double r, tail;
+  two_sum(q1, c, r, tail);
   {
     constexpr double u = 0x1p-53;
     const double error_r = 2.0 * residual.n * u * residual.magnitude() * (1 + 0x1p-40);
     const double error_d = 2.0 * denominator.n * u * denominator.magnitude() * (1 + 0x1p-40);
-    const double bv = r - q1;
-    const double e = (q1 - (r - bv)) + (c - bv);
-    if (safe(r) && r != 0.0 && ad > 0.0 && error_d <= 0.01 * ad) {
+    if (in_error_free_range(r) && r != 0.0 && ad > 0.0 && error_d <= 0.01 * ad) {
       const double bound = 2.0 * ((error_r + std::abs(c) * error_d) / (ad - error_d) + 2.0 * u * std::abs(c));
       const double up = next_up(r), down = next_down(r);
-      if (e + bound < 0.5 * (up - r) && e - bound > -0.5 * (r - down)) return r;
+      if (tail + bound < 0.5 * (up - r) && tail - bound > -0.5 * (r - down)) return r;
     }
   }
   // sign(N / D - (r + s) / 2) = sign(2 N - (r + s) D), since D > 0.
@@ -142,7 +124,7 @@ double rounded_weighted_mean(const std::array<double, 3>& w, const std::array<do
     return e.sign();
   };
   for (int step = 0; step < 4; ++step) {
-    if (!safe(r) || r == 0.0) break;
+    if (!in_error_free_range(r) || r == 0.0) break;
     const double up = next_up(r), down = next_down(r);
     const int above = side_of_midpoint(up);
     if (above > 0) {
