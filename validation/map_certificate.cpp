@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <future>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
@@ -676,16 +675,15 @@ Witness Certifier::run_checks(MapCertificate& out) {
   // indices they check themselves; the nodes' were checked above), so on two threads
   // they run beside the geometric checks. The verdict is still the sequential one: a
   // geometric failure comes first, and the partition's counts are kept only after it.
-  const bool partition_beside = map_.has_partition && threads_ >= 2 && map_.cell_count() >= 8192;
+  Witness geometric, partition;
   MapCertificate partition_counts;
-  std::future<Witness> partition;
-  if (partition_beside)
-    partition = std::async(std::launch::async, [this, &partition_counts] { return check_partition(partition_counts); });
-  const Witness geometric = check_geometry();
-  Witness w = partition_beside ? partition.get() : Witness{};
+  both(
+      threads_, map_.cell_count(), [&] { geometric = check_geometry(); },
+      [&] {
+        if (map_.has_partition) partition = check_partition(partition_counts);
+      });
   if (geometric.set) return geometric;
-  if (map_.has_partition && !partition_beside) w = check_partition(partition_counts);
-  if (w.set) return w;
+  if (partition.set) return partition;
   out.paths = partition_counts.paths, out.patches = partition_counts.patches;
   if (!map_.has_partition) {
     // A map built from features carries its partition (docs/map-format.md).
