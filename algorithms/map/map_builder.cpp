@@ -237,8 +237,8 @@ InterSurfaceMap MapBuilder::finish(std::string options_json) {
                                                     ExactSurfacePoint::InFace{Face_index(cell.face_b), {0, 0, 0}}};
     for (int side = 0; side < 2; ++side) {
       const Triangle& face = side == 0 ? map_.mesh_a.triangles[cell.face_a] : map_.mesh_b.triangles[cell.face_b];
-      for (const std::uint32_t* node_at = nodes; node_at != nodes + n; ++node_at) {
-        const std::uint32_t node = *node_at;
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t node = nodes[k];
         const Point_3 w = frame_coordinates(side == 0 ? map_.nodes[node].on_a : map_.nodes[node].on_b, face,
                                             side == 0 ? cell.face_a : cell.face_b);
         const Q sum = Q(w.x()) + Q(w.y()) + Q(w.z());

@@ -94,9 +94,10 @@ struct MapPipelineResult {
   MapCertificate certificate;  // of `map`, exact (validation/map_certificate.h)
   std::size_t features = 0;    // given (0 for the sphere method)
   std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
-  // Node evaluations whose rounded places the error-bounded filter could not prove,
-  // rounded from exact rationals instead (algorithms/map/map_builder.h): a centroid
-  // split's node, or a filter failure; every node of a sphere map.
+  // Node evaluations rounded from exact rationals rather than through the error-bounded
+  // filter (algorithms/map/map_builder.h): the partition's features and path samples,
+  // centroid splits, and the overlay nodes whose bounds proved nothing; every node of a
+  // sphere map.
   std::size_t nodes_rounded_exactly = 0;
   // The partition's path order and its lower bound on the stretch; with
   // PathOrder::automatic for ISM, the bound of each order tried (NaN: not tried or
