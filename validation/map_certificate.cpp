@@ -202,20 +202,34 @@ bool forward_on_side(const Vec3& p, const Vec3& q, int k) {
   return det_sign(p, q, e) == Orientation::positive;
 }
 
-// Every cell edge once per cell as (key, cell), in std::sort's order. The key holds
-// the edge's two nodes: the lower first (undirected), or u then v where u -> v runs
-// along the cell's boundary (directed: the cell on the left of u -> v). A counting sort
-// on the key's upper half (a node), filled straight from the cells, then each node's
-// short bucket sorted: the global sort of these pairs, and the copies it allocated,
-// took two thirds of a partition's check. \pre every cell node is below nodes.size().
-std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const InterSurfaceMap& map, bool directed) {
+// What a cell edge u -> v is in a face's frame, read by the tiling: inside the face, or
+// on side k running forward (corner k+1 towards k+2) or backward. Computed once per
+// cell edge and mesh in check_cells, from the frames it computes anyway, so that the
+// tiling reads no node again.
+constexpr std::uint8_t inner_edge = 3;
+constexpr std::uint8_t backward_side = 4;  // + k
+std::uint8_t side_code(const Vec3& p, const Vec3& q) {
+  const int side = shared_side(p, q);
+  if (side < 0) return inner_edge;
+  return std::uint8_t(forward_on_side(p, q, side) ? side : backward_side + side);
+}
+
+// Every cell edge once per cell as (key, cell * 2 + (u > v)), in std::sort's order:
+// the key holds the edge's two nodes, the lower first, and the low bit says which way
+// the cell's boundary runs along it (u -> v: the cell is on the left of u -> v), so the
+// same list answers "which cell is left of u -> v" without a second, directed sort. A
+// counting sort on the key's upper half (a node), filled straight from the cells, then
+// each node's short bucket sorted: the global sort of these pairs, and the copies it
+// allocated, took two thirds of a partition's check. \pre every cell node is below
+// nodes.size().
+std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const InterSurfaceMap& map) {
   const std::size_t nn = map.nodes.size(), nc = map.cell_count();
   const auto each_edge = [&](auto&& visit) {
     for (std::uint32_t c = 0; c < nc; ++c) {
       const std::uint32_t b = map.cell_offsets[c], k = map.cell_offsets[c + 1] - b;
       for (std::uint32_t j = 0; j < k; ++j) {
-        const std::uint32_t u = map.cell_nodes[b + j], v = map.cell_nodes[b + (j + 1) % k];
-        visit(directed ? std::uint64_t(u) << 32 | v : edge_key(u, v), c);
+        const std::uint32_t u = map.cell_nodes[b + j], v = map.cell_nodes[j + 1 == k ? b : b + j + 1];
+        visit(edge_key(u, v), c * 2 + (u > v));
       }
     }
   };
@@ -298,6 +312,9 @@ class Certifier {
   int threads_;
   const std::vector<std::uint32_t>& faces_a_;
   std::vector<std::uint8_t> cell_on_;  // cells to check (all unless local)
+  // Per cell node (as cell_nodes): side_code of the edge to the next node in the
+  // cell's face of A and of B; set by check_cells for the cells it checks.
+  std::vector<std::uint8_t> side_code_a_, side_code_b_;
   std::vector<Counts> counts_;         // per thread
 };
 
@@ -399,6 +416,8 @@ void Certifier::group_cells(MeshTables& m, const std::vector<std::uint32_t>& cel
 // cell is positive in one frame and runs backwards along a mesh edge in the other).
 Witness Certifier::check_cells() {
   const std::size_t nc = map_.cell_count();
+  side_code_a_.assign(map_.cell_nodes.size(), inner_edge);
+  side_code_b_.assign(map_.cell_nodes.size(), inner_edge);
   std::vector<Witness> located(threads_), hard(threads_), backward(threads_), one_sided(threads_);
   parallel_ranges(nc, threads_, [&](std::size_t begin, std::size_t end, int thread) {
     std::vector<Vec3> pa, pb;
@@ -423,6 +442,11 @@ Witness Certifier::check_cells() {
         }
       }
       if (located[thread].set || hard[thread].set) continue;
+      const std::uint32_t offset = map_.cell_offsets[c];
+      for (std::size_t i = 0; i < k; ++i) {
+        side_code_a_[offset + i] = side_code(pa[i], pa[(i + 1) % k]);
+        side_code_b_[offset + i] = side_code(pb[i], pb[(i + 1) % k]);
+      }
       if (k < 3) {
         hard[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " has " + std::to_string(k) + " nodes");
         hard[thread].cell = static_cast<long long>(c);
@@ -454,12 +478,11 @@ Witness Certifier::check_cells() {
         hard[thread].cell = static_cast<long long>(c), hard[thread].face = in == 0 ? fa : fb;
         continue;
       }
-      const std::vector<Vec3>& p = s == 0 ? pa : pb;
+      const std::uint8_t* code = (s == 0 ? side_code_a_ : side_code_b_).data() + offset;
       bool found = false;
       for (std::size_t i = 0; i < k && !found && !backward[thread].set; ++i) {
-        const std::size_t j = (i + 1) % k;
-        const int side = shared_side(p[i], p[j]);
-        if (side < 0 || forward_on_side(p[i], p[j], side)) continue;
+        if (code[i] < backward_side) continue;
+        const int side = code[i] - backward_side;
         const Triangle& t = (*m.tris)[f];
         Witness& w = backward[thread];
         w = fail(MapCheck::edge_crossings, "cell " + std::to_string(c) + " runs backwards along edge {" +
@@ -492,7 +515,7 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
   parallel_ranges(nf, threads_, [&](std::size_t begin, std::size_t end, int thread) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> inner;  // edge key, cell * 2 + (from > to)
     std::vector<std::array<std::uint32_t, 4>> segments;           // side, from, to, cell
-    std::vector<Vec3> p;
+    const std::vector<std::uint8_t>& side_codes = on_a ? side_code_a_ : side_code_b_;
     Counts counts;  // local, so that the threads' counters share no cache line
     Witness& w = found[thread];
     for (std::size_t f = begin; f < end && !w.set; ++f) {
@@ -510,16 +533,15 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
         const std::uint32_t *first = map_.cell_nodes.data() + map_.cell_offsets[c],
                             *last = map_.cell_nodes.data() + map_.cell_offsets[c + 1];
         const std::size_t k = std::size_t(last - first);
-        p.resize(k);
-        for (std::size_t j = 0; j < k; ++j) frame(place(first[j], on_a), t, std::uint32_t(f), p[j]);
+        const std::uint8_t* code = side_codes.data() + map_.cell_offsets[c];
         for (std::size_t j = 0; j < k; ++j) {
           const std::uint32_t u = first[j], v = first[(j + 1) % k];
-          const int side = shared_side(p[j], p[(j + 1) % k]);
-          if (side < 0) {
+          if (code[j] == inner_edge) {
             inner.emplace_back(edge_key(u, v), c * 2 + (u > v));
             continue;
           }
-          if (!forward_on_side(p[j], p[(j + 1) % k], side)) {
+          const std::uint32_t side = code[j] % backward_side;
+          if (code[j] >= backward_side) {
             w = fail(MapCheck::face_tiling, "cell " + std::to_string(c) + " runs backwards along a side of " + m.face_text(f));
             w.cell = c, w.face = static_cast<long long>(f), w.node = u;
             break;
@@ -699,8 +721,8 @@ Witness Certifier::run_checks(MapCertificate& out) {
 // The patch layout ISM and the tile maps are built on (Schreiner et al. 2004, slide
 // 12): every feature is an end of a path, the mesh boundary runs along paths, the two
 // sides of a path lie in different patches, and every patch (a disk, checked before)
-// is bounded by exactly three path sides. `edges` are the cell edges (key, cell)
-// sorted, `path_edges` the keys of the paths' edges sorted.
+// is bounded by exactly three path sides. `edges` are sorted_cell_edges(map_),
+// `path_edges` the keys of the paths' edges sorted.
 Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& edges,
                                             const std::vector<std::uint64_t>& path_edges) const {
   const MapPartition& part = map_.partition;
@@ -718,19 +740,21 @@ Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uin
     const bool alone = (i == 0 || edges[i - 1].first != edges[i].first) &&
                        (i + 1 == edges.size() || edges[i + 1].first != edges[i].first);
     if (alone && !std::binary_search(path_edges.begin(), path_edges.end(), edges[i].first)) {
-      Witness w = bad("cell " + std::to_string(edges[i].second) + " has an edge on the mesh boundary {" +
+      Witness w = bad("cell " + std::to_string(edges[i].second / 2) + " has an edge on the mesh boundary {" +
                       std::to_string(edges[i].first >> 32) + ", " + std::to_string(edges[i].first & 0xffffffffu) +
                       "} that lies on no path");
-      w.cell = edges[i].second;
+      w.cell = edges[i].second / 2;
       return w;
     }
   }
-  // Directed cell edges (u << 32 | v, cell): the cell on the left of u -> v.
-  const std::vector<std::pair<std::uint64_t, std::uint32_t>> directed = sorted_cell_edges(map_, true);
+  // The cell on the left of u -> v: the first of the edge's cells that runs u -> v.
   const auto left_of = [&](std::uint32_t u, std::uint32_t v) {
-    const std::uint64_t key = std::uint64_t(u) << 32 | v;
-    const auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(key, std::uint32_t(0)));
-    return it != directed.end() && it->first == key ? it->second : none;
+    const std::uint64_t key = edge_key(u, v);
+    const std::uint32_t way = u > v;
+    for (auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key, std::uint32_t(0)));
+         it != edges.end() && it->first == key; ++it)
+      if ((it->second & 1) == way) return it->second / 2;
+    return none;
   };
   std::vector<std::size_t> sides(part.patches, 0);
   for (std::size_t p = 0; p < part.paths.size(); ++p) {
@@ -767,8 +791,8 @@ Witness Certifier::check_partition(MapCertificate& out) {
   for (std::uint32_t n : part.feature_nodes)
     if (n >= nn) return bad("a feature names node " + std::to_string(n) + ", out of range");
   if (part.cell_patch.size() != nc) return bad("the patch list does not name every cell");
-  // Every cell edge once per cell: (key, cell), sorted.
-  const std::vector<std::pair<std::uint64_t, std::uint32_t>> edges = sorted_cell_edges(map_, false);
+  // Every cell edge once per cell: (key, cell * 2 + way), sorted.
+  const std::vector<std::pair<std::uint64_t, std::uint32_t>> edges = sorted_cell_edges(map_);
   const auto is_cell_edge = [&](std::uint32_t u, std::uint32_t v) {
     const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(edge_key(u, v), std::uint32_t(0)));
     return it != edges.end() && it->first == edge_key(u, v);
@@ -817,7 +841,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
   for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
     if (edges[i].first != edges[i + 1].first) continue;
     if (std::binary_search(path_edges.begin(), path_edges.end(), edges[i].first)) continue;
-    const std::uint32_t c0 = edges[i].second, c1 = edges[i + 1].second;
+    const std::uint32_t c0 = edges[i].second / 2, c1 = edges[i + 1].second / 2;
     if (part.cell_patch[c0] != part.cell_patch[c1]) {
       Witness w = bad("cells " + std::to_string(c0) + " and " + std::to_string(c1) + " are in different patches across an edge on no path");
       w.cell = c0;
@@ -839,10 +863,10 @@ Witness Certifier::check_partition(MapCertificate& out) {
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i + 1;
     while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    const std::uint32_t q0 = part.cell_patch[edges[i].second];
+    const std::uint32_t q0 = part.cell_patch[edges[i].second / 2];
     euler[q0] -= 1;
     for (std::size_t k = i + 1; k < j; ++k)
-      if (part.cell_patch[edges[k].second] != q0) euler[part.cell_patch[edges[k].second]] -= 1;
+      if (part.cell_patch[edges[k].second / 2] != q0) euler[part.cell_patch[edges[k].second / 2]] -= 1;
     i = j;
   }
   // Nodes: once for every distinct patch among the cells at the node (node -> cells in
