@@ -38,16 +38,24 @@ struct EdgeUse {
   }
 };
 
-std::vector<EdgeUse> edge_uses(const std::vector<Triangle>& triangles) {
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const Index a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), t, a < b});
-    }
-  }
-  std::sort(uses.begin(), uses.end());
+// Every edge use, in the order of EdgeUse::operator<. Bucketed by the lower vertex
+// with a counting sort (filled in triangle order), then each short bucket sorted:
+// the global sort of 3F uses was most of reading a mesh's topology. \pre every
+// corner is below n_vertices.
+std::vector<EdgeUse> edge_uses(const std::vector<Triangle>& triangles, std::size_t n_vertices) {
+  const auto each_use = [&](auto&& visit) {
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const Index a = triangles[t][k], b = triangles[t][k == 2 ? 0 : k + 1];
+        visit(EdgeUse{std::min(a, b), std::max(a, b), t, a < b});
+      }
+  };
+  std::vector<std::size_t> next(n_vertices + 1, 0);  // bucket starts, then (after filling) ends
+  each_use([&](const EdgeUse& u) { ++next[u.lo + 1]; });
+  for (std::size_t v = 0; v < n_vertices; ++v) next[v + 1] += next[v];
+  std::vector<EdgeUse> uses(3 * triangles.size());
+  each_use([&](const EdgeUse& u) { uses[next[u.lo]++] = u; });
+  for (std::size_t v = 0; v < n_vertices; ++v) std::sort(uses.begin() + (v == 0 ? 0 : next[v - 1]), uses.begin() + next[v]);
   return uses;
 }
 
@@ -115,7 +123,7 @@ TopologyReport analyze_topology(const TriangleSoup& soup) {
   for (const Triangle& t : triangles) ++report.components[component_of[t[0]]].faces;
 
   // Edges: group the sorted uses of each undirected edge.
-  const std::vector<EdgeUse> uses = edge_uses(triangles);
+  const std::vector<EdgeUse> uses = edge_uses(triangles, n_vertices);
   DisjointSets corner_sets(3 * triangles.size());  // corners (t, k) joined across shared edges
   DisjointSets boundary_sets(n_vertices);
   std::vector<bool> on_boundary(n_vertices, false);
