@@ -15,6 +15,7 @@
 
 #include "experiments/bench/bench_support.h"
 #include "experiments/bench/bob_donut_map.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/io/read_mesh.h"
 #include "tests/brute_force_overlay.h"
 #include "validation/map_certificate.h"
@@ -71,6 +72,7 @@ void certify_tile_map(benchmark::State& state, int threads) { run(state, bob_don
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (int threads : {1, 2}) {
     const std::string suffix = "/threads:" + std::to_string(threads);

@@ -26,6 +26,7 @@
 #include "algorithms/geodesic/path_shortening.h"
 #include "algorithms/geodesic/shortest_path.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/mesh.h"
 
 namespace {
@@ -116,6 +117,7 @@ void steiner(benchmark::State& state, const std::string& file, int k, bool short
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const std::string& file : meshes) {
     benchmark::RegisterBenchmark(("cgal_exact/" + file).c_str(), exact, file)->Unit(benchmark::kMillisecond);

@@ -18,6 +18,7 @@
 #include "algorithms/partition/feature_input.h"
 #include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/support/process_memory.h"
 
 namespace {
 
@@ -59,6 +60,7 @@ void map_pair(benchmark::State& state, const Pair& pair, ism::MapMethod method) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   const std::vector<Pair> all = pairs();
   for (const Pair& pair : all) {

@@ -17,6 +17,7 @@
 #include "algorithms/partition/consistent_partition.h"
 #include "algorithms/partition/feature_input.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/read_mesh.h"
 #include "validation/partition_certificate.h"
@@ -92,6 +93,7 @@ void build(benchmark::State& state, const Pair& pair, bool filtered) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const Pair& pair : pairs)
     for (const bool filtered : {false, true})

@@ -13,6 +13,7 @@
 
 #include "experiments/bench/bench_support.h"
 #include "experiments/bench/bob_donut_map.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/io/map_file.h"
 #include "kernel/io/map_file_binary.h"
 #include "tests/brute_force_overlay.h"
@@ -69,6 +70,7 @@ void write_binary(benchmark::State& state, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   const std::vector<std::string> names{"bob_donut", "grid60_x_grid83"};
   for (const std::string& name : names) {

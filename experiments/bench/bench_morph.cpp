@@ -14,6 +14,7 @@
 #include "algorithms/morph/morph.h"
 #include "experiments/bench/bench_support.h"
 #include "experiments/bench/bob_donut_map.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/rounded_mean.h"
 
 namespace {
@@ -62,6 +63,7 @@ void rationals(benchmark::State& state) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   const std::vector<ism::Point_3> fast = positions(ism::place_position), exact = positions(rational_position);
   if (fast.size() != exact.size() || std::memcmp(fast.data(), exact.data(), fast.size() * sizeof(ism::Point_3)) != 0) {

@@ -34,6 +34,7 @@
 #include "experiments/bench/bench_support.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/io/write_mesh.h"
 
@@ -259,6 +260,7 @@ void cgal_read_arrangements_overlay(benchmark::State& state, const std::pair<std
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const auto& pair : pairs) {
     benchmark::RegisterBenchmark(("ism_overlay/" + label(pair)).c_str(), ism_overlay, pair)->Unit(benchmark::kMillisecond);

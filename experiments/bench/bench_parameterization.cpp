@@ -14,6 +14,7 @@
 
 #include "algorithms/parameterization/disk_map.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/io/read_mesh.h"
 
 namespace SMP = CGAL::Surface_mesh_parameterization;
@@ -66,6 +67,7 @@ void cgal_tutte(benchmark::State& state, const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const std::string& file : meshes) {
     benchmark::RegisterBenchmark(("cgal_tutte/" + file).c_str(), cgal_tutte, file)->Unit(benchmark::kMillisecond);

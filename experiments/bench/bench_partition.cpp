@@ -15,6 +15,7 @@
 #include "algorithms/partition/feature_input.h"
 #include "algorithms/pipeline/certified_partition.h"
 #include "experiments/bench/bench_support.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/io/read_mesh.h"
 
 namespace {
@@ -42,6 +43,7 @@ void partition(benchmark::State& state, bool longer) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   shared_dir = ism::bench::take_shared_dir(argc, argv, shared_dir);
   for (const bool longer : {false, true})
     benchmark::RegisterBenchmark(longer ? "partition/spot_381_21/longer" : "partition/spot_381_21/a_length", partition,

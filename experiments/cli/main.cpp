@@ -5,10 +5,12 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/cli/commands.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/error.h"
 #include "kernel/io/text_scanner.h"
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   CLI::App app{"ism: certified inter-surface maps between triangle meshes of the same topology"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "ism 0.1.0");

@@ -27,6 +27,7 @@
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/results.h"
 #include "experiments/runner/truth_error.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"
 #include "kernel/io/write_mesh.h"
@@ -337,6 +338,7 @@ int run(const RunOptions& o) {
 }  // namespace ism::experiments
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   CLI::App app{"ism_experiments: build, certify and measure maps for every pair of a manifest"};
   ism::experiments::RunOptions o;
   o.shared = ISM_SHARED_DIR;

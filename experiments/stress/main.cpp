@@ -21,6 +21,7 @@
 #include "experiments/stress/closest_point_truth.h"
 #include "experiments/stress/feature_choice.h"
 #include "experiments/stress/stress_copies.h"
+#include "experiments/support/process_memory.h"
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"
 #include "kernel/io/text_scanner.h"
@@ -170,6 +171,7 @@ int run(const Options& o) {
 }  // namespace ism::experiments
 
 int main(int argc, char** argv) {
+  ism::experiments::configure_process_memory();
   CLI::App app{"ism_stress: modified copies of meshes with ground truth, and a manifest that maps each to its original"};
   ism::experiments::Options o;
   o.shared = ISM_SHARED_DIR;
