@@ -1,7 +1,10 @@
 #include "algorithms/map/map_from_overlay.h"
 
 #include <algorithm>
+#include <future>
 #include <optional>
+#include <thread>
+#include <vector>
 
 #include "kernel/error.h"
 
@@ -203,20 +206,35 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   // The filtered path first (planar overlays); the exact one for every node whose
   // bounds prove nothing, and for sphere overlays.
   const bool filtered = builder.filtered_places() && domain == OverlayDomain::planar;
-  std::vector<BoundedPlace> bounded_a, bounded_b;
+  // A node's filtered place on one side depends on nothing else, so the two sides are
+  // computed at once for large overlays; the builder takes them in node order, so the
+  // map is the same either way.
+  std::vector<std::optional<MapPlace>> filtered_a, filtered_b;
   if (filtered) {
-    bounded_a = bounded_places(refine_a);
-    bounded_b = bounded_places(refine_b);
+    const auto places_on = [&](int side) {
+      const Mesh& mesh = side == 0 ? mesh_a : mesh_b;
+      const Refinement& refine = side == 0 ? refine_a : refine_b;
+      const std::vector<BoundedPlace> bounded = bounded_places(refine);
+      std::vector<std::optional<MapPlace>> out;
+      out.reserve(m.nodes.size());
+      for (const TessellationNode& node : m.nodes)
+        out.push_back(filtered_place(m, node, side, mesh, refine, bounded, side == 0 ? original_a : original_b));
+      return out;
+    };
+    if (m.nodes.size() >= (1u << 14) && std::thread::hardware_concurrency() > 1) {
+      std::future<std::vector<std::optional<MapPlace>>> on_b = std::async(std::launch::async, places_on, 1);
+      filtered_a = places_on(0);
+      filtered_b = on_b.get();
+    } else {
+      filtered_a = places_on(0);
+      filtered_b = places_on(1);
+    }
   }
-  for (const TessellationNode& node : m.nodes) {
-    if (filtered) {
-      const std::optional<MapPlace> a = filtered_place(m, node, 0, mesh_a, refine_a, bounded_a, original_a);
-      const std::optional<MapPlace> b = a ? filtered_place(m, node, 1, mesh_b, refine_b, bounded_b, original_b)
-                                          : std::nullopt;
-      if (a && b) {
-        index.push_back(builder.add_node(MapNode{*a, *b}));
-        continue;
-      }
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    const TessellationNode& node = m.nodes[n];
+    if (filtered && filtered_a[n] && filtered_b[n]) {
+      index.push_back(builder.add_node(MapNode{*filtered_a[n], *filtered_b[n]}));
+      continue;
     }
     const ExactSurfacePoint::InFace a =
         to_original(place_on_tessellated(m, node, 0, domain, mesh_a), mesh_a, refine_a, original_a);
