@@ -2,7 +2,9 @@
 
 #include <CGAL/Kernel/global_functions.h>
 #include <algorithm>
+#include <future>
 #include <queue>
+#include <thread>
 #include <type_traits>
 
 #include "algorithms/overlay/segment_trace.h"
@@ -121,8 +123,17 @@ class Builder {
       out_.sphere_a = e_[0]->points;
       out_.sphere_b = e_[1]->points;
     }
-    const Traces ta = trace_all(*e_[0], *e_[1]);
-    const Traces tb = trace_all(*e_[1], *e_[0]);
+    // A's edges through B and B's through A read only the two embeddings: traced at
+    // once when there is enough to trace (the same traces either way).
+    Traces ta, tb;
+    if (mesh(0).number_of_edges() + mesh(1).number_of_edges() >= (1u << 14) && std::thread::hardware_concurrency() > 1) {
+      std::future<Traces> traced_b = std::async(std::launch::async, [this] { return trace_all(*e_[1], *e_[0]); });
+      ta = trace_all(*e_[0], *e_[1]);
+      tb = traced_b.get();
+    } else {
+      ta = trace_all(*e_[0], *e_[1]);
+      tb = trace_all(*e_[1], *e_[0]);
+    }
     make_vertex_nodes(ta, tb);
     // Every traced piece adds at most one piece (shared ones only once): reserving the
     // sum never reallocates, and the part left unused is never touched.
@@ -354,17 +365,28 @@ class Builder {
     // without them; every half-piece leaves exactly one node).
     std::vector<int> quadrants;
     if constexpr (planar) quadrants.resize(2 * pieces_.size());
-    for (std::size_t v = 0; v < n; ++v) {
-      if constexpr (planar)
-        if (!out_.nodes[v].is_crossing())
-          for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) {
-            const auto d = direction(around[k]);
-            quadrants[around[k]] = direction_quadrant(*d.first, *d.second);
-          }
-      if (begin[v + 1] > begin[v]) {
-        sort_around(static_cast<std::uint32_t>(v), around.begin() + begin[v], around.begin() + begin[v + 1], quadrants);
+    // Each node touches only its own range of `around` and its own half-pieces'
+    // entries, so the nodes are ordered in two halves at once for large overlays.
+    const auto order_nodes = [&](std::size_t first_node, std::size_t last_node) {
+      for (std::size_t v = first_node; v < last_node; ++v) {
+        if constexpr (planar)
+          if (!out_.nodes[v].is_crossing())
+            for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) {
+              const auto d = direction(around[k]);
+              quadrants[around[k]] = direction_quadrant(*d.first, *d.second);
+            }
+        if (begin[v + 1] > begin[v]) {
+          sort_around(static_cast<std::uint32_t>(v), around.begin() + begin[v], around.begin() + begin[v + 1], quadrants);
+        }
+        for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) position[around[k]] = k;
       }
-      for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) position[around[k]] = k;
+    };
+    if (n >= (1u << 14) && std::thread::hardware_concurrency() > 1) {
+      std::future<void> second_half = std::async(std::launch::async, order_nodes, n / 2, n);
+      order_nodes(0, n / 2);
+      second_half.get();
+    } else {
+      order_nodes(0, n);
     }
     const auto head = [&](std::uint32_t hp) { return hp % 2 == 0 ? pieces_[hp / 2].to : pieces_[hp / 2].from; };
     std::vector<bool> used(2 * pieces_.size(), false);
