@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -45,7 +46,7 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
   return a < b ? (std::uint64_t(a) << 32 | b) : (std::uint64_t(b) << 32 | a);
 }
 
-// The first failure seen, with its element. Each pass keeps one per thread and per
+// The first failure seen, with its element. Each pass keeps one per part and per
 // kind, so the reported witness does not depend on the thread count.
 struct Witness {
   bool set = false;
@@ -242,15 +243,31 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const Int
   return edges;
 }
 
-// Runs body(begin, end, thread) over [0, n) in `threads` contiguous ranges.
-void parallel_ranges(std::size_t n, int threads, const std::function<void(std::size_t, std::size_t, int)>& body) {
-  if (threads <= 1 || n < 8192) {
-    body(0, n, 0);
+// Runs body(begin, end, part) over [0, n) cut into parts of `size` elements, handed
+// out in increasing order to `threads` threads (one when `work`, the elements the pass
+// touches, is too little to pay for a thread), each taking the next part when it has
+// finished its last: a thread slowed by other work (the partition's checks run beside
+// these passes) just takes fewer parts. Results kept per part and read in part order
+// do not depend on the thread count.
+struct Parts {
+  std::size_t n, size;
+  std::size_t count() const { return (n + size - 1) / size; }
+};
+void parallel_parts(Parts parts, int threads, std::size_t work,
+                    const std::function<void(std::size_t, std::size_t, std::size_t)>& body) {
+  const std::size_t count = parts.count();
+  std::atomic<std::size_t> next{0};
+  const auto run = [&] {
+    for (std::size_t p = next++; p < count; p = next++)
+      body(p * parts.size, std::min(parts.n, (p + 1) * parts.size), p);
+  };
+  if (threads <= 1 || work < 8192 || count < 2) {
+    run();
     return;
   }
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(body, n * t / threads, n * (t + 1) / threads, t);
-  body(0, n / threads, 0);
+  for (int t = 1; t < threads; ++t) pool.emplace_back(run);
+  run();
   for (std::thread& th : pool) th.join();
 }
 
@@ -267,7 +284,7 @@ void both(int threads, std::size_t work, const std::function<void()>& a, const s
   other.join();
 }
 
-// The first set witness in range order.
+// The first set witness in part order.
 Witness first_of(std::vector<Witness>& per_thread) {
   for (Witness& w : per_thread)
     if (w.set) return std::move(w);
@@ -315,7 +332,7 @@ class Certifier {
   // Per cell node (as cell_nodes): side_code of the edge to the next node in the
   // cell's face of A and of B; set by check_cells for the cells it checks.
   std::vector<std::uint8_t> side_code_a_, side_code_b_;
-  std::vector<Counts> counts_;         // per thread
+  Counts counts_;                      // summed over the parts of every pass
 };
 
 Witness Certifier::check_cell_structure() {
@@ -418,11 +435,13 @@ Witness Certifier::check_cells() {
   const std::size_t nc = map_.cell_count();
   side_code_a_.assign(map_.cell_nodes.size(), inner_edge);
   side_code_b_.assign(map_.cell_nodes.size(), inner_edge);
-  std::vector<Witness> located(threads_), hard(threads_), backward(threads_), one_sided(threads_);
-  parallel_ranges(nc, threads_, [&](std::size_t begin, std::size_t end, int thread) {
+  const Parts parts{nc, 2048};
+  std::vector<Witness> located(parts.count()), hard(parts.count()), backward(parts.count()), one_sided(parts.count());
+  std::vector<Counts> part_counts(parts.count());
+  parallel_parts(parts, threads_, nc, [&](std::size_t begin, std::size_t end, std::size_t part) {
     std::vector<Vec3> pa, pb;
-    Counts counts;  // local, so that the threads' counters share no cache line
-    for (std::size_t c = begin; c < end && !located[thread].set; ++c) {
+    Counts counts;  // local: the parts' counters are written once, at the end
+    for (std::size_t c = begin; c < end && !located[part].set; ++c) {
       if (!cell_on_[c]) continue;
       const std::uint32_t *first = map_.cell_nodes.data() + map_.cell_offsets[c],
                           *last = map_.cell_nodes.data() + map_.cell_offsets[c + 1];
@@ -434,22 +453,22 @@ Witness Certifier::check_cells() {
         const MapNode& node = map_.nodes[first[i]];
         const bool in_a = frame(node.on_a, (*a_.tris)[fa], fa, pa[i]);
         if (!in_a || !frame(node.on_b, (*b_.tris)[fb], fb, pb[i])) {
-          Witness& w = located[thread];
+          Witness& w = located[part];
           w = fail(MapCheck::vertex_location, "node " + std::to_string(first[i]) + " of cell " + std::to_string(c) +
                                                   " is not placed on the cell's " + (in_a ? b_.face_text(fb) : a_.face_text(fa)));
           w.cell = static_cast<long long>(c), w.node = first[i], w.face = in_a ? fb : fa;
           break;
         }
       }
-      if (located[thread].set || hard[thread].set) continue;
+      if (located[part].set || hard[part].set) continue;
       const std::uint32_t offset = map_.cell_offsets[c];
       for (std::size_t i = 0; i < k; ++i) {
         side_code_a_[offset + i] = side_code(pa[i], pa[(i + 1) % k]);
         side_code_b_[offset + i] = side_code(pb[i], pb[(i + 1) % k]);
       }
       if (k < 3) {
-        hard[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " has " + std::to_string(k) + " nodes");
-        hard[thread].cell = static_cast<long long>(c);
+        hard[part] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " has " + std::to_string(k) + " nodes");
+        hard[part].cell = static_cast<long long>(c);
         continue;
       }
       // Signs of the fan in each frame: zeros, negatives.
@@ -472,19 +491,19 @@ Witness Certifier::check_cells() {
         const bool degenerate = zero[0] + zero[1] > 0;
         const int in = zero[0] > 0 || (!degenerate && bad_a) ? 0 : 1;
         const MeshTables& mi = in == 0 ? a_ : b_;
-        hard[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " is " +
+        hard[part] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " is " +
                                                             (degenerate ? "degenerate" : "clockwise") + " in " +
                                                             mi.face_text(in == 0 ? fa : fb));
-        hard[thread].cell = static_cast<long long>(c), hard[thread].face = in == 0 ? fa : fb;
+        hard[part].cell = static_cast<long long>(c), hard[part].face = in == 0 ? fa : fb;
         continue;
       }
       const std::uint8_t* code = (s == 0 ? side_code_a_ : side_code_b_).data() + offset;
       bool found = false;
-      for (std::size_t i = 0; i < k && !found && !backward[thread].set; ++i) {
+      for (std::size_t i = 0; i < k && !found && !backward[part].set; ++i) {
         if (code[i] < backward_side) continue;
         const int side = code[i] - backward_side;
         const Triangle& t = (*m.tris)[f];
-        Witness& w = backward[thread];
+        Witness& w = backward[part];
         w = fail(MapCheck::edge_crossings, "cell " + std::to_string(c) + " runs backwards along edge {" +
                                                std::to_string(t[(side + 1) % 3]) + ", " + std::to_string(t[(side + 2) % 3]) +
                                                "} of " + m.name + ": the meshes disagree on the order of its crossings");
@@ -492,13 +511,14 @@ Witness Certifier::check_cells() {
         w.v0 = t[(side + 1) % 3], w.v1 = t[(side + 2) % 3];
         found = true;
       }
-      if (!found && !one_sided[thread].set) {
-        one_sided[thread] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " is not counterclockwise in " + m.face_text(f));
-        one_sided[thread].cell = static_cast<long long>(c), one_sided[thread].face = f;
+      if (!found && !one_sided[part].set) {
+        one_sided[part] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " is not counterclockwise in " + m.face_text(f));
+        one_sided[part].cell = static_cast<long long>(c), one_sided[part].face = f;
       }
     }
-    counts_[thread] += counts;
+    part_counts[part] += counts;
   });
+  for (const Counts& c : part_counts) counts_ += c;
   for (std::vector<Witness>* kind : {&located, &hard, &backward, &one_sided}) {
     Witness w = first_of(*kind);
     if (w.set) return w;
@@ -511,13 +531,18 @@ Witness Certifier::check_cells() {
 Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
   const std::size_t nf = m.tris->size();
   m.side_segments.assign(3 * nf, 0);
-  std::vector<Witness> found(threads_);
-  parallel_ranges(nf, threads_, [&](std::size_t begin, std::size_t end, int thread) {
+  // Parts of about 2048 cells (a face of a tile map holds tens of cells, of an
+  // identity map one).
+  const std::size_t cells = m.face_cells.size();
+  const Parts parts{nf, std::max<std::size_t>(16, nf * 2048 / std::max<std::size_t>(1, cells))};
+  std::vector<Witness> found(parts.count());
+  std::vector<Counts> part_counts(parts.count());
+  parallel_parts(parts, threads_, cells, [&](std::size_t begin, std::size_t end, std::size_t part) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> inner;  // edge key, cell * 2 + (from > to)
     std::vector<std::array<std::uint32_t, 4>> segments;           // side, from, to, cell
     const std::vector<std::uint8_t>& side_codes = on_a ? side_code_a_ : side_code_b_;
-    Counts counts;  // local, so that the threads' counters share no cache line
-    Witness& w = found[thread];
+    Counts counts;  // local: the parts' counters are written once, at the end
+    Witness& w = found[part];
     for (std::size_t f = begin; f < end && !w.set; ++f) {
       if (!m.face_on[f]) continue;
       const Triangle& t = (*m.tris)[f];
@@ -605,8 +630,9 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
       }
       if (!w.set) ++counts.tiled;
     }
-    counts_[thread] += counts;
+    part_counts[part] += counts;
   });
+  for (const Counts& c : part_counts) counts_ += c;
   return first_of(found);
 }
 
@@ -650,14 +676,12 @@ Witness Certifier::check_boundaries() {
 }
 
 Witness Certifier::run(MapCertificate& out) {
-  counts_.assign(threads_, Counts{});
+  counts_ = Counts{};
   Witness w = run_checks(out);
-  for (const Counts& c : counts_) {
-    out.fan_triangles += c.fan;
-    out.interior_edges_paired += c.paired;
-    out.boundary_segments += c.segments;
-    out.faces_tiled += c.tiled;
-  }
+  out.fan_triangles += counts_.fan;
+  out.interior_edges_paired += counts_.paired;
+  out.boundary_segments += counts_.segments;
+  out.faces_tiled += counts_.tiled;
   return w;
 }
 
