@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <exception>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -243,54 +244,174 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const Int
   return edges;
 }
 
+// A small open-addressing table from 64-bit keys to a 32-bit value and a count, for
+// one face's cell edges at a time: sized to the face and emptied slot by slot, so a
+// face costs its own size, not the table's. Keys are never ~0 (nodes are below 2^32 - 1).
+class FaceTable {
+ public:
+  struct Entry {
+    std::uint32_t value = 0, count = 0;
+  };
+  void reset(std::size_t n) {
+    for (const std::size_t slot : used_) keys_[slot] = empty;
+    used_.clear();
+    std::size_t capacity = 16;
+    while (capacity < 2 * n) capacity *= 2;
+    if (keys_.size() < capacity) {
+      keys_.assign(capacity, empty);
+      entries_.resize(capacity);
+    }
+    mask_ = capacity - 1;
+  }
+  // The entry of `key`, made {value, 0} if new.
+  Entry& at(std::uint64_t key, std::uint32_t value) {
+    std::size_t slot = start(key);
+    while (keys_[slot] != empty && keys_[slot] != key) slot = (slot + 1) & mask_;
+    if (keys_[slot] == empty) {
+      keys_[slot] = key;
+      entries_[slot] = {value, 0};
+      used_.push_back(slot);
+    }
+    return entries_[slot];
+  }
+  const Entry* find(std::uint64_t key) const {
+    for (std::size_t slot = start(key); keys_[slot] != empty; slot = (slot + 1) & mask_)
+      if (keys_[slot] == key) return &entries_[slot];
+    return nullptr;
+  }
+
+ private:
+  static constexpr std::uint64_t empty = ~std::uint64_t(0);
+  std::size_t start(std::uint64_t key) const { return std::size_t((key * 0x9e3779b97f4a7c15ull) >> 40) & mask_; }
+  std::vector<std::uint64_t> keys_;
+  std::vector<Entry> entries_;
+  std::vector<std::size_t> used_;
+  std::size_t mask_ = 0;
+};
+
+// Whether a face's inner cell edges (key, cell * 2 + way) pair up: every key exactly
+// twice, from two different cells running opposite ways. When it says no, the tiling
+// sorts them and reports the first unpaired key, the witness it always reported.
+bool inner_edges_paired(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& inner, FaceTable& table) {
+  table.reset(inner.size());
+  std::size_t pairs = 0;
+  for (const auto& [key, value] : inner) {
+    FaceTable::Entry& e = table.at(key, value);
+    if (e.count++ == 0) continue;
+    if (e.count != 2 || (e.value & 1) == (value & 1) || e.value / 2 == value / 2) return false;
+    ++pairs;
+  }
+  return 2 * pairs == inner.size();  // no key more than twice, so every key twice
+}
+
+// Whether the side segments (side, from, to, cell) chain each side of a face with
+// corners `start` -> `stop` once: distinct starts, every side walked from its first
+// corner to its last through segments that all get used. Sets steps per side. When
+// it says no, the tiling sorts them and reports its witness as before.
+bool sides_chained(const std::vector<std::array<std::uint32_t, 4>>& segments, const std::array<std::uint32_t, 3>& start,
+                   const std::array<std::uint32_t, 3>& stop, FaceTable& table, std::array<std::uint32_t, 3>& steps) {
+  table.reset(segments.size());
+  std::array<std::uint32_t, 3> on_side{0, 0, 0};
+  for (const auto& g : segments) {
+    FaceTable::Entry& e = table.at(std::uint64_t(g[0]) << 32 | g[1], g[2]);
+    if (e.count++ != 0) return false;
+    ++on_side[g[0]];
+  }
+  for (std::uint32_t side = 0; side < 3; ++side) {
+    // Segments run strictly forward along their side (checked when they were
+    // gathered), so the walk ends.
+    std::uint32_t at = start[side];
+    steps[side] = 0;
+    while (at != stop[side]) {
+      const FaceTable::Entry* e = table.find(std::uint64_t(side) << 32 | at);
+      if (!e) return false;
+      at = e->value;
+      ++steps[side];
+    }
+    if (steps[side] != on_side[side]) return false;
+  }
+  return true;
+}
+
 // Runs body(begin, end, part) over [0, n) cut into parts of `size` elements, handed
 // out in increasing order to `threads` threads (one when `work`, the elements the pass
 // touches, is too little to pay for a thread), each taking the next part when it has
 // finished its last: a thread slowed by other work (the partition's checks run beside
 // these passes) just takes fewer parts. Results kept per part and read in part order
-// do not depend on the thread count.
+// do not depend on the thread count. body returns true when its part found a failure
+// that decides the pass; parts after the first such part are then skipped (their
+// results could not come first). An exception from any part is rethrown here, after
+// every thread has stopped.
 struct Parts {
   std::size_t n, size;
   std::size_t count() const { return (n + size - 1) / size; }
 };
 void parallel_parts(Parts parts, int threads, std::size_t work,
-                    const std::function<void(std::size_t, std::size_t, std::size_t)>& body) {
+                    const std::function<bool(std::size_t, std::size_t, std::size_t)>& body) {
   const std::size_t count = parts.count();
-  std::atomic<std::size_t> next{0};
-  const auto run = [&] {
-    for (std::size_t p = next++; p < count; p = next++)
-      body(p * parts.size, std::min(parts.n, (p + 1) * parts.size), p);
+  std::atomic<std::size_t> next{0}, first_decided{count};
+  std::vector<std::exception_ptr> errors(std::size_t(std::max(1, threads)));
+  const auto run = [&](std::size_t worker) {
+    try {
+      for (std::size_t p = next++; p < count && p < first_decided.load(); p = next++)
+        if (body(p * parts.size, std::min(parts.n, (p + 1) * parts.size), p)) {
+          std::size_t seen = first_decided.load();
+          while (p < seen && !first_decided.compare_exchange_weak(seen, p)) {
+          }
+        }
+    } catch (...) {
+      errors[worker] = std::current_exception();
+      first_decided = 0;  // stop the others soon
+    }
   };
   if (threads <= 1 || work < 8192 || count < 2) {
-    run();
-    return;
+    run(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(run, std::size_t(t));
+    run(0);
+    for (std::thread& th : pool) th.join();
   }
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(run);
-  run();
-  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 // Runs a and b, at once when threads >= 2 and there is enough work to pay for a thread
-// (`work`: elements the two passes touch; small maps are certified in loops).
+// (`work`: elements the two passes touch; small maps are certified in loops). An
+// exception from b is rethrown here after both have finished (a's first).
 void both(int threads, std::size_t work, const std::function<void()>& a, const std::function<void()>& b) {
   if (threads <= 1 || work < 8192) {
     a();
     b();
     return;
   }
-  std::thread other(b);
-  a();
+  std::exception_ptr from_b;
+  std::thread other([&] {
+    try {
+      b();
+    } catch (...) {
+      from_b = std::current_exception();
+    }
+  });
+  try {
+    a();
+  } catch (...) {
+    other.join();
+    throw;
+  }
   other.join();
+  if (from_b) std::rethrow_exception(from_b);
 }
 
 // The first set witness in part order.
-Witness first_of(std::vector<Witness>& per_thread) {
-  for (Witness& w : per_thread)
+Witness first_of(std::vector<Witness>& per_part) {
+  for (Witness& w : per_part)
     if (w.set) return std::move(w);
   return {};
 }
 
+// What the passes checked. Of a map that does not certify they count the parts that
+// were checked before the pass was decided, which may depend on the thread count.
 struct Counts {
   std::size_t fan = 0, paired = 0, segments = 0, tiled = 0;
   Counts& operator+=(const Counts& o) {
@@ -330,7 +451,8 @@ class Certifier {
   const std::vector<std::uint32_t>& faces_a_;
   std::vector<std::uint8_t> cell_on_;  // cells to check (all unless local)
   // Per cell node (as cell_nodes): side_code of the edge to the next node in the
-  // cell's face of A and of B; set by check_cells for the cells it checks.
+  // cell's face of A and of B; set by check_cells for the cells it checks, and
+  // complete only when check_cells found no failure (the tiling runs only then).
   std::vector<std::uint8_t> side_code_a_, side_code_b_;
   Counts counts_;                      // summed over the parts of every pass
 };
@@ -340,6 +462,8 @@ Witness Certifier::check_cell_structure() {
   if (map_.cell_face_b.size() != nc || map_.cell_offsets.size() != nc + 1 || map_.cell_offsets[0] != 0 ||
       map_.cell_offsets[nc] != map_.cell_nodes.size())
     return fail(MapCheck::meshes, "the cell arrays have inconsistent sizes");
+  // The checks index a cell's edges as cell * 2 + way in 32 bits.
+  if (nc >= (std::size_t(1) << 31)) return fail(MapCheck::meshes, "more than 2^31 - 1 cells");
   for (std::size_t c = 0; c < nc; ++c) {
     if (map_.cell_offsets[c + 1] < map_.cell_offsets[c]) return fail(MapCheck::meshes, "cell offsets decrease");
     if (map_.cell_face_a[c] >= a_.tris->size() || map_.cell_face_b[c] >= b_.tris->size()) {
@@ -517,6 +641,7 @@ Witness Certifier::check_cells() {
       }
     }
     part_counts[part] += counts;
+    return located[part].set;  // the kind that comes first: later parts cannot matter
   });
   for (const Counts& c : part_counts) counts_ += c;
   for (std::vector<Witness>* kind : {&located, &hard, &backward, &one_sided}) {
@@ -540,6 +665,7 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
   parallel_parts(parts, threads_, cells, [&](std::size_t begin, std::size_t end, std::size_t part) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> inner;  // edge key, cell * 2 + (from > to)
     std::vector<std::array<std::uint32_t, 4>> segments;           // side, from, to, cell
+    FaceTable table;
     const std::vector<std::uint8_t>& side_codes = on_a ? side_code_a_ : side_code_b_;
     Counts counts;  // local: the parts' counters are written once, at the end
     Witness& w = found[part];
@@ -576,6 +702,10 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
         if (w.set) break;
       }
       if (w.set) break;
+      if (inner_edges_paired(inner, table)) {
+        counts.paired += inner.size() / 2;
+        inner.clear();
+      }
       std::sort(inner.begin(), inner.end());
       for (std::size_t i = 0; i < inner.size() && !w.set;) {
         std::size_t j = i + 1;
@@ -594,7 +724,19 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
         i = j;
       }
       if (w.set) break;
-      // Sides: sort by (side, from), unique starts, walk corner k+1 -> corner k+2.
+      // Sides: unique starts, each walked from corner k+1 to corner k+2.
+      std::array<std::uint32_t, 3> start, stop, steps;
+      for (std::uint32_t side = 0; side < 3; ++side)
+        start[side] = m.vertex_node[t[(side + 1) % 3]], stop[side] = m.vertex_node[t[(side + 2) % 3]];
+      if (sides_chained(segments, start, stop, table, steps)) {
+        for (std::uint32_t side = 0; side < 3; ++side) {
+          m.side_segments[3 * f + side] = steps[side];
+          counts.segments += steps[side];
+        }
+        ++counts.tiled;
+        continue;
+      }
+      // The witness, in the order the sorted segments give it.
       std::sort(segments.begin(), segments.end());
       for (std::size_t i = 1; i < segments.size() && !w.set; ++i) {
         if (segments[i][0] == segments[i - 1][0] && segments[i][1] == segments[i - 1][1]) {
@@ -631,6 +773,7 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
       if (!w.set) ++counts.tiled;
     }
     part_counts[part] += counts;
+    return w.set;
   });
   for (const Counts& c : part_counts) counts_ += c;
   return first_of(found);
