@@ -7,8 +7,9 @@
 
 namespace ism::experiments {
 
-// Keeps freed memory in the heap and backs the heap's first 256 MiB with transparent
-// huge pages where the kernel offers them on request (process_memory.cpp says why).
+// Keeps freed memory in the heap and backs most of the heap's first 256 MiB with
+// transparent huge pages where the kernel offers them on request (process_memory.cpp
+// says why).
 // Call once, first thing in main; does nothing off glibc.
 void configure_process_memory();
 
