@@ -63,6 +63,23 @@ ExactSurfacePoint::InFace place_on_tessellated(const MutualTessellation& m, cons
   throw PreconditionError("add_overlay: unknown place kind");
 }
 
+// Which corner of its face_at face a vertex is (the place of a vertex of an identity
+// refinement: weight 1 there).
+std::pair<Face_index, int> vertex_corner(const Mesh& mesh, Vertex_index v) {
+  const Face_index f = face_at(mesh, v);
+  const auto c = face_corners(f, mesh);
+  return {f, c[0] == v ? 0 : c[1] == v ? 1 : 2};
+}
+
+// The place of tessellated vertex v in the original mesh.
+ExactSurfacePoint::InFace refined_vertex_place(const Refinement& refine, const Mesh& mesh, Vertex_index v) {
+  if (!refine.identity) return refine.vertex_place.at(v.idx());
+  const auto [f, k] = vertex_corner(mesh, v);
+  ExactSurfacePoint::InFace place{f, {0, 0, 0}};
+  place.weights[k] = 1;
+  return place;
+}
+
 // Carries a place of a tessellated mesh to its original mesh.
 ExactSurfacePoint::InFace to_original(const ExactSurfacePoint::InFace& place, const Mesh& mesh,
                                       const Refinement& refine, const std::vector<Triangle>& original_triangles) {
@@ -70,7 +87,7 @@ ExactSurfacePoint::InFace to_original(const ExactSurfacePoint::InFace& place, co
   const auto corners = face_corners(place.face, mesh);
   for (int i = 0; i < 3; ++i)
     if (CGAL::sign(place.weights[i]) != 0)
-      add_scaled(out, refine.vertex_place.at(corners[i].idx()), place.weights[i], original_triangles);
+      add_scaled(out, refined_vertex_place(refine, mesh, corners[i]), place.weights[i], original_triangles);
   return out;
 }
 
@@ -80,8 +97,18 @@ struct BoundedPlace {
   std::array<BoundedReal, 3> weights;
 };
 
-std::vector<BoundedPlace> bounded_places(const Refinement& refine) {
+std::vector<BoundedPlace> bounded_places(const Refinement& refine, const Mesh& mesh) {
   std::vector<BoundedPlace> out;
+  if (refine.identity) {
+    out.reserve(mesh.number_of_vertices());
+    for (Vertex_index v : mesh.vertices()) {
+      const auto [f, k] = vertex_corner(mesh, v);
+      BoundedPlace p{static_cast<std::uint32_t>(f.idx()), {BoundedReal::exact(0.0), BoundedReal::exact(0.0), BoundedReal::exact(0.0)}};
+      p.weights[k] = BoundedReal::exact(1.0);
+      out.push_back(p);
+    }
+    return out;
+  }
   out.reserve(refine.vertex_place.size());
   for (const ExactSurfacePoint::InFace& p : refine.vertex_place)
     out.push_back({static_cast<std::uint32_t>(p.face.idx()),
@@ -183,15 +210,8 @@ ExactSurfacePoint::InFace exact_place(const SurfacePoint& point, const Mesh& mes
 
 Refinement identity_refinement(const Mesh& mesh) {
   Refinement out;
-  out.vertex_place.reserve(mesh.number_of_vertices());
-  for (Vertex_index v : mesh.vertices()) {
-    const Face_index f = face_at(mesh, v);
-    const auto c = face_corners(f, mesh);
-    ExactSurfacePoint::InFace place{f, {0, 0, 0}};
-    for (int k = 0; k < 3; ++k)
-      if (c[k] == v) place.weights[k] = 1;
-    out.vertex_place.push_back(place);
-  }
+  out.identity = true;
+  out.face_original.reserve(mesh.number_of_faces());
   for (Face_index f : mesh.faces()) out.face_original.push_back(static_cast<std::uint32_t>(f.idx()));
   return out;
 }
@@ -214,7 +234,7 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
     const auto places_on = [&](int side) {
       const Mesh& mesh = side == 0 ? mesh_a : mesh_b;
       const Refinement& refine = side == 0 ? refine_a : refine_b;
-      const std::vector<BoundedPlace> bounded = bounded_places(refine);
+      const std::vector<BoundedPlace> bounded = bounded_places(refine, mesh);
       std::vector<std::optional<MapPlace>> out;
       out.reserve(m.nodes.size());
       for (const TessellationNode& node : m.nodes)

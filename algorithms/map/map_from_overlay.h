@@ -19,10 +19,13 @@ ExactSurfacePoint::InFace exact_place(const SurfacePoint& point, const Mesh& mes
 
 // How a tessellated mesh sits in an original mesh: each of its vertices as an exact
 // place of the original, and each of its faces inside one original face. The identity
-// refinement of a mesh is `identity_refinement(mesh)`.
+// refinement of a mesh is `identity_refinement(mesh)`: it lists no vertex places (a
+// vertex is itself, its place read off the mesh when needed, so the common case of
+// a whole-mesh overlay builds no rationals per vertex).
 struct Refinement {
-  std::vector<ExactSurfacePoint::InFace> vertex_place;  // per tessellated vertex
+  std::vector<ExactSurfacePoint::InFace> vertex_place;  // per tessellated vertex; empty when identity
   std::vector<std::uint32_t> face_original;  // per tessellated face
+  bool identity = false;
 };
 
 Refinement identity_refinement(const Mesh& mesh);
