@@ -1005,9 +1005,16 @@ Witness Certifier::check_partition(MapCertificate& out) {
   };
   for (std::uint32_t q : part.cell_patch)
     if (q >= part.patches) return bad("a cell names patch " + std::to_string(q) + ", out of range");
+  // Which entries of `edges` lie on a path: each path edge looked up once, instead of
+  // every shared cell edge looked up among the path edges.
+  std::vector<std::uint8_t> on_path(edges.size(), 0);
+  for (const std::uint64_t key : path_edges)
+    for (auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key, std::uint32_t(0)));
+         it != edges.end() && it->first == key; ++it)
+      on_path[std::size_t(it - edges.begin())] = 1;
   for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
     if (edges[i].first != edges[i + 1].first) continue;
-    if (std::binary_search(path_edges.begin(), path_edges.end(), edges[i].first)) continue;
+    if (on_path[i]) continue;
     const std::uint32_t c0 = edges[i].second / 2, c1 = edges[i + 1].second / 2;
     if (part.cell_patch[c0] != part.cell_patch[c1]) {
       Witness w = bad("cells " + std::to_string(c0) + " and " + std::to_string(c1) + " are in different patches across an edge on no path");
