@@ -1,12 +1,11 @@
 #include "algorithms/map/map_from_overlay.h"
 
 #include <algorithm>
-#include <future>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "kernel/error.h"
+#include "kernel/run_both.h"
 
 namespace ism {
 namespace {
@@ -241,14 +240,7 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
         out.push_back(filtered_place(m, node, side, mesh, refine, bounded, side == 0 ? original_a : original_b));
       return out;
     };
-    if (m.nodes.size() >= (1u << 14) && std::thread::hardware_concurrency() > 1) {
-      std::future<std::vector<std::optional<MapPlace>>> on_b = std::async(std::launch::async, places_on, 1);
-      filtered_a = places_on(0);
-      filtered_b = on_b.get();
-    } else {
-      filtered_a = places_on(0);
-      filtered_b = places_on(1);
-    }
+    run_both(m.nodes.size(), [&] { filtered_a = places_on(0); }, [&] { filtered_b = places_on(1); });
   }
   for (std::size_t n = 0; n < m.nodes.size(); ++n) {
     const TessellationNode& node = m.nodes[n];

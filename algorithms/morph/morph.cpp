@@ -1,10 +1,8 @@
 #include "algorithms/morph/morph.h"
 
-#include <future>
-#include <thread>
-
 #include "kernel/error.h"
 #include "kernel/rounded_mean.h"
+#include "kernel/run_both.h"
 
 namespace ism {
 
@@ -25,17 +23,16 @@ MorphMesh morph_mesh(const InterSurfaceMap& map) {
   MorphMesh out;
   // The two shapes are independent (each node's point on one mesh), so B's is rounded
   // on a second thread when there is enough of it: every point is the same either way.
-  const auto shape_b = [&] {
-    out.on_b.reserve(map.nodes.size());
-    for (const MapNode& node : map.nodes) out.on_b.push_back(place_position(node.on_b, map.mesh_b));
-  };
-  std::future<void> other;  // carries an out-of-range id's exception back here
-  if (map.nodes.size() >= (1u << 14) && std::thread::hardware_concurrency() > 1)
-    other = std::async(std::launch::async, shape_b);
-  out.on_a.reserve(map.nodes.size());
-  for (const MapNode& node : map.nodes) out.on_a.push_back(place_position(node.on_a, map.mesh_a));
-  if (other.valid()) other.get();
-  else shape_b();
+  run_both(
+      map.nodes.size(),
+      [&] {
+        out.on_a.reserve(map.nodes.size());
+        for (const MapNode& node : map.nodes) out.on_a.push_back(place_position(node.on_a, map.mesh_a));
+      },
+      [&] {
+        out.on_b.reserve(map.nodes.size());
+        for (const MapNode& node : map.nodes) out.on_b.push_back(place_position(node.on_b, map.mesh_b));
+      });
   for (std::size_t c = 0; c < map.cell_count(); ++c) {
     const std::uint32_t begin = map.cell_offsets[c], end = map.cell_offsets[c + 1];
     for (std::uint32_t k = begin + 1; k + 1 < end; ++k)

@@ -2,15 +2,14 @@
 
 #include <CGAL/Kernel/global_functions.h>
 #include <algorithm>
-#include <future>
 #include <queue>
-#include <thread>
 #include <type_traits>
 
 #include "algorithms/overlay/segment_trace.h"
 #include "kernel/error.h"
 #include "kernel/key_index_map.h"
 #include "kernel/predicates.h"
+#include "kernel/run_both.h"
 
 namespace ism {
 namespace {
@@ -126,14 +125,9 @@ class Builder {
     // A's edges through B and B's through A read only the two embeddings: traced at
     // once when there is enough to trace (the same traces either way).
     Traces ta, tb;
-    if (mesh(0).number_of_edges() + mesh(1).number_of_edges() >= (1u << 14) && std::thread::hardware_concurrency() > 1) {
-      std::future<Traces> traced_b = std::async(std::launch::async, [this] { return trace_all(*e_[1], *e_[0]); });
-      ta = trace_all(*e_[0], *e_[1]);
-      tb = traced_b.get();
-    } else {
-      ta = trace_all(*e_[0], *e_[1]);
-      tb = trace_all(*e_[1], *e_[0]);
-    }
+    run_both(
+        mesh(0).number_of_edges() + mesh(1).number_of_edges(), [&] { ta = trace_all(*e_[0], *e_[1]); },
+        [&] { tb = trace_all(*e_[1], *e_[0]); });
     make_vertex_nodes(ta, tb);
     // Every traced piece adds at most one piece (shared ones only once): reserving the
     // sum never reallocates, and the part left unused is never touched.
@@ -381,13 +375,7 @@ class Builder {
         for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) position[around[k]] = k;
       }
     };
-    if (n >= (1u << 14) && std::thread::hardware_concurrency() > 1) {
-      std::future<void> second_half = std::async(std::launch::async, order_nodes, n / 2, n);
-      order_nodes(0, n / 2);
-      second_half.get();
-    } else {
-      order_nodes(0, n);
-    }
+    run_both(n, [&] { order_nodes(0, n / 2); }, [&] { order_nodes(n / 2, n); });
     const auto head = [&](std::uint32_t hp) { return hp % 2 == 0 ? pieces_[hp / 2].to : pieces_[hp / 2].from; };
     std::vector<bool> used(2 * pieces_.size(), false);
     // Euler: about E - V + 1 cells. Each cell's nodes are gathered in one scratch

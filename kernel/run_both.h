@@ -1,0 +1,31 @@
+// Two independent pieces of work at once: b on a second thread when there is enough
+// work (`work` elements, at least 16 K) and the machine has more than one core,
+// otherwise a then b. Returns when both are done; an exception from either reaches the
+// caller (a's when both throw). For pieces whose results are put together in a fixed
+// order afterwards, so that the output is the same either way.
+#pragma once
+
+#include <cstddef>
+#include <future>
+#include <thread>
+#include <utility>
+
+namespace ism {
+
+inline bool worth_a_second_thread(std::size_t work) {
+  return work >= (std::size_t(1) << 14) && std::thread::hardware_concurrency() > 1;
+}
+
+template <class A, class B>
+void run_both(std::size_t work, A&& a, B&& b) {
+  if (!worth_a_second_thread(work)) {
+    a();
+    b();
+    return;
+  }
+  std::future<void> second = std::async(std::launch::async, std::forward<B>(b));
+  a();  // when a throws, `second` waits for b as it is destroyed
+  second.get();
+}
+
+}  // namespace ism
