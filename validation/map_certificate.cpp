@@ -702,6 +702,8 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
         if (w.set) break;
       }
       if (w.set) break;
+      // Inner edges: paired through the table; sorted and walked only when it finds a
+      // fault, for the witness in key order.
       if (inner_edges_paired(inner, table)) {
         counts.paired += inner.size() / 2;
         inner.clear();
