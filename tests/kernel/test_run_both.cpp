@@ -1,0 +1,55 @@
+// run_both: both pieces run (on two threads when there is enough work), their results
+// are those of running them one after the other, and an exception from either piece
+// reaches the caller instead of terminating the process.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <numeric>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "kernel/run_both.h"
+
+namespace ism {
+
+TEST_CASE("run_both runs both pieces and gives the sequential result", "[kernel][run_both]") {
+  for (const std::size_t work : {std::size_t(10), std::size_t(1) << 20}) {
+    std::vector<long long> a(1000), b(1000);
+    run_both(
+        work, [&] { std::iota(a.begin(), a.end(), 0LL); }, [&] { std::iota(b.begin(), b.end(), 7LL); });
+    CHECK(a.front() == 0);
+    CHECK(a.back() == 999);
+    CHECK(b.front() == 7);
+    CHECK(b.back() == 1006);
+  }
+}
+
+TEST_CASE("run_both uses a second thread only for enough work on a machine with two cores", "[kernel][run_both]") {
+  CHECK_FALSE(worth_a_second_thread(100));
+  CHECK(worth_a_second_thread(std::size_t(1) << 20) == (std::thread::hardware_concurrency() > 1));
+  std::thread::id a_id, b_id;
+  run_both(
+      100, [&] { a_id = std::this_thread::get_id(); }, [&] { b_id = std::this_thread::get_id(); });
+  CHECK(a_id == std::this_thread::get_id());
+  CHECK(b_id == std::this_thread::get_id());  // too little work: one after the other
+}
+
+TEST_CASE("run_both carries either piece's exception to the caller", "[kernel][run_both]") {
+  for (const std::size_t work : {std::size_t(10), std::size_t(1) << 20}) {
+    std::atomic<bool> other_ran{false};
+    CHECK_THROWS_WITH(run_both(
+                          work, [&] { other_ran = true; }, [] { throw std::runtime_error("from b"); }),
+                      "from b");
+    CHECK(other_ran);
+    CHECK_THROWS_WITH(run_both(
+                          work, [] { throw std::runtime_error("from a"); }, [&] { other_ran = true; }),
+                      "from a");
+    // Both throw: a's exception, after b has finished.
+    CHECK_THROWS_WITH(run_both(
+                          work, [] { throw std::runtime_error("a"); }, [] { throw std::runtime_error("b"); }),
+                      "a");
+  }
+}
+
+}  // namespace ism
