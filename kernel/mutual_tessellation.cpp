@@ -114,23 +114,28 @@ std::pair<Exact_rational, Exact_rational> exact_position(const MutualTessellatio
   return {Q(a0.x()) + t * (Q(a1.x()) - Q(a0.x())), Q(a0.y()) + t * (Q(a1.y()) - Q(a0.y()))};
 }
 
-std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
-                                                const Point_2& point) {
-  if (place.kind != MeshPlace::Kind::face) throw PreconditionError("exact_face_weights: the place is not a face");
+// A planar point's barycentric weights in a face of `side`, as ratios of determinants
+// evaluated by `det` (exact rationals or bounded double-doubles: the same expression).
+template <class Det>
+auto planar_face_weights(const MutualTessellation& m, const MeshPlace& place, int side, const Point_2& point, Det det,
+                         const char* caller) {
+  if (place.kind != MeshPlace::Kind::face) throw PreconditionError(std::string(caller) + ": the place is not a face");
   const std::vector<Point_2>& uv = uv_of(m, side);
   const Point_2 &p0 = uv[place.corners[0]], &p1 = uv[place.corners[1]], &p2 = uv[place.corners[2]];
-  const Q whole = det(p0, p1, p2);
-  return {det(p1, p2, point) / whole, det(p2, p0, point) / whole, det(p0, p1, point) / whole};
+  using Weight = decltype(det(p0, p1, p2));
+  const Weight whole = det(p0, p1, p2);
+  return std::array<Weight, 3>{det(p1, p2, point) / whole, det(p2, p0, point) / whole,
+                                        det(p0, p1, point) / whole};
+}
+
+std::array<Exact_rational, 3> exact_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
+                                                const Point_2& point) {
+  return planar_face_weights(m, place, side, point, det, "exact_face_weights");
 }
 
 std::array<BoundedReal, 3> bounded_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
                                                 const Point_2& point) {
-  if (place.kind != MeshPlace::Kind::face) throw PreconditionError("bounded_face_weights: the place is not a face");
-  const std::vector<Point_2>& uv = uv_of(m, side);
-  const Point_2 &p0 = uv[place.corners[0]], &p1 = uv[place.corners[1]], &p2 = uv[place.corners[2]];
-  const BoundedReal whole = bounded_det_2(p0, p1, p2);
-  return {bounded_det_2(p1, p2, point) / whole, bounded_det_2(p2, p0, point) / whole,
-          bounded_det_2(p0, p1, point) / whole};
+  return planar_face_weights(m, place, side, point, bounded_det_2, "bounded_face_weights");
 }
 
 std::array<Exact_rational, 3> exact_sphere_face_weights(const MutualTessellation& m, const MeshPlace& place, int side,
