@@ -71,11 +71,7 @@ class MapBuilder {
   // Room for this many nodes, cells and cell corners without growing.
   void reserve(std::size_t nodes, std::size_t cells, std::size_t corners);
 
-  // Whether add_overlay may take the filtered path (rounded_canonical_place) before the
-  // exact one; on by default, off to compare the two. Nodes given to each entry are
-  // counted (nodes_filtered: given rounded).
-  void set_filtered_places(bool on) { filtered_places_ = on; }
-  bool filtered_places() const { return filtered_places_; }
+  // Nodes given to each entry (nodes_filtered: given rounded).
   std::size_t nodes_filtered() const { return nodes_filtered_; }
   std::size_t nodes_exact() const { return nodes_exact_; }
 
@@ -114,7 +110,6 @@ class MapBuilder {
   std::vector<std::uint32_t> next_same_hash_;
   std::vector<std::uint32_t> cell_tags_;
   std::size_t centroid_splits_ = 0;
-  bool filtered_places_ = true;
   std::size_t nodes_filtered_ = 0, nodes_exact_ = 0;
 };
 

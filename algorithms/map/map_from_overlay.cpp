@@ -102,7 +102,7 @@ std::vector<BoundedPlace> bounded_places(const Refinement& refine, const Mesh& m
     out.reserve(mesh.number_of_vertices());
     for (Vertex_index v : mesh.vertices()) {
       const auto [f, k] = vertex_corner(mesh, v);
-      BoundedPlace p{static_cast<std::uint32_t>(f.idx()), {BoundedReal::exact(0.0), BoundedReal::exact(0.0), BoundedReal::exact(0.0)}};
+      BoundedPlace p{static_cast<std::uint32_t>(f.idx()), {}};  // exact zeros
       p.weights[k] = BoundedReal::exact(1.0);
       out.push_back(p);
     }
@@ -217,19 +217,19 @@ Refinement identity_refinement(const Mesh& mesh) {
 
 std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessellation& m, OverlayDomain domain,
                                        const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
-                                       const Refinement& refine_b, std::uint32_t tag) {
+                                       const Refinement& refine_b, std::uint32_t tag, bool filtered) {
   const std::vector<Triangle>& original_a = builder.triangles_a();
   const std::vector<Triangle>& original_b = builder.triangles_b();
   std::vector<std::uint32_t> index;
   index.reserve(m.nodes.size());
   // The filtered path first (planar overlays); the exact one for every node whose
   // bounds prove nothing, and for sphere overlays.
-  const bool filtered = builder.filtered_places() && domain == OverlayDomain::planar;
+  const bool use_filter = filtered && domain == OverlayDomain::planar;
   // A node's filtered place on one side depends on nothing else, so the two sides are
   // computed at once for large overlays; the builder takes them in node order, so the
   // map is the same either way.
   std::vector<std::optional<MapPlace>> filtered_a, filtered_b;
-  if (filtered) {
+  if (use_filter) {
     const auto places_on = [&](int side) {
       const Mesh& mesh = side == 0 ? mesh_a : mesh_b;
       const Refinement& refine = side == 0 ? refine_a : refine_b;
@@ -244,7 +244,7 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   }
   for (std::size_t n = 0; n < m.nodes.size(); ++n) {
     const TessellationNode& node = m.nodes[n];
-    if (filtered && filtered_a[n] && filtered_b[n]) {
+    if (use_filter && filtered_a[n] && filtered_b[n]) {
       index.push_back(builder.add_node(MapNode{*filtered_a[n], *filtered_b[n]}));
       continue;
     }

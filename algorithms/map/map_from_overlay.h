@@ -35,10 +35,12 @@ enum class OverlayDomain { planar, sphere };
 // Adds the overlay's nodes and cells to `builder`. `mesh_a`, `mesh_b` are the meshes
 // the overlay was computed on (uv or sphere positions in `m`), `refine_a`, `refine_b`
 // how they sit in the builder's original meshes; every cell gets `tag`. Returns the builder index of every
-// overlay node.
+// overlay node. `filtered` (planar overlays): round nodes through the error-bounded
+// filter (rounded_canonical_place) before the exact path; off only to compare the two,
+// which give the same map.
 std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessellation& m, OverlayDomain domain,
                                        const Mesh& mesh_a, const Refinement& refine_a, const Mesh& mesh_b,
-                                       const Refinement& refine_b, std::uint32_t tag = 0);
+                                       const Refinement& refine_b, std::uint32_t tag = 0, bool filtered = true);
 
 // The map of an overlay of two whole meshes, planar or on the sphere (Alexa 2002,
 // section 4.4): add_overlay with identity refinements. `node_of`, when given, gets the

@@ -391,7 +391,6 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   const std::array<const Mesh*, 2> original{&original_a, &original_b};
   MapBuilder builder(mesh_points(original_a), mesh_triangles(original_a), mesh_points(original_b),
                      mesh_triangles(original_b));
-  builder.set_filtered_places(options.filtered_places);
   const std::array<const std::vector<Triangle>*, 2> triangles{&builder.triangles_a(), &builder.triangles_b()};
 
   // Exact places of every refined vertex, and which refined edges carry paths.
@@ -483,7 +482,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
                        " cells, " + std::to_string(m.crossings) + " crossings");
     const Stopwatch building;
     add_overlay(builder, m, OverlayDomain::planar, tile[0].mesh, tile[0].refine, tile[1].mesh, tile[1].refine,
-                static_cast<std::uint32_t>(patch));
+                static_cast<std::uint32_t>(patch), options.filtered_places);
     result.build_seconds += building.seconds();
     ++result.tiles;
   }

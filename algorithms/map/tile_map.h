@@ -75,7 +75,7 @@ struct TileMapOptions {
   // fraction (ISM slides path vertices along their paths): the boundary correspondence
   // of both tiles of every path. Checked as PathFractions requires (PreconditionError).
   const PathFractions* path_fractions = nullptr;
-  // Round nodes through the error-bounded filter first (MapBuilder::set_filtered_places);
+  // Round nodes through the error-bounded filter first (add_overlay's `filtered`);
   // off only to compare with the exact path, which gives the same map.
   bool filtered_places = true;
 };

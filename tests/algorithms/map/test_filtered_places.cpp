@@ -55,9 +55,8 @@ struct Built {
 Built build(const Embedded& a, const Embedded& b, bool filtered) {
   const MutualTessellation m = overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv});
   MapBuilder builder(mesh_points(a.mesh), mesh_triangles(a.mesh), mesh_points(b.mesh), mesh_triangles(b.mesh));
-  builder.set_filtered_places(filtered);
   add_overlay(builder, m, OverlayDomain::planar, a.mesh, identity_refinement(a.mesh), b.mesh,
-              identity_refinement(b.mesh));
+              identity_refinement(b.mesh), 0, filtered);
   Built out;
   out.exact = builder.nodes_exact();
   out.map = builder.finish("{}");
