@@ -1,8 +1,8 @@
-// Two independent pieces of work at once: b on a second thread when there is enough
-// work (`work` elements, at least 16 K) and the machine has more than one core,
-// otherwise a then b. Returns when both are done; an exception from either reaches the
-// caller (a's when both throw). For pieces whose results are put together in a fixed
-// order afterwards, so that the output is the same either way.
+// Two independent pieces of work at once: b on a second thread when asked to (or, for
+// run_both, when there is enough work, `work` elements, at least 16 K, and the machine
+// has more than one core), otherwise a then b. Returns when both are done; an exception
+// from either reaches the caller (a's when both throw). For pieces whose results are
+// put together in a fixed order afterwards, so that the output is the same either way.
 #pragma once
 
 #include <cstddef>
@@ -17,8 +17,8 @@ inline bool worth_a_second_thread(std::size_t work) {
 }
 
 template <class A, class B>
-void run_both(std::size_t work, A&& a, B&& b) {
-  if (!worth_a_second_thread(work)) {
+void run_both_if(bool at_once, A&& a, B&& b) {
+  if (!at_once) {
     a();
     b();
     return;
@@ -26,6 +26,11 @@ void run_both(std::size_t work, A&& a, B&& b) {
   std::future<void> second = std::async(std::launch::async, std::forward<B>(b));
   a();  // when a throws, `second` waits for b as it is destroyed
   second.get();
+}
+
+template <class A, class B>
+void run_both(std::size_t work, A&& a, B&& b) {
+  run_both_if(worth_a_second_thread(work), std::forward<A>(a), std::forward<B>(b));
 }
 
 }  // namespace ism

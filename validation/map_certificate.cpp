@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <exception>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +13,7 @@
 
 #include "kernel/mesh_hash.h"
 #include "kernel/predicates.h"
+#include "kernel/run_both.h"
 
 namespace ism {
 
@@ -216,6 +217,8 @@ std::uint8_t side_code(const Vec3& p, const Vec3& q) {
   return std::uint8_t(forward_on_side(p, q, side) ? side : backward_side + side);
 }
 
+using CellEdges = std::vector<std::pair<std::uint64_t, std::uint32_t>>;
+
 // Every cell edge once per cell as (key, cell * 2 + (u > v)), in std::sort's order:
 // the key holds the edge's two nodes, the lower first, and the low bit says which way
 // the cell's boundary runs along it (u -> v: the cell is on the left of u -> v), so the
@@ -224,7 +227,7 @@ std::uint8_t side_code(const Vec3& p, const Vec3& q) {
 // each node's short bucket sorted: the global sort of these pairs, and the copies it
 // allocated, took two thirds of a partition's check. \pre every cell node is below
 // nodes.size().
-std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const InterSurfaceMap& map) {
+CellEdges sorted_cell_edges(const InterSurfaceMap& map) {
   const std::size_t nn = map.nodes.size(), nc = map.cell_count();
   const auto each_edge = [&](auto&& visit) {
     for (std::uint32_t c = 0; c < nc; ++c) {
@@ -242,6 +245,14 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted_cell_edges(const Int
   each_edge([&](std::uint64_t key, std::uint32_t c) { edges[next[key >> 32]++] = {key, c}; });
   for (std::size_t n = 0; n < nn; ++n) std::sort(edges.begin() + (n == 0 ? 0 : next[n - 1]), edges.begin() + next[n]);
   return edges;
+}
+
+// The entries of sorted_cell_edges with edge key `key` (empty when it is no cell edge).
+std::pair<CellEdges::const_iterator, CellEdges::const_iterator> edge_group(const CellEdges& edges, std::uint64_t key) {
+  auto first = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key, std::uint32_t(0)));
+  auto last = first;
+  while (last != edges.end() && last->first == key) ++last;
+  return {first, last};
 }
 
 // A small open-addressing table from 64-bit keys to a 32-bit value and a count, for
@@ -377,30 +388,10 @@ void parallel_parts(Parts parts, int threads, std::size_t work,
 }
 
 // Runs a and b, at once when threads >= 2 and there is enough work to pay for a thread
-// (`work`: elements the two passes touch; small maps are certified in loops). An
-// exception from b is rethrown here after both have finished (a's first).
+// (`work`: elements the two passes touch; small maps are certified in loops), with
+// kernel/run_both.h's exceptions (a's first).
 void both(int threads, std::size_t work, const std::function<void()>& a, const std::function<void()>& b) {
-  if (threads <= 1 || work < 8192) {
-    a();
-    b();
-    return;
-  }
-  std::exception_ptr from_b;
-  std::thread other([&] {
-    try {
-      b();
-    } catch (...) {
-      from_b = std::current_exception();
-    }
-  });
-  try {
-    a();
-  } catch (...) {
-    other.join();
-    throw;
-  }
-  other.join();
-  if (from_b) std::rethrow_exception(from_b);
+  run_both_if(threads > 1 && work >= 8192, a, b);
 }
 
 // The first set witness in part order.
@@ -440,8 +431,7 @@ class Certifier {
   Witness check_edges(MeshTables& m);
   Witness check_boundaries();
   Witness check_partition(MapCertificate& out);
-  Witness check_triangular_patches(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& edges,
-                                   const std::vector<std::uint64_t>& path_edges) const;
+  Witness check_triangular_patches(const CellEdges& edges, const std::vector<std::uint8_t>& on_path) const;
 
   const MapPlace& place(std::uint32_t node, bool on_a) const { return on_a ? map_.nodes[node].on_a : map_.nodes[node].on_b; }
 
@@ -891,9 +881,8 @@ Witness Certifier::run_checks(MapCertificate& out) {
 // 12): every feature is an end of a path, the mesh boundary runs along paths, the two
 // sides of a path lie in different patches, and every patch (a disk, checked before)
 // is bounded by exactly three path sides. `edges` are sorted_cell_edges(map_),
-// `path_edges` the keys of the paths' edges sorted.
-Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uint64_t, std::uint32_t>>& edges,
-                                            const std::vector<std::uint64_t>& path_edges) const {
+// `on_path` marks those of its entries that lie on a path.
+Witness Certifier::check_triangular_patches(const CellEdges& edges, const std::vector<std::uint8_t>& on_path) const {
   const MapPartition& part = map_.partition;
   const auto bad = [](std::string message) { return fail(MapCheck::partition, std::move(message)); };
   std::vector<std::uint8_t> is_end(part.feature_nodes.size(), 0);
@@ -908,7 +897,7 @@ Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uin
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const bool alone = (i == 0 || edges[i - 1].first != edges[i].first) &&
                        (i + 1 == edges.size() || edges[i + 1].first != edges[i].first);
-    if (alone && !std::binary_search(path_edges.begin(), path_edges.end(), edges[i].first)) {
+    if (alone && !on_path[i]) {
       Witness w = bad("cell " + std::to_string(edges[i].second / 2) + " has an edge on the mesh boundary {" +
                       std::to_string(edges[i].first >> 32) + ", " + std::to_string(edges[i].first & 0xffffffffu) +
                       "} that lies on no path");
@@ -918,10 +907,9 @@ Witness Certifier::check_triangular_patches(const std::vector<std::pair<std::uin
   }
   // The cell on the left of u -> v: the first of the edge's cells that runs u -> v.
   const auto left_of = [&](std::uint32_t u, std::uint32_t v) {
-    const std::uint64_t key = edge_key(u, v);
     const std::uint32_t way = u > v;
-    for (auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key, std::uint32_t(0)));
-         it != edges.end() && it->first == key; ++it)
+    const auto [first, last] = edge_group(edges, edge_key(u, v));
+    for (auto it = first; it != last; ++it)
       if ((it->second & 1) == way) return it->second / 2;
     return none;
   };
@@ -961,10 +949,10 @@ Witness Certifier::check_partition(MapCertificate& out) {
     if (n >= nn) return bad("a feature names node " + std::to_string(n) + ", out of range");
   if (part.cell_patch.size() != nc) return bad("the patch list does not name every cell");
   // Every cell edge once per cell: (key, cell * 2 + way), sorted.
-  const std::vector<std::pair<std::uint64_t, std::uint32_t>> edges = sorted_cell_edges(map_);
+  const CellEdges edges = sorted_cell_edges(map_);
   const auto is_cell_edge = [&](std::uint32_t u, std::uint32_t v) {
-    const auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(edge_key(u, v), std::uint32_t(0)));
-    return it != edges.end() && it->first == edge_key(u, v);
+    const auto [first, last] = edge_group(edges, edge_key(u, v));
+    return first != last;
   };
   std::vector<std::uint8_t> feature(nn, 0);
   for (std::uint32_t n : part.feature_nodes) feature[n] = 1;
@@ -1010,10 +998,10 @@ Witness Certifier::check_partition(MapCertificate& out) {
   // Which entries of `edges` lie on a path: each path edge looked up once, instead of
   // every shared cell edge looked up among the path edges.
   std::vector<std::uint8_t> on_path(edges.size(), 0);
-  for (const std::uint64_t key : path_edges)
-    for (auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key, std::uint32_t(0)));
-         it != edges.end() && it->first == key; ++it)
-      on_path[std::size_t(it - edges.begin())] = 1;
+  for (const std::uint64_t key : path_edges) {
+    const auto [first, last] = edge_group(edges, key);
+    std::fill(on_path.begin() + (first - edges.begin()), on_path.begin() + (last - edges.begin()), 1);
+  }
   for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
     if (edges[i].first != edges[i + 1].first) continue;
     if (on_path[i]) continue;
@@ -1064,7 +1052,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
     if (patch_root[q] == none) return bad("patch " + std::to_string(q) + " has no cell");
     if (euler[q] != 1) return bad("patch " + std::to_string(q) + " has Euler characteristic " + std::to_string(euler[q]) + ", a disk has 1");
   }
-  if (Witness w = check_triangular_patches(edges, path_edges); w.set) return w;
+  if (Witness w = check_triangular_patches(edges, on_path); w.set) return w;
   out.paths = part.paths.size();
   out.patches = part.patches;
   return {};

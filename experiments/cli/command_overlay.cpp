@@ -21,6 +21,7 @@
 #include "kernel/error.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/io/write_mesh.h"
+#include "kernel/run_both.h"
 #include "validation/embedding_certificate.h"
 #include "validation/map_certificate.h"
 
@@ -88,8 +89,8 @@ std::string second_geometry_path(const std::string& out) {
   return path.string() + ".b" + (extension.empty() ? ".obj" : extension);
 }
 
-// f(0) and f(1) at once, on this thread and another: A's and B's halves of reading,
-// checking and writing share nothing. A's result (or error) comes first, as when they
+// f(0) and f(1) at once, on this thread and another: A's and B's halves of reading and
+// checking share nothing. A's result (or error) comes first, as when they
 // ran one after the other, whichever finishes first.
 template <class F>
 auto on_both(const F& f) {
@@ -150,11 +151,11 @@ int run_overlay(const OverlayArgs& args) {
     const InterpolationMesh f_c = interpolation_mesh(map, node_of, centroids);
     triangles = f_c.triangles.size();
     const std::string out_b = second_geometry_path(args.out);
-    on_both([&](int side) {
+    const auto write_side = [&](int side) {
       write_obj(side == 0 ? args.out : out_b, side == 0 ? f_c.on_a : f_c.on_b, f_c.triangles,
                 {"ism overlay: interpolation mesh, geometry on " + args.meshes[side]});
-      return side;
-    });
+    };
+    run_both(f_c.triangles.size(), [&] { write_side(0); }, [&] { write_side(1); });
     outputs = {args.out, out_b};
   }
   const double overlay_seconds = std::chrono::duration<double>(overlaid - start).count();
