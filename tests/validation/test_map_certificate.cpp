@@ -251,6 +251,47 @@ TEST_CASE("every mutated map is rejected with the right check", "[map_certificat
   WARN("map certificate mutations rejected with the right check: " << rejected_right << " / " << tried);
 }
 
+TEST_CASE("a gap or an overlap in a face is reported at that face", "[map_certificate]") {
+  // The tiling decides sound faces through a hash table and looks for the witness only
+  // when it finds a fault: a missing or doubled cell must still be found, and named at
+  // the face of A that holds it (A's faces are tiled first, in order). A coarse grid
+  // over a fine one, so that many cells lie wholly inside a face of A.
+  const InterSurfaceMap base = overlay_map(3, 17);
+  // Cells with every node inside their face of A: none of their edges lies on a side of
+  // it, so only the pairing of inner edges can notice them missing.
+  std::vector<std::size_t> inside;
+  for (std::size_t c = 0; c < base.cell_count(); ++c) {
+    bool all = true;
+    for (std::uint32_t k = base.cell_offsets[c]; k < base.cell_offsets[c + 1]; ++k)
+      all = all && base.nodes[base.cell_nodes[k]].on_a.kind == MapPlace::Kind::face;
+    if (all) inside.push_back(c);
+  }
+  REQUIRE(inside.size() >= 20);
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    const std::size_t c = trial % 2 == 0 && !inside.empty()
+                              ? inside[std::uniform_int_distribution<std::size_t>(0, inside.size() - 1)(rng)]
+                              : std::uniform_int_distribution<std::size_t>(0, base.cell_count() - 1)(rng);
+    const auto face_a = static_cast<long long>(base.cell_face_a[c]);
+    for (const bool doubled : {false, true}) {
+      InterSurfaceMap map = base;
+      if (doubled) duplicate_cell(map, c);
+      else delete_cell(map, c);
+      const ism::MapCertificate cert = certify(map);
+      INFO((doubled ? "duplicated" : "deleted") << " cell " << c << ": " << cert.message);
+      CHECK_FALSE(cert.valid);
+      CHECK(cert.check == MapCheck::face_tiling);
+      CHECK(cert.face == face_a);
+      const bool named = doubled ? (cert.message.find("twice") != std::string::npos ||
+                                    cert.message.find("more than") != std::string::npos ||
+                                    cert.message.find("overlap") != std::string::npos)
+                                 : (cert.message.find("gap") != std::string::npos ||
+                                    cert.message.find("has no cell") != std::string::npos);
+      CHECK(named);
+    }
+  }
+}
+
 TEST_CASE("local certification checks the cells of the given faces", "[map_certificate]") {
   InterSurfaceMap map = overlay_7_5();
   const std::uint32_t c = 17, f = map.cell_face_a[c];
