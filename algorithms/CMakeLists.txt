@@ -5,6 +5,7 @@ add_library(ism_algorithms STATIC
   geodesic/shortest_path.cpp
   geodesic/steiner_graph.cpp
   ism/coarse_to_fine.cpp
+  ism/map_relaxation.cpp
   ism/constrained_simplification.cpp
   ism/progressive_mesh.cpp
   map/map_builder.cpp

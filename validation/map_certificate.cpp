@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
@@ -867,9 +868,13 @@ Witness Certifier::run_checks(MapCertificate& out) {
   if (partition.set) return partition;
   out.paths = partition_counts.paths, out.patches = partition_counts.patches;
   if (!map_.has_partition) {
-    // A map built from features carries its partition (docs/map-format.md).
+    // A map built from features carries its partition (docs/map-format.md), unless its
+    // vertices were then moved across the paths (ism's relaxation, which drops it).
     const nlohmann::json options = nlohmann::json::parse(map_.options_json, nullptr, false);
-    if (options.is_object() && options.contains("features") && options["features"].is_number_integer() &&
+    const bool relaxed = options.is_object() && options.contains("relaxation_passes") &&
+                         options["relaxation_passes"].is_number_integer() &&
+                         options["relaxation_passes"].get<long long>() > 0;
+    if (!relaxed && options.is_object() && options.contains("features") && options["features"].is_number_integer() &&
         options["features"].get<long long>() > 0)
       return fail(MapCheck::partition, "the map was built from " + std::to_string(options["features"].get<long long>()) +
                                            " features but stores no partition");
@@ -1063,14 +1068,34 @@ Witness Certifier::check_partition(MapCertificate& out) {
 Witness check_features(const InterSurfaceMap& map, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
                        MapCertificate& out) {
   if (pairs.empty()) return {};
-  if (!map.has_partition) return fail(MapCheck::features, "the map stores no partition, so no feature nodes");
+  auto is_vertex = [](const MapPlace& p, std::uint32_t v) { return p.kind == MapPlace::Kind::vertex && p.ids[0] == v; };
+  if (!map.has_partition) {
+    // No feature nodes stored (a relaxed ism map): each pair's vertex of A must be a
+    // node whose place on B is the pair's vertex of B.
+    std::vector<std::uint32_t> node_of_a(map.mesh_a.points.size(), std::numeric_limits<std::uint32_t>::max());
+    for (std::uint32_t n = 0; n < map.nodes.size(); ++n)
+      if (map.nodes[n].on_a.kind == MapPlace::Kind::vertex && map.nodes[n].on_a.ids[0] < node_of_a.size())
+        node_of_a[map.nodes[n].on_a.ids[0]] = n;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const std::uint32_t n = pairs[k].first < node_of_a.size() ? node_of_a[pairs[k].first]
+                                                                : std::numeric_limits<std::uint32_t>::max();
+      if (n == std::numeric_limits<std::uint32_t>::max() || !is_vertex(map.nodes[n].on_b, pairs[k].second)) {
+        Witness w = fail(MapCheck::features, "feature " + std::to_string(k) + ": vertex " +
+                                                 std::to_string(pairs[k].first) + " of A is not mapped to vertex " +
+                                                 std::to_string(pairs[k].second) + " of B");
+        if (n != std::numeric_limits<std::uint32_t>::max()) w.node = n;
+        return w;
+      }
+    }
+    out.features = pairs.size();
+    return {};
+  }
   const std::vector<std::uint32_t>& nodes = map.partition.feature_nodes;
   if (nodes.size() < pairs.size())
     return fail(MapCheck::features, std::to_string(pairs.size()) + " feature pairs given, the map has " +
                                         std::to_string(nodes.size()) + " features");
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const MapNode& node = map.nodes[nodes[k]];
-    auto is_vertex = [](const MapPlace& p, std::uint32_t v) { return p.kind == MapPlace::Kind::vertex && p.ids[0] == v; };
     if (!is_vertex(node.on_a, pairs[k].first) || !is_vertex(node.on_b, pairs[k].second)) {
       Witness w = fail(MapCheck::features, "feature " + std::to_string(k) + " (vertex " + std::to_string(pairs[k].first) +
                                                " of A, vertex " + std::to_string(pairs[k].second) + " of B) has node " +

@@ -38,6 +38,29 @@ double frobenius_squared(const std::array<Point_3, 3>& p, const std::array<Point
 
 }  // namespace
 
+double surface_area(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles) {
+  double total = 0;
+  for (const Triangle& t : triangles) total += area(points[t[0]], points[t[1]], points[t[2]]);
+  return total;
+}
+
+StretchTerms stretch_terms(const std::array<Point_3, 3>& a, const std::array<Point_3, 3>& b, double total_a,
+                           double total_b) {
+  StretchTerms out;
+  const double area_a = area(a[0], a[1], a[2]), area_b = area(b[0], b[1], b[2]);
+  if (!(area_a > 0 && area_b > 0)) {
+    out.skipped = true;
+    return out;
+  }
+  // Scaling both surfaces to unit area multiplies the map's singular values by
+  // sqrt(total_a / total_b), so |J|^2 scales by `scale` and |J^-1|^2 by 1 / scale.
+  // G^2 + g^2 = |J|^2 and 1/G^2 + 1/g^2 = |J^-1|^2, each weighted by its image's area.
+  const double scale = total_a / total_b;
+  out.a_to_b = (area_b / total_b) * scale * frobenius_squared(a, b, area_a) / 2;
+  out.b_to_a = (area_a / total_a) * frobenius_squared(b, a, area_b) / scale / 2;
+  return out;
+}
+
 MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point_3>& on_b,
                        const std::vector<Triangle>& triangles) {
   MapStretch out;
@@ -47,22 +70,17 @@ MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point
     total_b += area(on_b[t[0]], on_b[t[1]], on_b[t[2]]);
   }
   if (!(total_a > 0 && total_b > 0)) return out;
-  // Scaling both surfaces to unit area multiplies the map's singular values by
-  // sqrt(total_a / total_b), so |J|^2 scales by `scale` and |J^-1|^2 by 1 / scale.
-  const double scale = total_a / total_b;
   double energy_ab = 0, energy_ba = 0;
   for (const Triangle& t : triangles) {
-    const std::array<Point_3, 3> a{on_a[t[0]], on_a[t[1]], on_a[t[2]]};
-    const std::array<Point_3, 3> b{on_b[t[0]], on_b[t[1]], on_b[t[2]]};
-    const double area_a = area(a[0], a[1], a[2]), area_b = area(b[0], b[1], b[2]);
+    const StretchTerms terms = stretch_terms({on_a[t[0]], on_a[t[1]], on_a[t[2]]}, {on_b[t[0]], on_b[t[1]], on_b[t[2]]},
+                                             total_a, total_b);
     ++out.triangles;
-    if (!(area_a > 0 && area_b > 0)) {
+    if (terms.skipped) {
       ++out.skipped;
       continue;
     }
-    // G^2 + g^2 = |J|^2 and 1/G^2 + 1/g^2 = |J^-1|^2, each weighted by its image's area.
-    energy_ab += (area_b / total_b) * scale * frobenius_squared(a, b, area_a) / 2;
-    energy_ba += (area_a / total_a) * frobenius_squared(b, a, area_b) / scale / 2;
+    energy_ab += terms.a_to_b;
+    energy_ba += terms.b_to_a;
   }
   out.a_to_b = std::sqrt(energy_ab);
   out.b_to_a = std::sqrt(energy_ba);

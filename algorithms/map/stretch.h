@@ -16,6 +16,7 @@
 // a neck. Evaluated in doubles on the rounded geometry: it measures, it decides nothing.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -30,6 +31,20 @@ struct MapStretch {
   std::size_t triangles = 0;
   std::size_t skipped = 0;  // triangles flat in double precision on A or B (rounding slivers)
 };
+
+// One pair of corresponding triangles' shares of E_ab and E_ba above, with the
+// surfaces' total areas (before scaling to unit area) given: map_stretch sums these,
+// and a local change of a map (algorithms/ism/map_relaxation.h) compares their sums
+// over the triangles it replaces. `skipped`: flat in double precision on A or B.
+struct StretchTerms {
+  double a_to_b = 0, b_to_a = 0;
+  bool skipped = false;
+};
+// The total area of a mesh, as the terms above take it.
+double surface_area(const std::vector<Point_3>& points, const std::vector<Triangle>& triangles);
+
+StretchTerms stretch_terms(const std::array<Point_3, 3>& on_a, const std::array<Point_3, 3>& on_b, double total_a,
+                           double total_b);
 
 // The stretch of the piecewise-linear map that sends triangle t of (on_a, triangles)
 // to triangle t of (on_b, triangles), e.g. a morph mesh's two geometries

@@ -220,6 +220,33 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
     throw MapPipelineError(Stage::tiles, 1, e.what());
   }
   out.seconds.emplace_back("tiles", seconds_since(stage));
+
+  if (options.relaxation_passes > 0) {
+    stage = Clock::now();
+    // The moves keep a valid map valid, so they start only from a certified one.
+    if (certify_map(out.map).valid) {
+      report(options, "relaxing the map across its paths (" + std::to_string(options.relaxation_passes) + " passes)");
+      MapRelaxationOptions relax;
+      relax.passes = options.relaxation_passes;
+      if (!options.soft_features) {
+        relax.fixed_a.assign(a.number_of_vertices(), false);
+        relax.fixed_b.assign(b.number_of_vertices(), false);
+        for (const auto& [va, vb] : pairs) relax.fixed_a[va] = true, relax.fixed_b[vb] = true;
+      }
+      relax.certify_step = [](const InterSurfaceMap& map, const std::vector<std::uint32_t>& faces_a) {
+        return certify_faces(map, faces_a).valid;
+      };
+      relax.progress = options.progress;
+      // Recorded first: the certificate of each step reads that the partition is gone.
+      recorded["relaxation_passes"] = options.relaxation_passes;
+      recorded["features_kind"] = options.soft_features ? "soft" : "hard";
+      out.map.options_json = recorded.dump();
+      ism.relaxation = relax_map(out.map, relax);
+    } else {
+      report(options, "the tile map does not certify; not relaxed");
+    }
+    out.seconds.emplace_back("relax", seconds_since(stage));
+  }
   optimized.chart = {};
   ism.optimization = std::move(optimized);
   out.ism = std::move(ism);

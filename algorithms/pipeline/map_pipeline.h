@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "algorithms/ism/coarse_to_fine.h"
+#include "algorithms/ism/map_relaxation.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "algorithms/parameterization/sphere_map.h"
 #include "algorithms/partition/feature_input.h"
@@ -65,6 +66,12 @@ struct MapPipelineOptions {
   int threads = 2;                                         // ism: patches optimized at once (same result for any count)
   bool slide_path_vertices = true;                         // ism: path vertices slide along their paths
   PathOrder path_order = PathOrder::automatic;             // partition: the order candidate paths are tried in
+  // ism: passes of vertex moves on the finished map that may cross the paths
+  // (algorithms/ism/map_relaxation.h), each certified; 0: the paths stay.
+  int relaxation_passes = 0;
+  // ism: features are hard (each feature vertex stays on its partner) or soft (they
+  // only shape the partition the map starts from, and move in the relaxation).
+  bool soft_features = false;
   std::function<void(const std::string&)> progress;        // one line per event, may be empty
 };
 
@@ -112,6 +119,7 @@ struct MapPipelineResult {
     std::array<std::size_t, 2> strict_collapses{}, relaxed_collapses{};
     CoarseToFineResult optimization;
     std::size_t tile_fallbacks = 0;  // tiles embedded by the disk method instead of the charts
+    std::optional<MapRelaxationReport> relaxation;  // when relaxation_passes > 0
   };
   std::optional<IsmReport> ism;
 };

@@ -31,6 +31,8 @@ struct MapArgs {
   std::string metric = "stretch";
   std::string path_vertices = "slide";
   std::string path_order = "auto";
+  int relax = 0;
+  std::string features_kind = "hard";
 };
 
 nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
@@ -58,6 +60,14 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
                       {"seconds", {{"splits", l.seconds_splits}, {"reembedding", l.seconds_reembedding},
                                    {"sweeps", l.seconds_sweeps}, {"slides", l.seconds_slides}}}});
   j["levels"] = levels;
+  if (r.relaxation) {
+    const MapRelaxationReport& x = *r.relaxation;
+    j["relaxation"] = {{"moves_tried", x.moves_tried},         {"moves_kept", x.moves_kept},
+                       {"moves_uncertified", x.moves_uncertified}, {"moves_not_lower", x.moves_not_lower},
+                       {"regions_skipped", x.regions_skipped},  {"steps_certified", x.steps_certified},
+                       {"stretch_before", x.stretch_before},    {"stretch_after", x.stretch_after},
+                       {"stretch_after_pass", x.stretch_after_pass}, {"seconds", x.seconds}};
+  }
   return j;
 }
 
@@ -79,6 +89,10 @@ int run_map(const MapArgs& args) {
   options.threads = args.threads;
   options.slide_path_vertices = args.path_vertices == "slide";
   options.path_order = path_order_from_string(args.path_order);
+  options.relaxation_passes = args.relax;
+  options.soft_features = args.features_kind == "soft";
+  if (options.method != MapMethod::ism && (args.relax > 0 || options.soft_features))
+    throw PreconditionError("--relax and --features-kind soft are options of --method ism");
   options.ism_validate = args.validate == "end"      ? IsmValidation::end
                          : args.validate == "levels" ? IsmValidation::levels
                                                      : IsmValidation::every_step;
@@ -162,6 +176,14 @@ void add_map_command(CLI::App& app, Action& run) {
                   "of their lengths on A and B, each over the root of its area (longer); auto: ism traces both and "
                   "keeps the one with the clearly lower stretch bound, kanai uses a")
       ->capture_default_str()->check(CLI::IsMember({"auto", "a", "longer"}));
+  cmd->add_option("--relax", args->relax,
+                  "ism: passes of vertex moves on the finished map that may cross the partition's paths, each "
+                  "move certified (0: the paths stay)")
+      ->capture_default_str()->check(CLI::Range(0, 100));
+  cmd->add_option("--features-kind", args->features_kind,
+                  "ism: hard (every feature vertex stays on its partner) or soft (features shape the partition "
+                  "the map starts from and then move in the relaxation)")
+      ->capture_default_str()->check(CLI::IsMember({"hard", "soft"}));
   add_feature_options(*cmd, args->features);
   cmd->add_option("--disk-method", args->disk_method, "tile embedding: eck, tutte, floater, harmonic, meanvalue, area")
       ->capture_default_str()->check(CLI::IsMember({"tutte", "floater", "harmonic", "eck", "meanvalue", "area"}));

@@ -41,7 +41,20 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
       truth = f.back();
       f.resize(f.size() - 2);
     }
-    if (f.size() < 4) throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [truth FILE]'");
+    // A trailing `relax N` (ism only) before it.
+    int relax = 0;
+    if (f.size() >= 6 && f[f.size() - 2] == "relax") {
+      std::size_t used = 0;
+      try {
+        relax = std::stoi(f.back(), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != f.back().size() || relax < 1 || relax > 100) throw bad("relax wants a count of passes from 1 to 100");
+      f.resize(f.size() - 2);
+    }
+    if (f.size() < 4)
+      throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [relax N] [truth FILE]'");
     PairSpec pair;
     pair.name = f[0];
     pair.method = f[1];
@@ -52,6 +65,8 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     pair.mesh_a = resolve(f[2]);
     pair.mesh_b = resolve(f[3]);
     if (!truth.empty()) pair.truth = resolve(truth);
+    if (relax > 0 && pair.method != "ism") throw bad("relax is an option of method ism");
+    pair.relaxation_passes = relax;
     if (f.size() == 6 && f[4] == "features") {
       pair.features = resolve(f[5]);
     } else if ((f.size() == 7 || f.size() == 9) && f[4] == "landmarks") {

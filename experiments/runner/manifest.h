@@ -23,6 +23,7 @@ struct PairSpec {
   std::string features;                       // kanai: a pairs file, or
   std::string landmarks_a, landmarks_b;       // kanai: two landmark lists
   std::size_t given_landmarks = 0;            // heldout K: map from K, measure the rest (0: all given)
+  int relaxation_passes = 0;                  // ism: a trailing `relax N` (MapPipelineOptions::relaxation_passes)
   std::string truth;                          // a ground truth file, or empty
   int line = 0;                               // in the manifest, 1-based
 };

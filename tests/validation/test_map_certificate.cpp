@@ -449,10 +449,13 @@ TEST_CASE("given feature pairs are checked against the stored feature nodes", "[
   map.has_partition = false;
   ism::MapCertifyOptions options;
   options.features = {{0, 0}, {3, 3}};
-  ism::MapCertificate c = ism::certify_map(map, options);
-  CHECK(c.check == MapCheck::features);  // no partition stored: no feature nodes
+  // No partition stored (a relaxed ism map): each pair is checked from the nodes.
+  CHECK(ism::certify_map(map, options).features == 2);
+  ism::MapCertifyOptions wrong;
+  wrong.features = {{0, 0}, {3, 2}};
+  CHECK_THAT(ism::certify_map(map, wrong).message, Catch::Contains("vertex 3 of A is not mapped to vertex 2 of B"));
   map = square_with_two_patches();
-  c = ism::certify_map(map, options);
+  ism::MapCertificate c = ism::certify_map(map, options);
   INFO(c.message);
   CHECK(c.valid);
   CHECK(c.features == 2);

@@ -9,30 +9,20 @@
 #include "algorithms/morph/morph.h"
 #include "algorithms/partition/feature_input.h"
 #include "algorithms/pipeline/map_pipeline.h"
+#include "tests/ism_pairs.h"
 #include "tests/test_paths.h"
 
 namespace ism {
 namespace {
 
-struct Pair {
-  Mesh a, b;
-  FeaturePairs features;
-};
-
-Pair sphere_ellipsoid() {
-  Pair p{read_mesh(test::shared_mesh("cgal/sphere.off")), read_mesh(test::shared_mesh("cgal/ellipsoid.off")), {}};
-  for (std::uint32_t i = 0; i < 8; ++i) p.features.push_back({i * 19 % 162, i * 19 % 162});
-  return p;
-}
+using test::same_map;
+using test::sphere_ellipsoid;
+using test::stretch_of;
+using Pair = test::MeshPair;
 
 Pair nefertiti_blob() {
   return {read_mesh(test::shared_mesh("cgal/nefertiti.off")), read_mesh(test::shared_mesh("cgal/blob.off")),
           read_feature_pairs(test::fixture("partition/nefertiti_blob.pairs"))};
-}
-
-double stretch_of(const InterSurfaceMap& map) {
-  const MorphMesh m = morph_mesh(map);
-  return map_stretch(m.on_a, m.on_b, m.triangles).symmetric;
 }
 
 MapPipelineResult run(const Pair& p, MapMethod method, IsmValidation validate = IsmValidation::every_step,
@@ -86,19 +76,6 @@ void check_against_kanai(const Pair& p) {
     CHECK(node.on_b.kind == MapPlace::Kind::vertex);
     CHECK(node.on_b.ids[0] == p.features[f].second);
   }
-}
-
-bool same_map(const InterSurfaceMap& x, const InterSurfaceMap& y) {
-  if (x.nodes.size() != y.nodes.size() || x.cell_nodes != y.cell_nodes || x.cell_face_a != y.cell_face_a ||
-      x.cell_face_b != y.cell_face_b)
-    return false;
-  for (std::size_t i = 0; i < x.nodes.size(); ++i) {
-    const MapNode &p = x.nodes[i], &q = y.nodes[i];
-    if (p.on_a.kind != q.on_a.kind || p.on_a.ids != q.on_a.ids || p.on_a.weights != q.on_a.weights ||
-        p.on_b.kind != q.on_b.kind || p.on_b.ids != q.on_b.ids || p.on_b.weights != q.on_b.weights)
-      return false;
-  }
-  return true;
 }
 
 }  // namespace
