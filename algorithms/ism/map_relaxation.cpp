@@ -88,7 +88,7 @@ struct MapIndex {
   std::vector<std::uint32_t> node_of_vertex_a, node_of_vertex_b;
   double total_a = 0, total_b = 0;
 
-  explicit MapIndex(const InterSurfaceMap& map)
+  MapIndex(const InterSurfaceMap& map, double area_a, double area_b)
       : cells_of_face_a(map.mesh_a.triangles.size()),
         node_of_vertex_a(map.mesh_a.points.size(), none),
         node_of_vertex_b(map.mesh_b.points.size(), none) {
@@ -97,8 +97,8 @@ struct MapIndex {
       if (map.nodes[n].on_a.kind == MapPlace::Kind::vertex) node_of_vertex_a[map.nodes[n].on_a.ids[0]] = n;
       if (map.nodes[n].on_b.kind == MapPlace::Kind::vertex) node_of_vertex_b[map.nodes[n].on_b.ids[0]] = n;
     }
-    total_a = surface_area(map.mesh_a.points, map.mesh_a.triangles);
-    total_b = surface_area(map.mesh_b.points, map.mesh_b.triangles);
+    total_a = area_a;
+    total_b = area_b;
   }
 };
 
@@ -384,7 +384,7 @@ std::pair<Point_2, double> search(const Region& r, const MapIndex& index, const 
   double extent = 0;
   for (const LinkNode& c : r.ring) extent = std::max(extent, std::sqrt(CGAL::squared_distance(c.chart_d, p)));
   for (int it = 0; it < options.line_searches; ++it) {
-    const double h = 1e-5 * extent;
+    const double h = 1e-5 * extent;  // central differences of the energy: decides no topology
     const double ex0 = fan_energy(r, Point_2(p.x() - h, p.y()), index);
     const double ex1 = fan_energy(r, Point_2(p.x() + h, p.y()), index);
     const double ey0 = fan_energy(r, Point_2(p.x(), p.y() - h), index);
@@ -440,6 +440,7 @@ std::optional<InterSurfaceMap> moved(const InterSurfaceMap& map, const Region& r
   const std::size_t n = r.ring.size();
   for (std::size_t k = 0; k < n; ++k)
     if (!(CGAL::sign(orientation(p, r.ring[k].chart, r.ring[(k + 1) % n].chart)) == CGAL::POSITIVE)) return std::nullopt;
+  // p and the chart's vertices are the stored doubles themselves, so == is exact here.
   for (const Point_2& w : r.uv)
     if (w.x() == p_d.x() && w.y() == p_d.y()) return std::nullopt;
 
@@ -461,19 +462,16 @@ std::optional<InterSurfaceMap> moved(const InterSurfaceMap& map, const Region& r
       const Exact_rational t0 = r.ring[k].t, t1 = next_fraction(r, k);
       const std::array<RationalPoint, 3> s{p, r.ring[k].chart, r.ring[k1].chart};
       const Exact_rational d = orientation(s[0], s[1], s[2]);
+      // The fan triangle's bounding box, exact: a face of B outside it cannot meet it.
+      const Exact_rational low_x = std::min({s[0].x, s[1].x, s[2].x}), high_x = std::max({s[0].x, s[1].x, s[2].x});
+      const Exact_rational low_y = std::min({s[0].y, s[1].y, s[2].y}), high_y = std::max({s[0].y, s[1].y, s[2].y});
       for (const ChartFace& f : r.faces_b) {
+        if (Exact_rational(f.high.x()) < low_x || Exact_rational(f.low.x()) > high_x ||
+            Exact_rational(f.high.y()) < low_y || Exact_rational(f.low.y()) > high_y)
+          continue;
         const std::array<RationalPoint, 3> fc{RationalPoint{f.chart[0].x(), f.chart[0].y()},
                                               RationalPoint{f.chart[1].x(), f.chart[1].y()},
                                               RationalPoint{f.chart[2].x(), f.chart[2].y()}};
-        // A box test in doubles with a margin far above the rounding of s's corners.
-        const double lx = std::min({p_d.x(), r.ring[k].chart_d.x(), r.ring[k1].chart_d.x()});
-        const double hx = std::max({p_d.x(), r.ring[k].chart_d.x(), r.ring[k1].chart_d.x()});
-        const double ly = std::min({p_d.y(), r.ring[k].chart_d.y(), r.ring[k1].chart_d.y()});
-        const double hy = std::max({p_d.y(), r.ring[k].chart_d.y(), r.ring[k1].chart_d.y()});
-        const double margin = 1e-9 * (1 + std::max({std::abs(lx), std::abs(hx), std::abs(ly), std::abs(hy)}));
-        if (f.high.x() < lx - margin || f.low.x() > hx + margin || f.high.y() < ly - margin ||
-            f.low.y() > hy + margin)
-          continue;
         const std::vector<RationalPoint> piece =
             clip_to_triangle<RationalPoint, Exact_rational>({fc[0], fc[1], fc[2]}, s);
         if (piece.size() < 3) continue;
@@ -569,7 +567,10 @@ double whole_stretch(const InterSurfaceMap& map) {
 void relax_side(InterSurfaceMap& map, const std::vector<bool>& fixed, const MapRelaxationOptions& options,
                 MapRelaxationReport& report) {
   const std::vector<std::vector<std::uint32_t>> star = faces_by_vertex(map.mesh_a);
-  MapIndex index(map);
+  // The meshes never change, so neither do their areas.
+  const double area_a = surface_area(map.mesh_a.points, map.mesh_a.triangles);
+  const double area_b = surface_area(map.mesh_b.points, map.mesh_b.triangles);
+  MapIndex index(map, area_a, area_b);
   for (std::uint32_t v = 0; v < map.mesh_a.points.size(); ++v) {
     if (!fixed.empty() && fixed[v]) continue;
     const std::optional<Region> region = lay_out_region(map, index, star[v], v, options.max_region_faces);
@@ -580,7 +581,8 @@ void relax_side(InterSurfaceMap& map, const std::vector<bool>& fixed, const MapR
     ++report.moves_tried;
     const double before = current_energy(map, *region, index);
     const auto [p, after] = search(*region, index, options);
-    // Kept only when clearly lower: both sums are the same quantity in doubles.
+    // Kept only when clearly lower: both sums are the same energy in doubles (what
+    // the map looks like is decided by the exact construction and the certificate).
     if (!(std::isfinite(after) && after < before * (1 - 1e-9))) {
       ++report.moves_not_lower;
       continue;
@@ -598,7 +600,7 @@ void relax_side(InterSurfaceMap& map, const std::vector<bool>& fixed, const MapR
       }
     }
     map = std::move(*next);
-    index = MapIndex(map);
+    index = MapIndex(map, area_a, area_b);
     ++report.moves_kept;
   }
 }
