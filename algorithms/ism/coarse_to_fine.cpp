@@ -2,19 +2,17 @@
 
 #include <Eigen/Sparse>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <optional>
 #include <set>
-#include <thread>
 #include <tuple>
 
 #include "algorithms/ism/piece_metric.h"
 #include "algorithms/map/tile_map.h"
 #include "kernel/error.h"
 #include "kernel/predicates.h"
+#include "kernel/run_jobs.h"
 #include "kernel/stopwatch.h"
 
 namespace ism {
@@ -1467,10 +1465,11 @@ class CoarseToFine {
   }
 
   // Runs work(job, counts) for jobs 0 .. n - 1 on up to options_.threads threads, each
-  // job's counts added to `level` in job order; the first failing job's exception is
-  // rethrown. Jobs start in decreasing `cost` (ties in increasing index; empty: in index
-  // order), so that a large patch does not start last and leave the other threads idle;
-  // which thread runs a job never changes what it computes. \pre jobs touch disjoint data.
+  // job's counts added to `level` in job order (kernel/run_jobs.h); the exception of the
+  // first failing job to start is rethrown. Jobs start in decreasing `cost` (ties in
+  // increasing index; empty: in index order), so that a large patch does not start last
+  // and leave the other threads idle; which thread runs a job never changes what it
+  // computes. \pre jobs touch disjoint data.
   template <class Work>
   void run_jobs(std::size_t jobs, CoarseToFineLevel& level, Work&& work, const std::vector<std::size_t>& cost = {}) {
     if (jobs == 0) return;
@@ -1479,25 +1478,8 @@ class CoarseToFine {
     if (cost.size() == jobs)
       std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return cost[i] > cost[j]; });
     std::vector<CoarseToFineLevel> parts(jobs);
-    std::vector<std::exception_ptr> errors(jobs);
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-      for (std::size_t k = next++; k < jobs; k = next++) {
-        const std::size_t p = order[k];
-        try {
-          work(p, parts[p]);
-        } catch (...) {
-          errors[p] = std::current_exception();
-        }
-      }
-    };
-    const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options_.threads, 1)), 1, jobs);
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread& t : pool) t.join();
+    ism::run_jobs(jobs, options_.threads, [&](std::size_t k) { work(order[k], parts[order[k]]); });
     for (std::size_t p = 0; p < jobs; ++p) {
-      if (errors[p]) std::rethrow_exception(errors[p]);
       level.moves_accepted += parts[p].moves_accepted;
       level.path_moves_accepted += parts[p].path_moves_accepted;
       level.moves_rejected += parts[p].moves_rejected;

@@ -14,6 +14,7 @@
 #include "algorithms/parameterization/disk_map.h"
 #include "kernel/error.h"
 #include "kernel/mesh.h"
+#include "kernel/run_jobs.h"
 #include "kernel/stopwatch.h"
 #include "kernel/topology.h"
 
@@ -431,11 +432,26 @@ ExactSurfacePoint::InFace in_face(std::uint32_t face, const Triangle& file_order
   return out;
 }
 
-// The map with the region's cells replaced by the fan from p, exactly; nothing when
-// p is not strictly inside the kernel (exact), lands on one of B's vertices, or a
-// weight rounds to zero.
-std::optional<InterSurfaceMap> moved(const InterSurfaceMap& map, const Region& r, const MapIndex& index,
-                                     const Point_2& p_d) {
+// A move computed against the map as it was: the ring's new cells, exactly, with their
+// nodes. Moves of vertices that share no face of A change disjoint cells and nodes (a
+// ring's link keeps its nodes, and a vertex of B lies in one face, edge or vertex of
+// A), so any set of them applied together gives the map that applying them one by one
+// in their order gives.
+struct LocalMove {
+  std::uint32_t v = 0;
+  std::vector<std::uint32_t> faces;  // the ring's faces of A
+  std::vector<std::uint32_t> cells;  // the cells they replace
+  InterSurfaceMap local;             // the new cells over local nodes
+  // Per local node: the map's node it is (the link's, v's own or a vertex of B's) or
+  // none for a new node; whether it gives that node a new place (v's and B's vertices').
+  std::vector<std::uint32_t> global;
+  std::vector<bool> new_place;
+};
+
+// The ring's cells replaced by the fan from p, exactly; nothing when p is not strictly
+// inside the kernel (exact), lands on one of B's vertices, or a weight rounds to zero.
+std::optional<LocalMove> compute_move(const InterSurfaceMap& map, const Region& r, const MapIndex& index,
+                                      const Point_2& p_d) {
   const RationalPoint p{Exact_rational(p_d.x()), Exact_rational(p_d.y())};
   const std::size_t n = r.ring.size();
   for (std::size_t k = 0; k < n; ++k)
@@ -499,63 +515,83 @@ std::optional<InterSurfaceMap> moved(const InterSurfaceMap& map, const Region& r
         builder.add_cell(face_a, f.face, ids);
       }
     }
-    InterSurfaceMap local = builder.finish(map.options_json);
-
-    // Local nodes to global ones: the link's own, v's node, B's vertices' nodes (new
-    // places on A), the rest new.
-    InterSurfaceMap out;
-    out.mesh_a = map.mesh_a;
-    out.mesh_b = map.mesh_b;
-    out.options_json = map.options_json;
-    std::vector<MapNode> nodes = map.nodes;
+    LocalMove move;
+    move.v = r.v;
+    move.faces = r.faces;
+    move.cells = r.cells;
+    move.local = builder.finish(map.options_json);
     const std::uint32_t own = index.node_of_vertex_a[r.v];
-    std::vector<std::uint32_t> global(local.nodes.size(), none);
-    for (std::uint32_t l = 0; l < local.nodes.size(); ++l) {
-      const MapNode& ln = local.nodes[l];
+    move.global.assign(move.local.nodes.size(), none);
+    move.new_place.assign(move.local.nodes.size(), true);
+    for (std::uint32_t l = 0; l < move.local.nodes.size(); ++l) {
+      const MapNode& ln = move.local.nodes[l];
       if (l < global_of_link.size() && global_of_link[l] != none) {
-        global[l] = global_of_link[l];
+        move.global[l] = global_of_link[l];
+        move.new_place[l] = false;
       } else if (ln.on_a.kind == MapPlace::Kind::vertex) {
         if (ln.on_a.ids[0] != r.v) return std::nullopt;  // only v is inside the ring on A
-        global[l] = own;
-        nodes[own] = ln;
+        move.global[l] = own;
       } else if (ln.on_b.kind == MapPlace::Kind::vertex && index.node_of_vertex_b[ln.on_b.ids[0]] != own) {
-        global[l] = index.node_of_vertex_b[ln.on_b.ids[0]];
-        nodes[global[l]] = ln;
-      } else {
-        global[l] = static_cast<std::uint32_t>(nodes.size());
-        nodes.push_back(ln);
+        move.global[l] = index.node_of_vertex_b[ln.on_b.ids[0]];
       }
     }
-    // Cells: those outside the ring in their order, then the new ones.
-    std::vector<bool> replaced(map.cell_count(), false);
-    for (std::uint32_t c : r.cells) replaced[c] = true;
-    std::vector<std::uint32_t> corner;
-    for (std::uint32_t c = 0; c < map.cell_count(); ++c) {
-      if (replaced[c]) continue;
-      corner.assign(map.cell_nodes.begin() + map.cell_offsets[c], map.cell_nodes.begin() + map.cell_offsets[c + 1]);
-      out.add_cell(map.cell_face_a[c], map.cell_face_b[c], corner);
-    }
-    for (std::uint32_t c = 0; c < local.cell_count(); ++c) {
-      corner.clear();
-      for (std::uint32_t k = local.cell_offsets[c]; k < local.cell_offsets[c + 1]; ++k)
-        corner.push_back(global[local.cell_nodes[k]]);
-      out.add_cell(local.cell_face_a[c], local.cell_face_b[c], corner);
-    }
-    // Nodes no cell uses any more (the old crossings inside the ring) go; the others
-    // keep their order.
-    std::vector<std::uint32_t> renumber(nodes.size(), none);
-    for (std::uint32_t id : out.cell_nodes) renumber[id] = 0;
-    std::uint32_t next = 0;
-    for (std::uint32_t i = 0; i < nodes.size(); ++i)
-      if (renumber[i] == 0) {
-        renumber[i] = next++;
-        out.nodes.push_back(nodes[i]);
-      }
-    for (std::uint32_t& id : out.cell_nodes) id = renumber[id];
-    return out;
+    return move;
   } catch (const PreconditionError&) {
     return std::nullopt;  // a weight rounded to zero
   }
+}
+
+// The map with the moves' cells replaced: the cells outside every ring in their
+// order, then each move's new cells in the moves' order; nodes no cell uses any more
+// (the old crossings inside the rings) go, the others keep their order and new ones
+// follow. \pre the moves' rings share no face.
+InterSurfaceMap apply_moves(const InterSurfaceMap& map, const std::vector<const LocalMove*>& moves) {
+  InterSurfaceMap out;
+  out.mesh_a = map.mesh_a;
+  out.mesh_b = map.mesh_b;
+  out.options_json = map.options_json;
+  std::vector<MapNode> nodes = map.nodes;
+  std::vector<std::vector<std::uint32_t>> global(moves.size());
+  std::vector<bool> replaced(map.cell_count(), false);
+  for (std::size_t m = 0; m < moves.size(); ++m) {
+    const LocalMove& move = *moves[m];
+    global[m] = move.global;
+    for (std::uint32_t l = 0; l < move.local.nodes.size(); ++l) {
+      std::uint32_t& g = global[m][l];
+      if (g == none) {
+        g = static_cast<std::uint32_t>(nodes.size());
+        nodes.push_back(move.local.nodes[l]);
+      } else if (move.new_place[l]) {
+        nodes[g] = move.local.nodes[l];
+      }
+    }
+    for (std::uint32_t c : move.cells) replaced[c] = true;
+  }
+  std::vector<std::uint32_t> corner;
+  for (std::uint32_t c = 0; c < map.cell_count(); ++c) {
+    if (replaced[c]) continue;
+    corner.assign(map.cell_nodes.begin() + map.cell_offsets[c], map.cell_nodes.begin() + map.cell_offsets[c + 1]);
+    out.add_cell(map.cell_face_a[c], map.cell_face_b[c], corner);
+  }
+  for (std::size_t m = 0; m < moves.size(); ++m) {
+    const InterSurfaceMap& local = moves[m]->local;
+    for (std::uint32_t c = 0; c < local.cell_count(); ++c) {
+      corner.clear();
+      for (std::uint32_t k = local.cell_offsets[c]; k < local.cell_offsets[c + 1]; ++k)
+        corner.push_back(global[m][local.cell_nodes[k]]);
+      out.add_cell(local.cell_face_a[c], local.cell_face_b[c], corner);
+    }
+  }
+  std::vector<std::uint32_t> renumber(nodes.size(), none);
+  for (std::uint32_t id : out.cell_nodes) renumber[id] = 0;
+  std::uint32_t next = 0;
+  for (std::uint32_t i = 0; i < nodes.size(); ++i)
+    if (renumber[i] == 0) {
+      renumber[i] = next++;
+      out.nodes.push_back(nodes[i]);
+    }
+  for (std::uint32_t& id : out.cell_nodes) id = renumber[id];
+  return out;
 }
 
 double whole_stretch(const InterSurfaceMap& map) {
@@ -563,45 +599,129 @@ double whole_stretch(const InterSurfaceMap& map) {
   return map_stretch(m.on_a, m.on_b, m.triangles).symmetric;
 }
 
-// One pass over the movable vertices of A.
-void relax_side(InterSurfaceMap& map, const std::vector<bool>& fixed, const MapRelaxationOptions& options,
-                MapRelaxationReport& report) {
-  const std::vector<std::vector<std::uint32_t>> star = faces_by_vertex(map.mesh_a);
-  // The meshes never change, so neither do their areas.
-  const double area_a = surface_area(map.mesh_a.points, map.mesh_a.triangles);
-  const double area_b = surface_area(map.mesh_b.points, map.mesh_b.triangles);
-  MapIndex index(map, area_a, area_b);
-  for (std::uint32_t v = 0; v < map.mesh_a.points.size(); ++v) {
+// The movable vertices of A in classes of pairwise non-adjacent ones, whose rings share
+// no face: greedily in increasing id, each in the lowest class none of its neighbours
+// is in; each class in increasing id.
+std::vector<std::vector<std::uint32_t>> independent_classes(const MapMesh& mesh, const std::vector<bool>& fixed) {
+  std::vector<std::vector<std::uint32_t>> neighbours(mesh.points.size());
+  for (const Triangle& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) neighbours[t[k]].push_back(t[(k + 1) % 3]), neighbours[t[(k + 1) % 3]].push_back(t[k]);
+  std::vector<std::uint32_t> class_of(mesh.points.size(), none);
+  std::vector<std::vector<std::uint32_t>> classes;
+  std::vector<bool> taken;
+  for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
     if (!fixed.empty() && fixed[v]) continue;
-    const std::optional<Region> region = lay_out_region(map, index, star[v], v, options.max_region_faces);
-    if (!region) {
+    taken.assign(classes.size() + 1, false);
+    for (std::uint32_t w : neighbours[v])
+      if (class_of[w] != none) taken[class_of[w]] = true;
+    const std::uint32_t c = static_cast<std::uint32_t>(std::find(taken.begin(), taken.end(), false) - taken.begin());
+    if (c == classes.size()) classes.emplace_back();
+    classes[c].push_back(v);
+    class_of[v] = c;
+  }
+  return classes;
+}
+
+// What trying to move one vertex gave.
+struct Attempt {
+  enum class Kind { skipped, not_lower, move } kind = Kind::skipped;
+  std::optional<LocalMove> move;
+};
+
+Attempt attempt_move(const InterSurfaceMap& map, const MapIndex& index, const std::vector<std::uint32_t>& star,
+                     std::uint32_t v, const MapRelaxationOptions& options) {
+  Attempt out;
+  const std::optional<Region> region = lay_out_region(map, index, star, v, options.max_region_faces);
+  if (!region) return out;
+  const double before = current_energy(map, *region, index);
+  const auto [p, after] = search(*region, index, options);
+  // Kept only when clearly lower: both sums are the same energy in doubles (what the
+  // map looks like is decided by the exact construction and the certificate).
+  if (!(std::isfinite(after) && after < before * (1 - 1e-9))) {
+    out.kind = Attempt::Kind::not_lower;
+    return out;
+  }
+  out.move = compute_move(map, *region, index, p);
+  if (out.move) out.kind = Attempt::Kind::move;
+  return out;
+}
+
+// What a pass over one side reads: the meshes never change, so neither do their stars
+// and areas.
+struct SideContext {
+  std::vector<std::vector<std::uint32_t>> star;
+  double area_a = 0, area_b = 0;
+};
+
+// One step: the moves of `vertices` (pairwise non-adjacent) computed at once against
+// the same map (on options.threads threads), applied together and certified together,
+// as the changed faces of one step. When that step does not certify, the moves are
+// certified one at a time and the refused ones undone.
+void relax_step(InterSurfaceMap& map, MapIndex& index, const std::vector<std::uint32_t>& vertices,
+                const SideContext& side, const MapRelaxationOptions& options, MapRelaxationReport& report) {
+  std::vector<Attempt> attempts(vertices.size());
+  run_jobs(vertices.size(), options.threads,
+           [&](std::size_t j) { attempts[j] = attempt_move(map, index, side.star[vertices[j]], vertices[j], options); });
+  std::vector<const LocalMove*> moves;
+  std::vector<std::uint32_t> faces;
+  for (const Attempt& a : attempts) {
+    if (a.kind == Attempt::Kind::skipped) {
       ++report.regions_skipped;
       continue;
     }
     ++report.moves_tried;
-    const double before = current_energy(map, *region, index);
-    const auto [p, after] = search(*region, index, options);
-    // Kept only when clearly lower: both sums are the same energy in doubles (what
-    // the map looks like is decided by the exact construction and the certificate).
-    if (!(std::isfinite(after) && after < before * (1 - 1e-9))) {
+    if (a.kind == Attempt::Kind::not_lower) {
       ++report.moves_not_lower;
       continue;
     }
-    std::optional<InterSurfaceMap> next = moved(map, *region, index, p);
-    if (!next) {
-      ++report.regions_skipped;
-      continue;
-    }
-    if (options.certify_step) {
+    moves.push_back(&*a.move);
+    faces.insert(faces.end(), a.move->faces.begin(), a.move->faces.end());
+  }
+  if (moves.empty()) return;
+  InterSurfaceMap next = apply_moves(map, moves);
+  bool certified = true;
+  if (options.certify_step) {
+    ++report.steps_certified;
+    certified = options.certify_step(next, faces);
+  }
+  if (certified) {
+    report.moves_kept += moves.size();
+  } else {
+    std::vector<const LocalMove*> kept;
+    for (const LocalMove* m : moves) {
+      kept.push_back(m);
+      InterSurfaceMap trial = apply_moves(map, kept);
       ++report.steps_certified;
-      if (!options.certify_step(*next, region->faces)) {
+      if (options.certify_step(trial, m->faces)) {
+        next = std::move(trial);
+        ++report.moves_kept;
+      } else {
+        kept.pop_back();
         ++report.moves_uncertified;
-        continue;
       }
     }
-    map = std::move(*next);
-    index = MapIndex(map, area_a, area_b);
-    ++report.moves_kept;
+    if (kept.empty()) return;  // else next is the last certified trial, all of kept
+  }
+  map = std::move(next);
+  index = MapIndex(map, side.area_a, side.area_b);
+}
+
+// One pass over the movable vertices of A, class by class, each class one step (with
+// one_at_a_time, each vertex). The map is the one moving the vertices one by one in the
+// classes' order gives, for any thread count.
+void relax_side(InterSurfaceMap& map, const std::vector<bool>& fixed, const MapRelaxationOptions& options,
+                MapRelaxationReport& report) {
+  SideContext side;
+  side.star = faces_by_vertex(map.mesh_a);
+  side.area_a = surface_area(map.mesh_a.points, map.mesh_a.triangles);
+  side.area_b = surface_area(map.mesh_b.points, map.mesh_b.triangles);
+  MapIndex index(map, side.area_a, side.area_b);
+  for (const std::vector<std::uint32_t>& vertices : independent_classes(map.mesh_a, fixed)) {
+    if (!options.one_at_a_time) {
+      relax_step(map, index, vertices, side, options, report);
+      continue;
+    }
+    for (std::uint32_t v : vertices) relax_step(map, index, {v}, side, options, report);
   }
 }
 

@@ -38,7 +38,15 @@
 namespace ism {
 
 struct MapRelaxationOptions {
-  int passes = 1;  // each: every movable vertex of A in index order, then every one of B
+  // Each pass: the movable vertices of A, then those of B, each side in classes of
+  // pairwise non-adjacent vertices (greedy in increasing id). A class's moves are
+  // computed at once on `threads` threads against the same map and certified as one
+  // step (one at a time when that step fails); the map is the same for any count.
+  int passes = 1;
+  int threads = 1;
+  // Each move its own step, computed on the map the moves before it left: the same map
+  // (moves of a class are independent), slower; for tests of that claim.
+  bool one_at_a_time = false;
   // Per vertex of A and of B: never moved (hard features). Empty: none fixed.
   std::vector<bool> fixed_a, fixed_b;
   int line_searches = 2;      // steepest-descent line searches per vertex
@@ -59,7 +67,7 @@ struct MapRelaxationReport {
   std::size_t moves_uncertified = 0;  // lower stretch, refused by certify_step (undone)
   std::size_t moves_not_lower = 0;    // no position found with lower stretch
   std::size_t regions_skipped = 0;    // boundary vertices, regions too large or not a disk, no kernel point
-  std::size_t steps_certified = 0;
+  std::size_t steps_certified = 0;    // calls of certify_step: one per class, more when one fails
   double stretch_before = 0, stretch_after = 0;  // symmetric stretch of the whole map
   std::vector<double> stretch_after_pass;
   double seconds = 0;

@@ -228,6 +228,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
       report(options, "relaxing the map across its paths (" + std::to_string(options.relaxation_passes) + " passes)");
       MapRelaxationOptions relax;
       relax.passes = options.relaxation_passes;
+      relax.threads = options.threads;
       if (!options.soft_features) {
         relax.fixed_a.assign(a.number_of_vertices(), false);
         relax.fixed_b.assign(b.number_of_vertices(), false);

@@ -3,6 +3,11 @@
 // caught by the per-step validator, the same map on every run.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "algorithms/ism/map_relaxation.h"
 #include "algorithms/pipeline/map_pipeline.h"
 #include "tests/ism_pairs.h"
@@ -39,8 +44,10 @@ TEST_CASE("Relaxing an ISM map across its paths: every kept move certified, lowe
   REQUIRE(relaxed.ism->relaxation);
   const MapRelaxationReport& r = *relaxed.ism->relaxation;
   CHECK(r.moves_kept > 0);
-  // Every move that lowered the stretch went through the validation layer.
-  CHECK(r.steps_certified == r.moves_kept + r.moves_uncertified);
+  // Every move that lowered the stretch went through the validation layer: a step per
+  // class of independent moves, more only when one was refused.
+  CHECK(r.steps_certified > 0);
+  CHECK(r.steps_certified <= r.moves_kept + r.moves_uncertified);
   CHECK(r.stretch_before == Approx(test::stretch_of(plain.map)).epsilon(1e-12));
   CHECK(r.stretch_after < r.stretch_before);
   CHECK(r.stretch_after == Approx(test::stretch_of(relaxed.map)).epsilon(1e-12));
@@ -94,10 +101,75 @@ TEST_CASE("A relaxation step the validator refuses is undone", "[algorithms][ism
   };
   const MapRelaxationReport r = relax_map(map, options);
   CHECK(asked > 0);
-  CHECK(r.moves_uncertified == asked);
+  // Each refused class step is followed by its moves one at a time, each refused too.
+  CHECK(r.moves_uncertified > 0);
+  CHECK(r.moves_uncertified < asked);
+  CHECK(r.steps_certified == asked);
   CHECK(r.moves_kept == 0);
   CHECK(test::same_map(map, plain.map));
   CHECK(r.stretch_after == r.stretch_before);
+}
+
+// Per face of A: its cells, each as the places of its nodes, sorted (what the face's
+// part of the map is, whatever the cells' and nodes' numbering).
+std::vector<std::vector<std::string>> cells_by_face_a(const InterSurfaceMap& map) {
+  std::vector<std::vector<std::string>> out(map.mesh_a.triangles.size());
+  auto place = [](std::ostringstream& s, const MapPlace& p) {
+    s << int(p.kind) << ' ' << p.ids[0] << ' ' << p.ids[1] << std::hexfloat;
+    for (double w : p.weights) s << ' ' << w;
+    s << std::defaultfloat << ';';
+  };
+  for (std::uint32_t c = 0; c < map.cell_count(); ++c) {
+    std::ostringstream s;
+    s << map.cell_face_b[c] << ':';
+    for (std::uint32_t k = map.cell_offsets[c]; k < map.cell_offsets[c + 1]; ++k) {
+      place(s, map.nodes[map.cell_nodes[k]].on_a);
+      place(s, map.nodes[map.cell_nodes[k]].on_b);
+    }
+    out[map.cell_face_a[c]].push_back(s.str());
+  }
+  for (auto& cells : out) std::sort(cells.begin(), cells.end());
+  return out;
+}
+
+TEST_CASE("Relaxation moves applied class by class give the map moved one at a time, on any thread count, "
+          "and every face they change is certified",
+          "[algorithms][ism][relaxation]") {
+  const MapPipelineResult& plain = shared_map(0);
+  REQUIRE(plain.certificate.valid);
+  // B's vertices stay, so every step names faces of A.
+  auto relax = [&](bool one_at_a_time, int threads, std::vector<bool>* certified_faces) {
+    InterSurfaceMap map = plain.map;
+    // A relaxed map's options say so: its steps' certificates then ask for no partition.
+    map.options_json = shared_map(1).map.options_json;
+    MapRelaxationOptions options;
+    options.one_at_a_time = one_at_a_time;
+    options.threads = threads;
+    options.fixed_b.assign(map.mesh_b.points.size(), true);
+    options.certify_step = [certified_faces](const InterSurfaceMap& m, const std::vector<std::uint32_t>& faces) {
+      const bool valid = certify_faces(m, faces).valid;
+      if (certified_faces && valid)
+        for (std::uint32_t f : faces) (*certified_faces)[f] = true;
+      return valid;
+    };
+    const MapRelaxationReport report = relax_map(map, options);
+    CHECK(report.moves_kept > 0);
+    return map;
+  };
+  std::vector<bool> certified(plain.map.mesh_a.triangles.size(), false);
+  const InterSurfaceMap batched = relax(false, 2, &certified);
+  CHECK(certify_map(batched).valid);
+  CHECK(test::same_map(batched, relax(true, 1, nullptr)));
+  CHECK(test::same_map(batched, relax(false, 1, nullptr)));
+  const auto before = cells_by_face_a(plain.map), after = cells_by_face_a(batched);
+  std::size_t changed = 0;
+  for (std::size_t f = 0; f < before.size(); ++f) {
+    if (before[f] == after[f]) continue;
+    ++changed;
+    INFO("face " << f << " of A changed");
+    CHECK(certified[f]);
+  }
+  CHECK(changed > 0);
 }
 
 TEST_CASE("The per-step validator catches a vertex image moved out of its ring's kernel",
