@@ -558,9 +558,17 @@ class Drawing {
     return d;
   }
 
-  // The other mesh added a point on path `path`: the faces of the patches it bounds
-  // are drawn anew when next read.
-  void other_added_path_point(std::uint32_t path) {
+  // The other mesh added a point at `fraction` of path `path`: the faces whose edge on
+  // the path spans it are drawn anew when next read (only they insert it). When this
+  // mesh has no vertex on the path yet, those faces are not found from the path, and
+  // every face of the patches it bounds is. Redrawing every face of both patches at
+  // each added point instead (as before) gave the same drawings at a cost that grew
+  // with the patches: two thirds of pyramid / Eiffel's level 8.
+  void other_added_path_point(std::uint32_t path, double fraction) {
+    if (!alive_on_path_[path].empty()) {
+      redraw(faces_along_path(path, fraction, fraction));
+      return;
+    }
     for (std::size_t p = 0; p < frames_->size(); ++p)
       for (int k = 0; k < 3; ++k)
         if ((*frames_)[p].path[k] == path) ++patch_epoch_[p];
@@ -840,7 +848,8 @@ class CoarseToFine {
   void split(int side, const VertexSplit& vs, CoarseToFineLevel& level) {
     Drawing& d = *drawing_[side];
     const std::uint32_t u = d.split(vs, options_.slide_path_vertices);
-    if (d.vertex_path(u) >= 0) drawing_[1 - side]->other_added_path_point(static_cast<std::uint32_t>(d.vertex_path(u)));
+    if (d.vertex_path(u) >= 0)
+      drawing_[1 - side]->other_added_path_point(static_cast<std::uint32_t>(d.vertex_path(u)), d.fraction(u));
     ++level.splits;
     if (!valid_star(side, u, level)) {
       ++level.repairs;
