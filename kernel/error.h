@@ -6,6 +6,7 @@
 // PreconditionError. Internal invariants use assertions and never guard user input.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +44,9 @@ class InputError : public Error {
   std::string problem_;
   std::string where_;
 };
+
+// The `where` of an InputError for line n of a text file (1-based): "line n".
+inline std::string at_line(std::size_t n) { return "line " + std::to_string(n); }
 
 // A documented precondition of a library function does not hold for its arguments.
 class PreconditionError : public Error {

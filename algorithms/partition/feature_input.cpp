@@ -25,7 +25,7 @@ std::uint32_t parse_id(const std::string& token, const std::string& file, std::s
     used = 0;
   }
   if (used == 0 || used != token.size() || token[0] == '-' || v > 0xffffffffull) {
-    throw InputError(file, io::quoted_token(token) + " is not a vertex id", "line " + std::to_string(line));
+    throw InputError(file, io::quoted_token(token) + " is not a vertex id", at_line(line));
   }
   return static_cast<std::uint32_t>(v);
 }
@@ -46,7 +46,7 @@ std::vector<std::uint32_t> read_landmarks(const std::string& path) {
     if (vts || !pinned) {
       if (!(words >> token)) continue;
       ids.push_back(parse_id(token, path, n));
-      if (!vts && (words >> token)) throw InputError(path, "expected one id per line", "line " + std::to_string(n));
+      if (!vts && (words >> token)) throw InputError(path, "expected one id per line", at_line(n));
       continue;
     }
     while (words >> token) {
@@ -68,7 +68,7 @@ FeaturePairs read_feature_pairs(const std::string& path) {
     std::istringstream words(line);
     std::string a, b, extra;
     if (!(words >> a)) continue;
-    if (!(words >> b) || (words >> extra)) throw InputError(path, "expected 'iA iB'", "line " + std::to_string(n));
+    if (!(words >> b) || (words >> extra)) throw InputError(path, "expected 'iA iB'", at_line(n));
     pairs.push_back({parse_id(a, path, n), parse_id(b, path, n)});
   }
   if (pairs.empty()) throw InputError(path, "lists no feature pair");
@@ -86,7 +86,7 @@ std::vector<std::vector<std::uint32_t>> read_control_mesh(const std::string& pat
     std::string token;
     while (words >> token) face.push_back(parse_id(token, path, n));
     if (face.empty()) continue;
-    const std::string where = "line " + std::to_string(n);
+    const std::string where = at_line(n);
     if (face.size() < 3) throw InputError(path, "a face needs at least 3 corners", where);
     for (std::uint32_t f : face) {
       if (f >= features) throw InputError(path, "feature " + std::to_string(f) + " does not exist (" + std::to_string(features) + " features)", where);

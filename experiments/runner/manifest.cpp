@@ -26,7 +26,7 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
   int line = 0;
   while (std::getline(in, text)) {
     ++line;
-    const std::string where = "line " + std::to_string(line);
+    const std::string where = at_line(line);
     std::vector<std::string> f = io::line_words(text);
     if (f.empty()) continue;
     auto bad = [&](const std::string& problem) { return InputError(path, problem, where); };

@@ -30,7 +30,7 @@ GroundTruth read_ground_truth(const std::string& path, std::size_t vertices_a, s
   std::string text;
   int line = 0;
   bool header = false;
-  auto bad = [&](const std::string& problem) { return InputError(path, problem, "line " + std::to_string(line)); };
+  auto bad = [&](const std::string& problem) { return InputError(path, problem, at_line(line)); };
   while (std::getline(in, text)) {
     ++line;
     const std::vector<std::string> f = io::line_words(text);
@@ -46,7 +46,7 @@ GroundTruth read_ground_truth(const std::string& path, std::size_t vertices_a, s
     }
     if (f.size() != 3) throw bad("want 'x y z'");
     double xyz[3];
-    for (int k = 0; k < 3; ++k) xyz[k] = io::parse_finite_double(f[k], path, "line " + std::to_string(line));
+    for (int k = 0; k < 3; ++k) xyz[k] = io::parse_finite_double(f[k], path, at_line(line));
     std::vector<Point_3>& into = truth.a_to_b.size() < vertices_a ? truth.a_to_b : truth.b_to_a;
     if (&into == &truth.b_to_a && truth.b_to_a.size() == vertices_b) throw bad("more points than NA + NB");
     into.emplace_back(xyz[0], xyz[1], xyz[2]);

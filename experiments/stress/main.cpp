@@ -52,7 +52,7 @@ std::vector<ListedMesh> read_mesh_list(const std::string& path, const std::strin
     ++line;
     const std::vector<std::string> f = io::line_words(text);
     if (f.empty()) continue;
-    const std::string where = "line " + std::to_string(line);
+    const std::string where = at_line(line);
     if (f.size() != 2) throw InputError(path, "want 'name mesh'", where);
     // Files are NAME.obj and NAME-COPY.obj: a '-' could make two of them one.
     if (f[0].find_first_of("/\\-") != std::string::npos) throw InputError(path, "a name may not hold '/', '\\' or '-'", where);

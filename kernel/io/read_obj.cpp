@@ -65,7 +65,7 @@ TriangleSoup read_obj(std::string_view text, const std::string& file) {
   for (std::size_t f = 0; f < faces.end.size(); ++f) {
     corners.assign(faces.corners.begin() + static_cast<std::ptrdiff_t>(f == 0 ? 0 : faces.end[f - 1]),
                    faces.corners.begin() + static_cast<std::ptrdiff_t>(faces.end[f]));
-    builder.add_face(corners, "line " + std::to_string(faces.line[f]));
+    builder.add_face(corners, at_line(faces.line[f]));
   }
   return builder.finish();
 }

@@ -189,7 +189,7 @@ class BodyReader {
   }
 
   std::string where() const {
-    if (encoding_ == Encoding::ascii) return "line " + std::to_string(line_);
+    if (encoding_ == Encoding::ascii) return at_line(line_);
     return "byte " + std::to_string(offset_ + position_);
   }
 

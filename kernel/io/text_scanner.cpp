@@ -106,7 +106,7 @@ void reject_binary_bytes(std::string_view text, const std::string& file) {
     if (byte == '\n') {
       ++line;
     } else if (byte < 0x20 && byte != '\t' && byte != '\r' && byte != '\f' && byte != '\v') {
-      throw InputError(file, "binary data in a text file", "line " + std::to_string(line));
+      throw InputError(file, "binary data in a text file", at_line(line));
     }
   }
 }

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "kernel/error.h"
+
 namespace ism::io {
 
 // Iterates over the lines of a text, stripping '\r' and everything after `comment`.
@@ -20,7 +22,7 @@ class LineScanner {
   bool next_nonblank(std::string_view& line);
 
   std::size_t line_number() const { return line_number_; }
-  std::string where() const { return "line " + std::to_string(line_number_); }
+  std::string where() const { return at_line(line_number_); }
   // Bytes not yet consumed: bounds what a header's element counts can claim.
   std::size_t bytes_left() const { return text_.size() - position_; }
 
