@@ -81,6 +81,10 @@ double overlap_area(const Triangle_2& t, const Triangle_2& clip) {
   return area;
 }
 
+// A slide tries at most this many of the other mesh's vertices on each side of its
+// golden-section minimum as candidates (optimize_path_vertex).
+constexpr std::size_t nearest_slide_candidates = 8;
+
 // ---------------------------------------------------------------------------------
 // A uniform grid of face ids over the chart square [-1.01, 1.01]^2, one per patch and
 // side, so that a triangle finds the other mesh's triangles it overlaps.
@@ -791,6 +795,11 @@ class CoarseToFine {
                            ? 0
                            : 1;
       split(side, simplified_[side].pm.collapses[--next[side]], level);
+      report_if_quiet([&] {
+        return "level " + std::to_string(result_.levels.size()) + ": " + std::to_string(level.splits) +
+               " splits so far, " + std::to_string(live_vertices()) + " of the level's " +
+               std::to_string(2 * milestone) + " vertices";
+      });
       if (live_vertices() >= 2 * milestone && (next[0] > 0 || next[1] > 0)) {
         finish_level(level, 1);
         milestone = live_vertices();
@@ -821,6 +830,13 @@ class CoarseToFine {
 
   void report(const std::string& line) const {
     if (options_.progress) options_.progress(line);
+    since_report_.restart();
+  }
+  // A line from `what` when nothing was reported for half a minute (slow levels of very
+  // distorted pairs take many minutes), for the optimizing run only.
+  template <class What>
+  void report_if_quiet(What&& what) const {
+    if (optimize_ && options_.progress && since_report_.seconds() >= 30) report(what());
   }
 
   // Exact certification of triangles through the validation layer.
@@ -1329,7 +1345,22 @@ class CoarseToFine {
     // vertices in the range are candidates of their own, and a point that close snaps.
     // The tolerance only chooses a candidate of the optimizer (it decides nothing about
     // the map): the kept position is certified exactly like any other.
-    for (const double q : o.fractions_on_path(path, lo, hi)) {
+    // Where the other mesh is much finer along the path (pyramid frame / Eiffel: hundreds
+    // of its vertices in one range), only the nearest candidates on either side of the
+    // golden-section minimum are tried: each costs an evaluation of u's faces, which such
+    // a pair draws across hundreds of the other mesh's faces, and the slide pass of one
+    // level took half an hour. Ranges with few candidates (every pair of similar
+    // resolutions) try them all, as before.
+    std::vector<double> candidates = o.fractions_on_path(path, lo, hi);
+    if (candidates.size() > 2 * nearest_slide_candidates) {
+      const std::size_t at = static_cast<std::size_t>(std::lower_bound(candidates.begin(), candidates.end(), best) -
+                                                      candidates.begin());
+      const std::size_t first = at - std::min(at, nearest_slide_candidates);
+      const std::size_t last = std::min(candidates.size(), at + nearest_slide_candidates);
+      candidates = std::vector<double>(candidates.begin() + static_cast<std::ptrdiff_t>(first),
+                                       candidates.begin() + static_cast<std::ptrdiff_t>(last));
+    }
+    for (const double q : candidates) {
       if (std::abs(best - q) <= 1e-9 * (hi - lo)) best = q, best_energy = energy_at(q);
       const double e = q == best ? best_energy : energy_at(q);
       if (e < best_energy) best = q, best_energy = e;
@@ -1509,13 +1540,18 @@ class CoarseToFine {
     if (!optimize_) return;  // the unoptimized run measures only its final level
     level.seconds_splits = level_clock_.seconds();
     level.stretch_before_sweep = stretch();
+    const std::string name = "level " + std::to_string(result_.levels.size());
     Stopwatch phase;
     try_reembedding(level);
     level.seconds_reembedding = phase.seconds();
     phase.restart();
-    for (int k = 0; k < sweeps; ++k) sweep(level);
+    for (int k = 0; k < sweeps; ++k) {
+      report_if_quiet([&] { return name + ": global pass " + std::to_string(k + 1) + " of " + std::to_string(sweeps); });
+      sweep(level);
+    }
     level.seconds_sweeps = phase.seconds();
     phase.restart();
+    report_if_quiet([&] { return name + ": sliding the path vertices"; });
     slide_pass(level);
     level.seconds_slides = phase.seconds();
     level.stretch_after_sweep = stretch();
@@ -1553,6 +1589,7 @@ class CoarseToFine {
   std::vector<std::uint32_t> query_;  // by patch
   CoarseToFineResult result_;
   Stopwatch level_clock_;  // since the current level began (its splits' seconds)
+  mutable Stopwatch since_report_;  // since the last progress line
 };
 
 }  // namespace
