@@ -1422,6 +1422,7 @@ class CoarseToFine {
       std::vector<std::vector<std::uint32_t>> by_path(path_patches_.size());
       for (std::uint32_t v = 0; v < d.charts().size(); ++v)
         if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) by_path[static_cast<std::size_t>(d.vertex_path(v))].push_back(v);
+      std::size_t classes_done = 0;
       for (const std::vector<std::uint32_t>& paths : path_classes_) {
         std::vector<std::size_t> cost;
         for (const std::uint32_t path : paths) cost.push_back(by_path[path].size());
@@ -1429,6 +1430,12 @@ class CoarseToFine {
           for (const std::uint32_t v : by_path[paths[i]]) optimize_path_vertex(side, v, part);
         };
         run_jobs(paths.size(), level, slide, cost);
+        ++classes_done;
+        report_if_quiet([&] {
+          return "level " + std::to_string(result_.levels.size()) + ": sliding mesh " + (side == 0 ? "A" : "B") +
+                 "'s path vertices, " + std::to_string(classes_done) + " of " + std::to_string(path_classes_.size()) +
+                 " classes of paths";
+        });
       }
     }
   }
