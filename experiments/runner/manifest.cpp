@@ -1,6 +1,8 @@
 #include "experiments/runner/manifest.h"
 
+#include <charconv>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -17,6 +19,20 @@ std::string resolve_listed_file(const std::string& file, const std::string& list
                                                 : fs::path(list_path).parent_path() / file;
   return fs::is_regular_file(p) ? p.lexically_normal().string() : std::string();
 }
+
+namespace {
+
+// `word` as a whole decimal count (a leading '+' allowed) in [low, high]; nothing otherwise.
+std::optional<long long> count_in(const std::string& word, long long low, long long high) {
+  const char* first = word.data() + (word.size() > 1 && word[0] == '+' ? 1 : 0);
+  const char* last = word.data() + word.size();
+  long long value = 0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last || value < low || value > high) return std::nullopt;
+  return value;
+}
+
+}  // namespace
 
 std::vector<PairSpec> read_manifest(const std::string& path, const std::string& shared_dir) {
   std::istringstream in(io::read_file(path, "manifest"));
@@ -44,13 +60,9 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     // A trailing `relax N` (ism only) before it.
     int relax = 0;
     if (f.size() >= 6 && f[f.size() - 2] == "relax") {
-      std::size_t used = 0;
-      try {
-        relax = std::stoi(f.back(), &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != f.back().size() || relax < 1 || relax > 100) throw bad("relax wants a count of passes from 1 to 100");
+      const std::optional<long long> passes = count_in(f.back(), 1, 100);
+      if (!passes) throw bad("relax wants a count of passes from 1 to 100");
+      relax = static_cast<int>(*passes);
       f.resize(f.size() - 2);
     }
     if (f.size() < 4)
@@ -74,15 +86,9 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
       pair.landmarks_b = resolve(f[6]);
       if (f.size() == 9) {
         if (f[7] != "heldout") throw bad("after the landmarks want 'heldout K'");
-        std::size_t used = 0;
-        unsigned long k = 0;
-        try {
-          k = std::stoul(f[8], &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != f[8].size() || k < 3 || k > 1000) throw bad("heldout wants a count of given landmarks from 3 to 1000");
-        pair.given_landmarks = k;
+        const std::optional<long long> k = count_in(f[8], 3, 1000);
+        if (!k) throw bad("heldout wants a count of given landmarks from 3 to 1000");
+        pair.given_landmarks = static_cast<std::size_t>(*k);
       }
     } else if (f.size() != 4) {
       throw bad("after the meshes want 'features FILE' or 'landmarks LA LB [heldout K]'");
