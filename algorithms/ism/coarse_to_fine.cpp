@@ -796,7 +796,7 @@ class CoarseToFine {
                            : 1;
       split(side, simplified_[side].pm.collapses[--next[side]], level);
       report_if_quiet([&] {
-        return "level " + std::to_string(result_.levels.size()) + ": " + std::to_string(level.splits) +
+        return level_name() + ": " + std::to_string(level.splits) +
                " splits so far, " + std::to_string(live_vertices()) + " of the level's " +
                std::to_string(2 * milestone) + " vertices";
       });
@@ -832,6 +832,8 @@ class CoarseToFine {
     if (options_.progress) options_.progress(line);
     since_report_.restart();
   }
+  // The current level in progress lines (levels count from 0, the base meshes).
+  std::string level_name() const { return "level " + std::to_string(result_.levels.size()); }
   // A line from `what` when nothing was reported for half a minute (slow levels of very
   // distorted pairs take many minutes), for the optimizing run only.
   template <class What>
@@ -1432,7 +1434,7 @@ class CoarseToFine {
         run_jobs(paths.size(), level, slide, cost);
         ++classes_done;
         report_if_quiet([&] {
-          return "level " + std::to_string(result_.levels.size()) + ": sliding mesh " + (side == 0 ? "A" : "B") +
+          return level_name() + ": sliding mesh " + (side == 0 ? "A" : "B") +
                  "'s path vertices, " + std::to_string(classes_done) + " of " + std::to_string(path_classes_.size()) +
                  " classes of paths";
         });
@@ -1547,18 +1549,17 @@ class CoarseToFine {
     if (!optimize_) return;  // the unoptimized run measures only its final level
     level.seconds_splits = level_clock_.seconds();
     level.stretch_before_sweep = stretch();
-    const std::string name = "level " + std::to_string(result_.levels.size());
     Stopwatch phase;
     try_reembedding(level);
     level.seconds_reembedding = phase.seconds();
     phase.restart();
     for (int k = 0; k < sweeps; ++k) {
-      report_if_quiet([&] { return name + ": global pass " + std::to_string(k + 1) + " of " + std::to_string(sweeps); });
+      report_if_quiet([&] { return level_name() + ": global pass " + std::to_string(k + 1) + " of " + std::to_string(sweeps); });
       sweep(level);
     }
     level.seconds_sweeps = phase.seconds();
     phase.restart();
-    report_if_quiet([&] { return name + ": sliding the path vertices"; });
+    report_if_quiet([&] { return level_name() + ": sliding the path vertices"; });
     slide_pass(level);
     level.seconds_slides = phase.seconds();
     level.stretch_after_sweep = stretch();
@@ -1572,7 +1573,7 @@ class CoarseToFine {
                                   " vertices");
       }
     }
-    report("level " + std::to_string(result_.levels.size()) + ": " + std::to_string(level.vertices_a) + " + " +
+    report(level_name() + ": " + std::to_string(level.vertices_a) + " + " +
            std::to_string(level.vertices_b) + " vertices, stretch " + std::to_string(level.stretch_before_sweep) +
            " -> " + std::to_string(level.stretch_after_sweep) + ", " + std::to_string(level.moves_accepted) +
            " moves (" + std::to_string(level.moves_rejected) + " undone), " + std::to_string(level.repairs) +
