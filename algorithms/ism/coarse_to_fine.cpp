@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 
 #include "algorithms/ism/piece_metric.h"
 #include "algorithms/map/tile_map.h"
@@ -213,6 +214,9 @@ bool disjoint(const Box& a, const Box& b) { return a.x1 <= b.x0 || b.x1 <= a.x0 
 struct DrawnFace {
   bool valid = false;
   std::uint64_t epoch = 0;  // the patch's epoch when computed
+  // Counts the recomputations: a cache of what this drawing met (FaceTermCache) is
+  // stale when it changed.
+  std::uint64_t revision = 0;
   // The face's own chart triangle is positive (in doubles: a move that breaks this has
   // infinite energy; decisions are exact elsewhere).
   bool chart_positive = false;
@@ -544,6 +548,7 @@ class Drawing {
     const std::uint64_t epoch = patch_epoch_[static_cast<std::size_t>(patch_of_face(f))];
     if (d.valid && d.epoch == epoch) return d;
     d.epoch = epoch;
+    ++d.revision;
     const Triangle_2 t = chart_triangle(f);
     d.chart_positive = signed_area(t[0], t[1], t[2]) > 0;
     d.pieces = pieces(f);
@@ -749,6 +754,23 @@ class Drawing {
 };
 
 // ---------------------------------------------------------------------------------
+
+// What a face's energy was made of when last evaluated, for the evaluations of one
+// slide (CoarseToFine::add_face_energy): its pieces, and per face of the other mesh it
+// met (with that drawing's revision) the cells in the order the sum added them.
+struct FaceTermCache {
+  struct Cell {
+    std::uint32_t piece, theirs;  // piece of this face, piece of the face met
+    double area, value;
+  };
+  struct Met {
+    std::uint64_t revision = 0;  // never a drawing's (revisions start at 1): new entries are unknown
+    std::vector<Cell> cells;
+  };
+  std::vector<Piece> pieces;
+  std::vector<char> had_metric;  // by piece
+  std::unordered_map<std::uint32_t, Met> met;
+};
 
 class CoarseToFine {
  public:
@@ -1143,14 +1165,64 @@ class CoarseToFine {
     });
   }
 
+  // What scales a cell's term: the meshes' areas and the metric.
+  struct TermScale {
+    double ta, tb, scale;
+    IsmMetric metric;
+  };
+  TermScale term_scale(IsmMetric metric) const {
+    const double ta = drawing_[0]->total_area(), tb = drawing_[1]->total_area();
+    return {ta, tb, ta / tb, metric};
+  }
+  // The energy of a cell of chart area `area` between a piece of `side` (metric gp) and
+  // one of the other side (gq).
+  static double cell_value(int side, double area, const Metric& gp, const Metric& gq, const TermScale& t) {
+    return area * (side == 0 ? cell_term(gp, gq, t.ta, t.tb, t.scale, t.metric) : cell_term(gq, gp, t.ta, t.tb, t.scale, t.metric));
+  }
+
+  // Each face g of the other side that face f of `side` may meet, once, with its
+  // drawing: visit(g, drawn). With `skip` (sorted), those faces are left out.
+  template <class Visit>
+  void faces_met(int side, std::uint32_t f, const DrawnFace& ours, const std::vector<std::uint32_t>* skip, Visit&& visit) {
+    const Drawing& d = *drawing_[side];
+    const Drawing& o = *drawing_[1 - side];
+    const FaceGrid& grid = o.grid(d.patch_of_face(f));
+    // A face of the other side may meet several of ours: each pair once. The stamps
+    // count per patch, so that patches can be evaluated on separate threads.
+    std::uint32_t& query = query_[static_cast<std::size_t>(d.patch_of_face(f))];
+    ++query;
+    grid.query(grid.range(ours.bounds), [&](std::uint32_t g) {
+      if (stamp_[1 - side][g] == query) return;
+      stamp_[1 - side][g] = query;
+      if (skip && std::binary_search(skip->begin(), skip->end(), g)) return;
+      const DrawnFace& theirs = o.drawn(g);
+      if (disjoint(ours.box, theirs.box)) return;
+      visit(g, theirs);
+    });
+  }
+
+  // The cells between piece i of `ours` (a face of `side`, the piece with a metric)
+  // and the pieces of `theirs`, in the order the energies add them: cell(j, area, value).
+  template <class Cell>
+  static void piece_cells(int side, const DrawnFace& ours, std::size_t i, const DrawnFace& theirs, const TermScale& t,
+                          Cell&& cell) {
+    for (std::size_t j = 0; j < theirs.pieces.size(); ++j) {
+      if (disjoint(ours.boxes[i], theirs.boxes[j])) continue;
+      const double area = overlap_area(ours.pieces[i].chart, theirs.pieces[j].chart);
+      if (!(area > 0)) continue;
+      const std::optional<Metric>& gq = theirs.metrics[j];
+      if (!gq) continue;
+      cell(j, area, cell_value(side, area, *ours.metrics[i], *gq, t));
+    }
+  }
+
   // The energy of the cells between `faces` of `side` and the other side's faces, both
   // as drawn (pieces), so that the parts of boundary faces beyond their chords count.
   // With `skip` (sorted faces of the other side), the cells with those are left out.
   double cell_energy(int side, const std::vector<std::uint32_t>& faces, IsmMetric metric,
                      const std::vector<std::uint32_t>* skip = nullptr) {
     const Drawing& d = *drawing_[side];
-    const Drawing& o = *drawing_[1 - side];
-    const double ta = drawing_[0]->total_area(), tb = drawing_[1]->total_area(), scale = ta / tb;
+    const TermScale t = term_scale(metric);
     double energy = 0;
     for (const std::uint32_t f : faces) {
       const DrawnFace& ours = d.drawn(f);
@@ -1158,33 +1230,81 @@ class CoarseToFine {
       // with straight beams can have) carries no stretch the optimizer could change:
       // its pieces have no metric and count nothing, so its neighbours still move.
       if (!ours.chart_positive) return infinite;
-      const FaceGrid& grid = o.grid(d.patch_of_face(f));
-      // A face of the other side may meet several of ours: each pair once. The stamps
-      // count per patch, so that patches can be evaluated on separate threads.
-      std::uint32_t& query = query_[static_cast<std::size_t>(d.patch_of_face(f))];
-      ++query;
-      grid.query(grid.range(ours.bounds), [&](std::uint32_t g) {
-        if (stamp_[1 - side][g] == query) return;
-        stamp_[1 - side][g] = query;
-        if (skip && std::binary_search(skip->begin(), skip->end(), g)) return;
-        const DrawnFace& theirs = o.drawn(g);
-        if (disjoint(ours.box, theirs.box)) return;
+      faces_met(side, f, ours, skip, [&](std::uint32_t, const DrawnFace& theirs) {
         for (std::size_t i = 0; i < ours.pieces.size(); ++i) {
-          const std::optional<Metric>& gp = ours.metrics[i];
-          if (!gp || disjoint(ours.boxes[i], theirs.box)) continue;
-          for (std::size_t j = 0; j < theirs.pieces.size(); ++j) {
-            if (disjoint(ours.boxes[i], theirs.boxes[j])) continue;
-            const double area = overlap_area(ours.pieces[i].chart, theirs.pieces[j].chart);
-            if (!(area > 0)) continue;
-            const std::optional<Metric>& gq = theirs.metrics[j];
-            if (!gq) continue;
-            energy += area * (side == 0 ? cell_term(*gp, *gq, ta, tb, scale, metric)
-                                        : cell_term(*gq, *gp, ta, tb, scale, metric));
-          }
+          if (!ours.metrics[i] || disjoint(ours.boxes[i], theirs.box)) continue;
+          piece_cells(side, ours, i, theirs, t, [&](std::size_t, double, double value) { energy += value; });
         }
       });
     }
     return energy;
+  }
+
+  // cell_energy(side, {f}, metric, skip) added to `energy`, the same doubles added in
+  // the same order, reusing what `cache` kept of f's last evaluation: a piece drawn in
+  // the same chart triangle as then (matched from either end of the piece list, where a
+  // slide leaves pieces alone: it moves one point of a fan) meets the same cells, whose
+  // areas are reused, and their values too when the piece's 3D triangle is also the
+  // same; only the faces met whose drawing changed and the new pieces are clipped
+  // again. This is what makes a slide cheap where one mesh is much coarser (pyramid
+  // frame / Eiffel): a coarse face's fan spans hundreds of the fine mesh's faces, and a
+  // slide moves one point of it. False when f's chart triangle is not positive (an
+  // infinite energy, as cell_energy).
+  bool add_face_energy(int side, std::uint32_t f, IsmMetric metric, const std::vector<std::uint32_t>* skip,
+                       FaceTermCache& cache, double& energy) {
+    const DrawnFace& ours = drawing_[side]->drawn(f);
+    if (!ours.chart_positive) return false;
+    const TermScale t = term_scale(metric);
+    const std::size_t n = ours.pieces.size(), m = cache.pieces.size();
+    const auto same_chart = [&](std::size_t i, std::size_t k) { return ours.pieces[i].chart == cache.pieces[k].chart; };
+    std::size_t prefix = 0, suffix = 0;
+    while (prefix < std::min(n, m) && same_chart(prefix, prefix)) ++prefix;
+    while (suffix < std::min(n, m) - prefix && same_chart(n - 1 - suffix, m - 1 - suffix)) ++suffix;
+    // By piece: the cached piece with its chart triangle (none: -1), and whether its 3D
+    // triangle is the same too. A piece whose metric appeared or vanished is new.
+    std::vector<std::ptrdiff_t> old(n, -1);
+    std::vector<char> same(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::ptrdiff_t k = i < prefix ? std::ptrdiff_t(i) : i >= n - suffix ? std::ptrdiff_t(i + m - n) : -1;
+      if (k < 0 || ours.metrics[i].has_value() != (cache.had_metric[std::size_t(k)] != 0)) continue;
+      old[i] = k;
+      same[i] = ours.pieces[i].space == cache.pieces[std::size_t(k)].space;
+    }
+    std::vector<FaceTermCache::Cell> cells;
+    double sum = energy;  // a local: the compiler keeps it in a register
+    faces_met(side, f, ours, skip, [&](std::uint32_t g, const DrawnFace& theirs) {
+      FaceTermCache::Met& met = cache.met[g];
+      const bool known = met.revision == theirs.revision;
+      cells.clear();
+      cells.reserve(met.cells.size() + 8);
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::optional<Metric>& gp = ours.metrics[i];
+        if (!gp || disjoint(ours.boxes[i], theirs.box)) continue;
+        if (!known || old[i] < 0) {
+          piece_cells(side, ours, i, theirs, t, [&](std::size_t j, double area, double value) {
+            sum += value;
+            cells.push_back({std::uint32_t(i), std::uint32_t(j), area, value});
+          });
+          continue;
+        }
+        const std::uint32_t k = std::uint32_t(old[i]);
+        while (at < met.cells.size() && met.cells[at].piece < k) ++at;
+        for (; at < met.cells.size() && met.cells[at].piece == k; ++at) {
+          FaceTermCache::Cell& c = cells.emplace_back(met.cells[at]);
+          c.piece = std::uint32_t(i);
+          if (!same[i]) c.value = cell_value(side, c.area, *gp, *theirs.metrics[c.theirs], t);
+          sum += c.value;
+        }
+      }
+      met.revision = theirs.revision;
+      met.cells.swap(cells);
+    });
+    energy = sum;
+    cache.pieces = ours.pieces;
+    cache.had_metric.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) cache.had_metric[i] = ours.metrics[i].has_value();
+    return true;
   }
 
   // Per unit chart area of a cell: the symmetric stretch density (each direction
@@ -1323,13 +1443,23 @@ class CoarseToFine {
     // evaluations instead of evaluations times the faces along the range.
     std::vector<std::vector<Piece>> drawn_as(theirs.size());
     std::vector<double> term(theirs.size(), 0.0);
+    // A term that must be recomputed, and u's own faces' energy, reuse the cells of the
+    // pieces the slide left alone (add_face_energy: the same sums, hence the same maps).
+    std::vector<FaceTermCache> our_cells(ours.size()), their_cells(theirs.size());
     auto energy_at = [&](double fraction) {
       if (fraction != d.fraction(u)) slide(side, u, fraction, theirs);
-      double energy = cell_energy(side, ours, options_.metric);
+      if (!options_.reuse_slide_cells) {
+        for (FaceTermCache& c : our_cells) c = {};
+        for (FaceTermCache& c : their_cells) c = {};
+      }
+      double energy = 0;
+      for (std::size_t k = 0; k < ours.size(); ++k)
+        if (!add_face_energy(side, ours[k], options_.metric, nullptr, our_cells[k], energy)) return infinite;
       for (std::size_t i = 0; i < theirs.size(); ++i) {
         const std::vector<Piece>& pieces = o.drawn(theirs[i]).pieces;
         if (!same_pieces(pieces, drawn_as[i]) || drawn_as[i].empty()) {
-          term[i] = cell_energy(1 - side, {theirs[i]}, options_.metric, &ours);
+          term[i] = 0;
+          if (!add_face_energy(1 - side, theirs[i], options_.metric, &ours, their_cells[i], term[i])) term[i] = infinite;
           drawn_as[i] = pieces;
         }
         energy += term[i];

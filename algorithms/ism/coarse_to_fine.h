@@ -69,6 +69,10 @@ struct CoarseToFineOptions {
   // correspondence. (A slide pass in each of the four final passes lowered spot/391's
   // stretch by 2 % more for 50 % more time.)
   bool slide_path_vertices = true;
+  // A slide's evaluations reuse the cells of the pieces it left alone (the same sums in
+  // the same order, hence the same map). False: each evaluation clips every cell
+  // again; slower, for tests of that claim.
+  bool reuse_slide_cells = true;
   // The validation layer: true when every triangle is strictly counterclockwise
   // (validation/chart_certificate.h). Unset: nothing is certified (steps_certified = 0).
   std::function<bool(const std::vector<std::array<Point_2, 3>>&)> certify_region;

@@ -183,6 +183,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   c2f.validate = options.ism_validate;
   c2f.threads = options.threads;
   c2f.slide_path_vertices = options.slide_path_vertices;
+  c2f.reuse_slide_cells = options.reuse_slide_cells;
   c2f.certify_region = [](const std::vector<std::array<Point_2, 3>>& triangles) {
     return certify_chart_region(triangles).valid;
   };

@@ -109,4 +109,20 @@ TEST_CASE("ISM maps are deterministic and every validation schedule certifies", 
   CHECK(conformal.certificate.valid);
 }
 
+TEST_CASE("A slide's reused cells give the map that clipping every cell again gives", "[algorithms][ism]") {
+  // nefertiti / blob: 562 + 270 faces, so path points of each mesh cut the other's
+  // boundary faces into fans, whose untouched pieces the slides reuse (with their 3D
+  // triangle moved, for the sliding vertex's own faces, and unmoved for the other's).
+  const Pair p = nefertiti_blob();
+  MapPipelineOptions options;
+  options.method = MapMethod::ism;
+  const MapPipelineResult reused = compute_map(p.a, p.b, p.features, options);
+  options.reuse_slide_cells = false;
+  const MapPipelineResult clipped = compute_map(p.a, p.b, p.features, options);
+  REQUIRE(reused.certificate.valid);
+  CHECK(reused.ism->optimization.path_moves_accepted > 0);
+  CHECK(same_map(reused.map, clipped.map));
+  CHECK(reused.ism->optimization.stretch_final == clipped.ism->optimization.stretch_final);
+}
+
 }  // namespace ism
