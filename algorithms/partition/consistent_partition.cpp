@@ -444,7 +444,10 @@ struct Tracer {
   }
 
   bool insert_feature() {
-    if (inserted >= options.max_inserted_features || !control_edges.empty()) return false;
+    const std::size_t limit = options.inserted_limit
+                                  ? std::min(options.max_inserted_features, options.inserted_limit->load())
+                                  : options.max_inserted_features;
+    if (inserted >= limit || !control_edges.empty()) return false;
     int label = -1;
     for (int pass = 0; pass < 2 && label < 0; ++pass) {
       for (std::size_t l = 0; l < faces[0].faces.size(); ++l) {

@@ -26,6 +26,7 @@
 // same genus and boundary count; features are distinct vertex ids on each mesh.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -51,6 +52,10 @@ struct PartitionOptions {
   std::function<std::string(const MeshPartition&)> validate_step;
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
   std::size_t max_inserted_features = 64;
+  // When set, a further cap read at every insertion, which another thread may lower
+  // while this partition runs (the map pipeline traces two path orders at once, and
+  // the second's cap is known when the first ends).
+  const std::atomic<std::size_t>* inserted_limit = nullptr;
   bool simplicial_network = false;  // rule (4): at most one path per pair of features
   // Candidates in increasing order of the longer of their lengths on A and on B, each
   // over the root of its surface's area, instead of A's length alone (Schreiner et al.

@@ -12,6 +12,7 @@ MeshPartition certified_partition(const Mesh& a, const Mesh& b, const FeaturePai
   partition_options.simplicial_network = options.simplicial_network;
   partition_options.order_by_longer_length = options.order_by_longer_length;
   partition_options.max_inserted_features = options.max_inserted_features;
+  partition_options.inserted_limit = options.inserted_limit;
   partition_options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
   partition_options.validate_every_step = options.validate == StepValidation::every_step;
   // Mid-way the network's faces are not disks yet: check refinement, paths and rotations.

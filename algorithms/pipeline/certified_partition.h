@@ -4,6 +4,7 @@
 // `ism partition` and the map pipeline so the certificate is wired in one place.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -25,6 +26,7 @@ struct CertifiedPartitionOptions {
   bool simplicial_network = false;  // at most one path per feature pair (ISM's base mesh)
   bool order_by_longer_length = false;  // PartitionOptions::order_by_longer_length
   std::size_t max_inserted_features = 64;  // PartitionOptions::max_inserted_features
+  const std::atomic<std::size_t>* inserted_limit = nullptr;  // PartitionOptions::inserted_limit
   std::function<void(const std::string&)> progress;  // one line per event, may be empty
 };
 

@@ -1,5 +1,6 @@
 #include "algorithms/pipeline/map_pipeline.h"
 
+#include <atomic>
 #include <chrono>
 #include <nlohmann/json.hpp>
 
@@ -8,6 +9,7 @@
 #include "algorithms/map/tile_map.h"
 #include "algorithms/overlay/overlay.h"
 #include "algorithms/partition/stretch_lower_bound.h"
+#include "kernel/run_both.h"
 #include "kernel/topology.h"
 #include "validation/chart_certificate.h"
 #include "validation/embedding_certificate.h"
@@ -35,10 +37,10 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
   // ISM simplifies both meshes to the network as a triangle mesh, which must then be
   // simplicial; Kanai's tiles need no such thing.
   partition_options.simplicial_network = options.method == MapMethod::ism;
-  const auto traced = [&](PathOrder order) {
-    partition_options.order_by_longer_length = order == PathOrder::longer;
+  const auto traced = [&](PathOrder order, CertifiedPartitionOptions o) {
+    o.order_by_longer_length = order == PathOrder::longer;
     try {
-      return certified_partition(a, b, pairs, partition_options);
+      return certified_partition(a, b, pairs, o);
     } catch (const PreconditionError& e) {
       throw MapPipelineError(Stage::partition, 1, e.what());
     }
@@ -52,19 +54,44 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
     // few per cent of each other, as on 381/391 and plane/bird, did not predict which
     // final map is better; near 1 the rule still reacts to small differences, as on
     // bob / donut, 1.038 against 1.043); otherwise, and when it fails, A's.
-    partition = traced(PathOrder::a_length);
-    if (partition.legal()) out.stretch_bound_a_length = partition_stretch_lower_bound(partition);
-    MeshPartition other;
+    //
     // Inserted features sit at face centres with no correspondence to guide them, and
     // each costs a fresh round of candidates: the second order may insert at most two
     // more than the first (on pyramid / Eiffel it kept inserting where A's order
-    // needed none); beyond that it counts as failed.
-    if (partition.legal()) partition_options.max_inserted_features = partition.inserted_features + 2;
-    try {
-      other = traced(PathOrder::longer);
-    } catch (const std::exception&) {  // the second order is optional: A's stands
+    // needed none); beyond that it counts as failed. The two orders are traced at once
+    // (with --threads 2 or more), the second's cap lowered as soon as the first ends;
+    // an insertion the cap would have refused and that happened before is caught
+    // afterwards, so the kept partition is the one tracing them in turn gives. The
+    // second's progress lines follow the first's.
+    std::atomic<std::size_t> second_cap{partition_options.max_inserted_features};
+    CertifiedPartitionOptions second_options = partition_options;
+    std::vector<std::string> second_lines;
+    second_options.inserted_limit = &second_cap;
+    second_options.progress = [&](const std::string& line) { second_lines.push_back(line); };
+    MeshPartition other;
+    run_both_if(
+        options.threads > 1,
+        [&] {
+          try {
+            partition = traced(PathOrder::a_length, partition_options);
+          } catch (...) {
+            second_cap = 0;  // the first's failure stands: stop the second soon
+            throw;
+          }
+          if (partition.legal()) second_cap = partition.inserted_features + 2;
+        },
+        [&] {
+          try {
+            other = traced(PathOrder::longer, second_options);
+          } catch (const std::exception&) {  // the second order is optional: A's stands
+            other.verdict = MeshPartition::Verdict::illegal;
+          }
+        });
+    if (options.progress)
+      for (const std::string& line : second_lines) options.progress(line);
+    if (partition.legal()) out.stretch_bound_a_length = partition_stretch_lower_bound(partition);
+    if (partition.legal() && other.legal() && other.inserted_features > partition.inserted_features + 2)
       other.verdict = MeshPartition::Verdict::illegal;
-    }
     if (other.legal()) out.stretch_bound_longer = partition_stretch_lower_bound(other);
     if (other.legal() &&
         (!partition.legal() || out.stretch_bound_longer - 1 < 0.9 * (out.stretch_bound_a_length - 1))) {
@@ -75,7 +102,7 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
                         std::to_string(out.stretch_bound_longer) + " by the longer; kept " + to_string(out.path_order));
   } else {
     out.path_order = options.path_order == PathOrder::longer ? PathOrder::longer : PathOrder::a_length;
-    partition = traced(out.path_order);
+    partition = traced(out.path_order, partition_options);
     if (partition.legal()) {
       const double bound = partition_stretch_lower_bound(partition);
       (out.path_order == PathOrder::longer ? out.stretch_bound_longer : out.stretch_bound_a_length) = bound;

@@ -9,6 +9,7 @@
 
 #include "algorithms/partition/consistent_partition.h"
 #include "algorithms/partition/feature_input.h"
+#include "kernel/error.h"
 #include "tests/test_paths.h"
 #include "validation/partition_certificate.h"
 
@@ -190,6 +191,42 @@ TEST_CASE("genus 2: femur with itself and 6 chosen features", "[partition][.slow
   const Mesh a = read_mesh(test::shared_mesh("cgal/femur.off"));
   const MeshPartition p = run(a, a, read_feature_pairs(test::fixture("partition/femur_self.pairs")));
   CHECK(p.patches.size() == triangle_patches(p.features, 2));
+}
+
+}  // namespace ism
+
+namespace ism {
+
+TEST_CASE("a live cap on inserted features refuses exactly where the fixed cap does", "[partition]") {
+  // pipe / rotor (genus 1) from 2 features: the partition must insert some.
+  const Mesh a = read_mesh(test::shared_mesh("cgal/pipe.off")), b = read_mesh(test::shared_mesh("cgal/rotor.off"));
+  const FeaturePairs pairs{{0, 0}, {80, 300}};
+  // What a partition ends as: its inserted features and patches, or why it failed.
+  const auto outcome = [&](std::size_t fixed, const std::atomic<std::size_t>* live) {
+    PartitionOptions options;
+    options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+    options.max_inserted_features = fixed;
+    options.inserted_limit = live;
+    try {
+      const MeshPartition p = partition_consistently(a, b, pairs, options);
+      return std::make_pair(p.legal() ? std::to_string(p.patches.size()) + " patches" : "illegal: " + p.failure,
+                            p.inserted_features);
+    } catch (const PreconditionError& e) {
+      return std::make_pair(std::string("refused: ") + e.what(), std::size_t(0));
+    }
+  };
+  const auto free = outcome(64, nullptr);
+  INFO(free.first);
+  REQUIRE(free.first.find(" patches") != std::string::npos);
+  const std::size_t n = free.second;
+  REQUIRE(n > 0);
+  for (const std::size_t cap : {n - 1, n, n + 1}) {
+    INFO("cap " << cap);
+    const std::atomic<std::size_t> live{cap};
+    CHECK(outcome(cap, nullptr) == outcome(64, &live));
+  }
+  CHECK(outcome(n, nullptr) == free);
+  CHECK(outcome(n - 1, nullptr) != free);
 }
 
 }  // namespace ism
