@@ -63,7 +63,7 @@ struct MapPipelineOptions {
   IsmMetric metric = IsmMetric::stretch;                   // ism: the energy optimized
   IsmValidation ism_validate = IsmValidation::every_step;  // ism: certify every split and move
   std::size_t max_cells = 10'000'000;                      // refuse maps whose tile overlays grow larger
-  int threads = 2;                                         // ism: patches optimized, and relaxation moves computed, at once (same result for any count)
+  int threads = 2;                                         // ism: the two path orders traced, patches optimized and relaxation moves computed at once (same result for any count)
   bool slide_path_vertices = true;                         // ism: path vertices slide along their paths
   bool reuse_slide_cells = true;                           // ism: CoarseToFineOptions::reuse_slide_cells (tests)
   PathOrder path_order = PathOrder::automatic;             // partition: the order candidate paths are tried in

@@ -196,7 +196,7 @@ void add_map_command(CLI::App& app, Action& run) {
       ->check(CLI::IsMember({"end", "every-step", "levels"}));
   cmd->add_option("--max-cells", args->max_cells, "kanai: refuse a map with more cells than this")
       ->capture_default_str()->check(positive_count(1'000'000'000'000ull));
-  cmd->add_option("--threads", args->threads, "ism: patches optimized at once in global passes, relaxation moves computed at once (the map is the same for any count)")
+  cmd->add_option("--threads", args->threads, "ism: the two path orders traced at once, patches optimized at once in global passes, relaxation moves computed at once (the map is the same for any count)")
       ->capture_default_str()->check(positive_count(256));
   cmd->add_option("--out", args->out, "the map file to write: binary when it ends in .ismapb, text otherwise (docs/map-format.md)")->required();
   cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");
