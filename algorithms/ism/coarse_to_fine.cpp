@@ -1218,9 +1218,7 @@ class CoarseToFine {
 
   // The energy of the cells between `faces` of `side` and the other side's faces, both
   // as drawn (pieces), so that the parts of boundary faces beyond their chords count.
-  // With `skip` (sorted faces of the other side), the cells with those are left out.
-  double cell_energy(int side, const std::vector<std::uint32_t>& faces, IsmMetric metric,
-                     const std::vector<std::uint32_t>* skip = nullptr) {
+  double cell_energy(int side, const std::vector<std::uint32_t>& faces, IsmMetric metric) {
     const Drawing& d = *drawing_[side];
     const TermScale t = term_scale(metric);
     double energy = 0;
@@ -1230,7 +1228,7 @@ class CoarseToFine {
       // with straight beams can have) carries no stretch the optimizer could change:
       // its pieces have no metric and count nothing, so its neighbours still move.
       if (!ours.chart_positive) return infinite;
-      faces_met(side, f, ours, skip, [&](std::uint32_t, const DrawnFace& theirs) {
+      faces_met(side, f, ours, nullptr, [&](std::uint32_t, const DrawnFace& theirs) {
         for (std::size_t i = 0; i < ours.pieces.size(); ++i) {
           if (!ours.metrics[i] || disjoint(ours.boxes[i], theirs.box)) continue;
           piece_cells(side, ours, i, theirs, t, [&](std::size_t, double, double value) { energy += value; });
@@ -1240,8 +1238,9 @@ class CoarseToFine {
     return energy;
   }
 
-  // cell_energy(side, {f}, metric, skip) added to `energy`, the same doubles added in
-  // the same order, reusing what `cache` kept of f's last evaluation: a piece drawn in
+  // cell_energy(side, {f}, metric), without the cells with the other side's faces in
+  // `skip` (sorted; may be null), added to `energy`: the same doubles added in the same
+  // order, reusing what `cache` kept of f's last evaluation. A piece drawn in
   // the same chart triangle as then (matched from either end of the piece list, where a
   // slide leaves pieces alone: it moves one point of a fan) meets the same cells, whose
   // areas are reused, and their values too when the piece's 3D triangle is also the
