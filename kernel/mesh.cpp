@@ -25,14 +25,7 @@ Mesh build_mesh(const TriangleSoup& soup) {
 
 std::vector<Halfedge_index> outgoing_halfedges_ccw(const Mesh& mesh, Vertex_index v) {
   std::vector<Halfedge_index> out;
-  // halfedge(v) points to v and, on the boundary, is a border halfedge.
-  const Halfedge_index first = mesh.opposite(mesh.halfedge(v));
-  Halfedge_index h = first;
-  do {
-    out.push_back(h);
-    if (mesh.is_border(h)) break;
-    h = mesh.opposite(mesh.prev(h));
-  } while (h != first);
+  for_each_outgoing_ccw(mesh, v, [&](Halfedge_index h) { out.push_back(h); });
   return out;
 }
 

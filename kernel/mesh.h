@@ -33,6 +33,20 @@ Mesh build_mesh(const TriangleSoup& soup);
 // leaving v, so consecutive pairs are exactly v's faces.
 std::vector<Halfedge_index> outgoing_halfedges_ccw(const Mesh& mesh, Vertex_index v);
 
+// The same halfedges in the same order, handed to visit(h) one by one (no list is
+// built: for loops run once per vertex of a large mesh).
+template <class Visit>
+void for_each_outgoing_ccw(const Mesh& mesh, Vertex_index v, Visit&& visit) {
+  // halfedge(v) points to v and, on the boundary, is a border halfedge.
+  const Halfedge_index first = mesh.opposite(mesh.halfedge(v));
+  Halfedge_index h = first;
+  do {
+    visit(h);
+    if (mesh.is_border(h)) break;
+    h = mesh.opposite(mesh.prev(h));
+  } while (h != first);
+}
+
 // The corners of face f in the order target(halfedge(f)), then following next()
 // (the order SurfacePoint's face weights refer to).
 std::array<Vertex_index, 3> face_corners(Face_index f, const Mesh& mesh);

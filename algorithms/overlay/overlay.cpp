@@ -123,18 +123,25 @@ class Builder {
       out_.sphere_b = e_[1]->points;
     }
     // A's edges through B and B's through A read only the two embeddings: traced at
-    // once when there is enough to trace (the same traces either way).
+    // once when there is enough to trace (the same traces either way). The vertex
+    // nodes' ids and A's pieces need only A's traces, so they are made beside B's
+    // tracing; B's pieces meet A's crossings and come after.
     Traces ta, tb;
     run_both(
-        mesh(0).number_of_edges() + mesh(1).number_of_edges(), [&] { ta = trace_all(*e_[0], *e_[1]); },
+        mesh(0).number_of_edges() + mesh(1).number_of_edges(),
+        [&] {
+          ta = trace_all(*e_[0], *e_[1]);
+          make_vertex_nodes(ta);
+          // Every traced piece adds at most one piece (shared ones only once): reserving
+          // A's now and B's once they are traced reallocates at most once, and the part
+          // left unused is never touched.
+          pieces_.reserve(ta.buffers.pieces.size());
+          crossing_of_.reserve(ta.buffers.stations.size());
+          add_pieces(ta, 0);
+        },
         [&] { tb = trace_all(*e_[1], *e_[0]); });
-    make_vertex_nodes(ta, tb);
-    // Every traced piece adds at most one piece (shared ones only once): reserving the
-    // sum never reallocates, and the part left unused is never touched.
-    const std::size_t traced = ta.buffers.pieces.size() + tb.buffers.pieces.size();
-    pieces_.reserve(traced);
-    crossing_of_.reserve(ta.buffers.stations.size());
-    add_pieces(ta, 0);
+    place_b_vertex_nodes(tb);
+    pieces_.reserve(pieces_.size() + tb.buffers.pieces.size());
     add_pieces(tb, 1);
     trace_cells();
     out_.edges = pieces_.size();
@@ -172,7 +179,9 @@ class Builder {
     return static_cast<std::uint32_t>(out_.nodes.size() - 1);
   }
 
-  void make_vertex_nodes(const Traces& ta, const Traces& tb) {
+  // The nodes of A's vertices, then of B's vertices that no A vertex lies on, from A's
+  // traces alone: the latter's places on A are left for place_b_vertex_nodes.
+  void make_vertex_nodes(const Traces& ta) {
     out_.node_of_a_vertex.assign(mesh(0).number_of_vertices(), none);
     out_.node_of_b_vertex.assign(mesh(1).number_of_vertices(), none);
     out_.nodes.reserve(mesh(0).number_of_vertices() + mesh(1).number_of_vertices() + ta.buffers.stations.size());
@@ -183,14 +192,27 @@ class Builder {
       out_.node_of_a_vertex[v.idx()] = id;
       if (on_b.kind == MeshPlace::Kind::vertex) out_.node_of_b_vertex[on_b.index] = id;
     }
+    shared_b_vertex_.assign(mesh(1).number_of_vertices(), false);
+    for (Vertex_index v : mesh(1).vertices()) {
+      if (out_.node_of_b_vertex[v.idx()] != none) {
+        shared_b_vertex_[v.idx()] = true;  // an A vertex lies on it
+        continue;
+      }
+      out_.node_of_b_vertex[v.idx()] = add_node({MeshPlace{}, vertex_place(1, v.idx())});
+    }
+  }
+
+  // The places on A of B's vertices (B's traces): a B vertex on an A vertex must be
+  // that A vertex's place on B.
+  void place_b_vertex_nodes(const Traces& tb) {
     for (Vertex_index v : mesh(1).vertices()) {
       const MeshPlace on_a = place_of(0, tb.place_in_other[v.idx()]);
       out_.b_vertex_in_a.push_back(on_a);
-      if (out_.node_of_b_vertex[v.idx()] != none) continue;  // shared with an A vertex
+      if (shared_b_vertex_[v.idx()]) continue;
       if (on_a.kind == MeshPlace::Kind::vertex) {
         throw PreconditionError("overlay_planar: vertex location is not symmetric (inconsistent input)");
       }
-      out_.node_of_b_vertex[v.idx()] = add_node({on_a, vertex_place(1, v.idx())});
+      out_.nodes[out_.node_of_b_vertex[v.idx()]].on_a = on_a;
     }
   }
 
@@ -282,28 +304,42 @@ class Builder {
   // Sorts the half-pieces leaving node v counterclockwise (up to rotation: faces are
   // traced from the cyclic order only).
   void sort_around(std::uint32_t v, std::vector<std::uint32_t>::iterator first, std::vector<std::uint32_t>::iterator last,
-                   const std::vector<int>& quadrants) const {
+                   std::vector<int>& quadrants) const {
     const TessellationNode& node = out_.nodes[v];
     if (node.is_crossing()) {
       // Counterclockwise from the A-edge's forward end: the B end on its left, its
-      // backward end, the B end on its right. One orientation decides all four (most
-      // nodes of an overlay are crossings; sorting them by slopes took a seventh of it).
-      const Point& a0 = uv(0)[node.on_a.corners[0]];
-      const Point& a1 = uv(0)[node.on_a.corners[1]];
-      const Point& b1 = uv(1)[node.on_b.corners[1]];
-      bool b1_left;
-      if constexpr (planar) b1_left = orientation_2(a0, a1, b1) == Orientation::positive;
-      else b1_left = orientation_3_origin(a0, a1, b1) == Orientation::positive;
+      // backward end, the B end on its right. The crossing was made while tracing the
+      // A-edge a0 -> a1, which records the B-halfedge it crosses from its right side to
+      // its left (segment_trace.h, decided there by exact orientations), so that
+      // halfedge's target b1 is the end on the left. (Most nodes of an overlay are
+      // crossings; sorting them by slopes took a seventh of it.) A half-piece runs
+      // its carrier's way when even; A's carrier here is a0 -> a1 itself, B's is the
+      // crossed halfedge or its opposite.
       const auto rank = [&](std::uint32_t hp) {
-        const Point* target = direction(hp).second;
-        if (target == &a1) return 0;
-        if (target == &a0) return 2;
-        return (target == &b1) == b1_left ? 1 : 3;
+        const Piece& p = pieces_[hp / 2];
+        const bool forward = hp % 2 == 0;
+        if (p.carrier_side == 0) return forward ? 0 : 2;
+        return forward == (p.carrier == node.on_b.index) ? 1 : 3;
       };
-      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
+      // Four half-pieces of four ranks: each put in its place.
+      std::array<std::uint32_t, 4> slot;
+      unsigned filled = 0;
+      if (last - first == 4)
+        for (auto it = first; it != last; ++it) {
+          const int r = rank(*it);
+          filled |= 1u << r;
+          slot[static_cast<std::size_t>(r)] = *it;
+        }
+      if (filled == 15) std::copy(slot.begin(), slot.end(), first);
+      else std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
       return;
     }
+    if (order_by_rotation(node, first, last)) return;
     if constexpr (planar) {
+      for (auto it = first; it != last; ++it) {
+        const auto d = direction(*it);
+        quadrants[*it] = direction_quadrant(*d.first, *d.second);
+      }
       std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
         if (quadrants[x] != quadrants[y]) return quadrants[x] < quadrants[y];
         const auto dx = direction(x), dy = direction(y);
@@ -326,6 +362,40 @@ class Builder {
         return orientation_3_origin(centre, *direction(x).second, *direction(y).second) == Orientation::positive;
       });
     }
+  }
+
+  // A vertex of one mesh strictly inside a face of the other: only its own edges leave
+  // its node, one piece each, and a valid embedding (the precondition: every face
+  // strictly counterclockwise, the domain covered once) keeps them in the mesh's
+  // rotation around the vertex, so that order is the counterclockwise one and no
+  // direction is compared. (Sorting these by slopes took a tenth of an overlay.) False,
+  // leaving the range alone, for every other node.
+  bool order_by_rotation(const TessellationNode& node, std::vector<std::uint32_t>::iterator first,
+                         std::vector<std::uint32_t>::iterator last) const {
+    Side s;
+    if (node.on_a.kind == MeshPlace::Kind::vertex && node.on_b.kind == MeshPlace::Kind::face) s = 0;
+    else if (node.on_b.kind == MeshPlace::Kind::vertex && node.on_a.kind == MeshPlace::Kind::face) s = 1;
+    else return false;
+    const Mesh& m = mesh(s);
+    const std::size_t degree = static_cast<std::size_t>(last - first);
+    std::array<std::uint32_t, 32> order;  // the range's half-pieces in rotation order
+    if (degree > order.size()) return false;  // rare: the slope sort handles any degree
+    std::size_t placed = 0;
+    bool too_many = false;
+    for_each_outgoing_ccw(m, Vertex_index(s == 0 ? node.on_a.index : node.on_b.index), [&](Halfedge_index h) {
+      const std::uint32_t edge = m.edge(h).idx();
+      for (auto it = first; it != last; ++it) {
+        const Piece& p = pieces_[*it / 2];
+        if (p.carrier_side == s && m.edge(Halfedge_index(p.carrier)).idx() == edge) {
+          if (placed == degree) too_many = true;
+          else order[placed++] = *it;
+          break;
+        }
+      }
+    });
+    if (too_many || placed != degree) return false;
+    std::copy(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(placed), first);
+    return true;
   }
 
   // Whether direction a -> b comes before c -> d counterclockwise, both in the same
@@ -355,20 +425,14 @@ class Builder {
       around[fill[pieces_[i].to]++] = 2 * i + 1;
     }
     std::vector<std::uint32_t> position(2 * pieces_.size());
-    // Quadrants of the half-pieces leaving each vertex node (crossings are ordered
-    // without them; every half-piece leaves exactly one node).
+    // Quadrants of the half-pieces leaving the vertex nodes sorted by slopes (written by
+    // sort_around; every half-piece leaves exactly one node).
     std::vector<int> quadrants;
     if constexpr (planar) quadrants.resize(2 * pieces_.size());
     // Each node touches only its own range of `around` and its own half-pieces'
     // entries, so the nodes are ordered in two halves at once for large overlays.
     const auto order_nodes = [&](std::size_t first_node, std::size_t last_node) {
       for (std::size_t v = first_node; v < last_node; ++v) {
-        if constexpr (planar)
-          if (!out_.nodes[v].is_crossing())
-            for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) {
-              const auto d = direction(around[k]);
-              quadrants[around[k]] = direction_quadrant(*d.first, *d.second);
-            }
         if (begin[v + 1] > begin[v]) {
           sort_around(static_cast<std::uint32_t>(v), around.begin() + begin[v], around.begin() + begin[v + 1], quadrants);
         }
@@ -418,6 +482,7 @@ class Builder {
   std::array<const Embedded<Point>*, 2> e_;
   MutualTessellation out_;
   std::vector<Piece> pieces_;
+  std::vector<bool> shared_b_vertex_;  // by B vertex: an A vertex lies on it (their node is A's)
   KeyIndexMap piece_of_;     // node pair (lower first) -> piece
   KeyIndexMap crossing_of_;  // (edge of A, edge of B) -> crossing node
 };

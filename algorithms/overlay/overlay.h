@@ -7,9 +7,11 @@
 // endpoint, so the work is proportional to the sizes of both meshes plus the number of
 // crossings. Coincident vertices, vertices on edges and collinear overlapping edges
 // are found by exact predicates and become shared nodes and shared edges. The
-// refinement's faces are then traced around its nodes, whose edges are ordered by
-// exact comparisons of their directions (taken from the original edges' endpoints,
-// never from constructed points).
+// refinement's faces are then traced around its nodes, whose edges are ordered
+// counterclockwise: at a crossing by the side the trace recorded, at a vertex inside a
+// face of the other mesh by its mesh's rotation (a valid embedding keeps it), and
+// elsewhere by exact comparisons of their directions (taken from the original edges'
+// endpoints, never from constructed points).
 #pragma once
 
 #include <vector>
