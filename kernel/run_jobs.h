@@ -1,4 +1,5 @@
-// Independent jobs 0 .. jobs - 1 on up to `threads` threads: each thread takes the next
+// Independent jobs 0 .. jobs - 1 on up to `threads` threads (and no more than the
+// process's limit, kernel/thread_limit.h): each thread takes the next
 // job not yet started (so a long job does not hold back a range of short ones), the
 // calling thread included. Returns when all are done; an exception from a job reaches
 // the caller, the lowest job's first when several throw. For jobs that write only
@@ -12,6 +13,8 @@
 #include <exception>
 #include <thread>
 #include <vector>
+
+#include "kernel/thread_limit.h"
 
 namespace ism {
 
@@ -29,7 +32,7 @@ void run_jobs(std::size_t jobs, int threads, Work&& work) {
       }
     }
   };
-  const std::size_t count = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, jobs);
+  const std::size_t count = std::clamp<std::size_t>(static_cast<std::size_t>(allowed_threads(threads)), 1, jobs);
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < count; ++t) pool.emplace_back(worker);
   worker();

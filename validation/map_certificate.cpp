@@ -15,6 +15,7 @@
 #include "kernel/mesh_hash.h"
 #include "kernel/predicates.h"
 #include "kernel/run_both.h"
+#include "kernel/thread_limit.h"
 
 namespace ism {
 
@@ -415,7 +416,7 @@ struct Counts {
 class Certifier {
  public:
   Certifier(const InterSurfaceMap& map, MeshTables& a, MeshTables& b, const MapCertifyOptions& options)
-      : map_(map), a_(a), b_(b), threads_(std::max(1, options.threads)), faces_a_(options.faces_a) {}
+      : map_(map), a_(a), b_(b), threads_(allowed_threads(options.threads)), faces_a_(options.faces_a) {}
 
   Witness run(MapCertificate& out);
 
@@ -1124,7 +1125,7 @@ MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3
   // hashes first, then A's edges, then B's).
   Witness edges_a, edges_b;
   both(
-      options.threads, tris_a.size() + tris_b.size(),
+      allowed_threads(options.threads), tris_a.size() + tris_b.size(),
       [&] { out.hash_a = mesh_hash(points_a, tris_a), edges_a = build_edges(a); },
       [&] { out.hash_b = mesh_hash(points_b, tris_b), edges_b = build_edges(b); });
   Witness w;

@@ -22,6 +22,7 @@
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
 #include "kernel/face_barycentric.h"
+#include "kernel/thread_limit.h"
 
 namespace ism {
 namespace {
@@ -117,9 +118,14 @@ struct Tracer {
         failed[first] = std::current_exception();
       }
     };
-    std::thread other(search, 1);
-    search(0);
-    other.join();
+    if (thread_limit() > 1) {
+      std::thread other(search, 1);
+      search(0);
+      other.join();
+    } else {
+      search(0);
+      search(1);
+    }
     for (const std::exception_ptr& e : failed)
       if (e) std::rethrow_exception(e);
     for (int i = 0; i < n; ++i)

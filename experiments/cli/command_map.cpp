@@ -16,6 +16,7 @@
 #include "kernel/io/map_file.h"
 #include "kernel/mesh_hash.h"
 #include "kernel/stopwatch.h"
+#include "kernel/thread_limit.h"
 
 namespace ism::cli {
 namespace {
@@ -77,6 +78,8 @@ int run_map(const MapArgs& args) {
                                 args.features.landmarks_b});
   require_writable_file(args.out);
   Stopwatch stage;
+  // Every step of the command, not only ism's, stays under --threads.
+  set_thread_limit(args.threads);
   const Mesh mesh_a = read_mesh_to_map(args.a);
   const Mesh mesh_b = read_mesh_to_map(args.b);
   const double read_seconds = stage.seconds();
@@ -196,7 +199,7 @@ void add_map_command(CLI::App& app, Action& run) {
       ->check(CLI::IsMember({"end", "every-step", "levels"}));
   cmd->add_option("--max-cells", args->max_cells, "kanai: refuse a map with more cells than this")
       ->capture_default_str()->check(positive_count(1'000'000'000'000ull));
-  cmd->add_option("--threads", args->threads, "ism: the two path orders traced at once, patches optimized at once in global passes, relaxation moves computed at once (the map is the same for any count)")
+  cmd->add_option("--threads", args->threads, "the most threads the command runs at once: ism's two path orders, patches in global passes and relaxation moves, Kanai's and the sphere's overlays, the certificate (the map is the same for any count)")
       ->capture_default_str()->check(positive_count(256));
   cmd->add_option("--out", args->out, "the map file to write: binary when it ends in .ismapb, text otherwise (docs/map-format.md)")->required();
   cmd->add_flag("--write-uncertified", args->write_uncertified, "write --out even when the certificate fails");

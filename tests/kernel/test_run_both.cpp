@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "kernel/run_both.h"
+#include "kernel/run_jobs.h"
+#include "kernel/thread_limit.h"
 
 namespace ism {
 
@@ -49,6 +51,38 @@ TEST_CASE("run_both carries either piece's exception to the caller", "[kernel][r
     CHECK_THROWS_WITH(run_both(
                           work, [] { throw std::runtime_error("a"); }, [] { throw std::runtime_error("b"); }),
                       "a");
+  }
+}
+
+// What `ism map --threads 1` relies on: with the process's limit at one thread, every
+// step that would start a second one runs on the caller instead.
+TEST_CASE("a thread limit of one keeps run_both and run_jobs on the calling thread", "[kernel][run_both]") {
+  struct Unset {
+    ~Unset() { set_thread_limit(0); }  // other tests see the machine's cores again
+  } unset;
+  const std::thread::id caller = std::this_thread::get_id();
+  set_thread_limit(1);
+  CHECK(thread_limit() == 1);
+  CHECK(allowed_threads(8) == 1);
+  CHECK_FALSE(worth_a_second_thread(std::size_t(1) << 20));
+  std::thread::id a_id, b_id;
+  run_both(
+      std::size_t(1) << 20, [&] { a_id = std::this_thread::get_id(); }, [&] { b_id = std::this_thread::get_id(); });
+  CHECK(a_id == caller);
+  CHECK(b_id == caller);
+  b_id = {};
+  run_both_if(true, [] {}, [&] { b_id = std::this_thread::get_id(); });
+  CHECK(b_id == caller);
+  std::vector<std::thread::id> job_ids(16);
+  run_jobs(job_ids.size(), 4, [&](std::size_t j) { job_ids[j] = std::this_thread::get_id(); });
+  for (const std::thread::id& id : job_ids) CHECK(id == caller);
+  // Unset: the machine's cores, and a second thread where there are two.
+  set_thread_limit(0);
+  CHECK(thread_limit() == std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  if (std::thread::hardware_concurrency() > 1) {
+    run_both(
+        std::size_t(1) << 20, [] {}, [&] { b_id = std::this_thread::get_id(); });
+    CHECK(b_id != caller);
   }
 }
 
