@@ -7,6 +7,7 @@ add_library(ism_algorithms STATIC
   ism/coarse_to_fine.cpp
   ism/map_relaxation.cpp
   ism/constrained_simplification.cpp
+  ism/path_refinement.cpp
   ism/progressive_mesh.cpp
   map/map_builder.cpp
   map/map_from_overlay.cpp

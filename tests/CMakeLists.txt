@@ -35,6 +35,7 @@ add_executable(ism_tests
   algorithms/ism/test_constrained_simplification.cpp
   algorithms/ism/test_coarse_to_fine.cpp
   algorithms/ism/test_map_relaxation.cpp
+  algorithms/ism/test_path_refinement.cpp
   algorithms/ism/test_piece_metric.cpp
   algorithms/geodesic/test_path_shortening.cpp
   algorithms/geodesic/test_shortest_path.cpp

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "algorithms/ism/constrained_simplification.h"
+#include "algorithms/ism/path_refinement.h"
 #include "algorithms/partition/consistent_partition.h"
 #include "algorithms/partition/feature_input.h"
 #include "tests/test_paths.h"
@@ -61,6 +62,26 @@ void check_round_trip(const ConstrainedSimplification& s, const PartitionSide& s
   CHECK(s.pm.points == mesh_points(refined));
 }
 
+// From the base mesh, where each path is one edge between its features, the paths
+// carried through every split come back as the partition traced them on the refined
+// mesh, and so does every face's patch (algorithms/ism/path_refinement.h: what lets a
+// path moved at a coarse level be followed down to full resolution).
+void check_paths_carried(const ConstrainedSimplification& s, const PartitionSide& side) {
+  const std::size_t n = s.pm.points.size();
+  const OriginalPaths original = original_paths(side.path_vertices, n);
+  LevelPartition carried = base_level_partition(side.path_vertices, s.face_patch, n);
+  MeshLevel level = level_after(s.pm, s.pm.collapses.size());
+  std::size_t refused = 0;
+  for (auto it = s.pm.collapses.rbegin(); it != s.pm.collapses.rend(); ++it) {
+    level.split(*it);
+    refused += !carry_through_split(level, *it, original, carried);
+  }
+  CHECK(refused == 0);
+  CHECK(carried.paths == side.path_vertices);
+  CHECK(carried.face_patch == s.face_patch);
+  CHECK(carried.vertex_path == original.vertex_path);
+}
+
 void check_pair(const Mesh& a, const Mesh& b, const FeaturePairs& pairs) {
   const MeshPartition p = partition(a, b, pairs);
   const ConstrainedSimplification sa = simplify_to_base(p, 0), sb = simplify_to_base(p, 1);
@@ -82,6 +103,8 @@ void check_pair(const Mesh& a, const Mesh& b, const FeaturePairs& pairs) {
   CHECK(coarse.live_faces() == p.patches.size());
   check_round_trip(sa, p.side[0]);
   check_round_trip(sb, p.side[1]);
+  check_paths_carried(sa, p.side[0]);
+  check_paths_carried(sb, p.side[1]);
 }
 
 FeaturePairs landmark_pairs(const std::string& la, const std::string& lb) {

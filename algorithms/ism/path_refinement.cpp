@@ -1,0 +1,178 @@
+#include "algorithms/ism/path_refinement.h"
+
+#include <algorithm>
+#include <array>
+
+namespace ism {
+namespace {
+
+std::vector<std::uint32_t> neighbours(const MeshLevel& m, std::uint32_t v) {
+  std::vector<std::uint32_t> out;
+  for (const std::uint32_t f : m.incident_faces(v))
+    for (const std::uint32_t w : m.faces()[f])
+      if (w != v) out.push_back(w);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+bool holds(const std::vector<std::uint32_t>& sorted, std::uint32_t x) {
+  return std::binary_search(sorted.begin(), sorted.end(), x);
+}
+
+bool face_has(const FaceCorners& c, std::uint32_t x) { return c[0] == x || c[1] == x || c[2] == x; }
+
+// The live faces holding edge (a, b): one on the boundary, two inside.
+std::vector<std::uint32_t> edge_faces(const MeshLevel& m, std::uint32_t a, std::uint32_t b) {
+  std::vector<std::uint32_t> out;
+  for (const std::uint32_t f : m.incident_faces(a))
+    if (face_has(m.faces()[f], b)) out.push_back(f);
+  return out;
+}
+
+// The paths that hold vertex v: the one it is inside, or those it ends (a feature).
+std::vector<std::size_t> paths_at(const LevelPartition& p, std::uint32_t v) {
+  std::vector<std::size_t> out;
+  if (p.vertex_path[v] >= 0) {
+    out.push_back(static_cast<std::size_t>(p.vertex_path[v]));
+    return out;
+  }
+  for (std::size_t k = 0; k < p.paths.size(); ++k)
+    if (p.paths[k].front() == v || p.paths[k].back() == v) out.push_back(k);
+  return out;
+}
+
+bool on_path_edge(const LevelPartition& p, std::uint32_t a, std::uint32_t b) {
+  for (const std::size_t k : paths_at(p, a)) {
+    const std::vector<std::uint32_t>& chain = p.paths[k];
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+      if ((chain[i] == a && chain[i + 1] == b) || (chain[i] == b && chain[i + 1] == a)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+OriginalPaths original_paths(const std::vector<std::vector<std::uint32_t>>& chains, std::size_t vertices) {
+  OriginalPaths out;
+  out.vertex_path.assign(vertices, -1);
+  out.chain_index.assign(vertices, 0);
+  for (std::size_t k = 0; k < chains.size(); ++k)
+    for (std::size_t i = 1; i + 1 < chains[k].size(); ++i) {
+      out.vertex_path[chains[k][i]] = static_cast<int>(k);
+      out.chain_index[chains[k][i]] = static_cast<std::uint32_t>(i);
+    }
+  return out;
+}
+
+LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>>& chains,
+                                    const std::vector<int>& face_patch, std::size_t vertices) {
+  LevelPartition out;
+  for (const std::vector<std::uint32_t>& chain : chains) out.paths.push_back({chain.front(), chain.back()});
+  out.face_patch = face_patch;
+  out.vertex_path.assign(vertices, -1);
+  return out;
+}
+
+bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const OriginalPaths& original,
+                         LevelPartition& partition) {
+  const std::uint32_t s = split.kept, u = split.removed;
+  const std::vector<std::uint32_t> near_s = neighbours(finer, s), near_u = neighbours(finer, u);
+  // Whether x -> first of a route exists on the finer level.
+  const auto joins = [&](std::uint32_t x, std::uint32_t end) { return holds(end == s ? near_s : near_u, x); };
+  constexpr std::uint32_t none = 0xffffffffu;
+  using Route = std::vector<std::uint32_t>;  // what replaces s in a chain
+  // Routes through s, in the order the original partition prefers: u on this path
+  // (in its chain order) or not.
+  const auto preferred = [&](std::size_t path) {
+    const bool wants_u = original.vertex_path[u] == static_cast<int>(path);
+    const bool u_first = wants_u && original.vertex_path[s] == static_cast<int>(path)
+                             ? original.chain_index[u] < original.chain_index[s]
+                             : false;
+    std::vector<Route> out;
+    if (wants_u) {
+      out.push_back(u_first ? Route{u, s} : Route{s, u});
+      out.push_back(u_first ? Route{s, u} : Route{u, s});
+      out.push_back({u});
+      out.push_back({s});
+    } else {
+      out.push_back({s});
+      out.push_back({u});
+      out.push_back({s, u});
+      out.push_back({u, s});
+    }
+    return out;
+  };
+  std::size_t u_uses = 0;
+  for (const std::size_t k : paths_at(partition, s)) {
+    std::vector<std::uint32_t>& chain = partition.paths[k];
+    // Every place of s in the chain, last first (a loop path holds a feature twice).
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < chain.size(); ++i)
+      if (chain[i] == s) at.push_back(i);
+    for (auto it = at.rbegin(); it != at.rend(); ++it) {
+      const std::size_t i = *it;
+      const std::uint32_t before = i > 0 ? chain[i - 1] : none, after = i + 1 < chain.size() ? chain[i + 1] : none;
+      const Route* chosen = nullptr;
+      const std::vector<Route> routes = preferred(k);
+      for (const Route& r : routes) {
+        // A feature stays the end of its paths.
+        if ((i == 0 && r.front() != s) || (i + 1 == chain.size() && r.back() != s)) continue;
+        if (before != none && !joins(before, r.front())) continue;
+        if (after != none && !joins(after, r.back())) continue;
+        chosen = &r;
+        break;
+      }
+      if (!chosen) return false;
+      u_uses += static_cast<std::size_t>(std::count(chosen->begin(), chosen->end(), u));
+      chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i));
+      chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(i), chosen->begin(), chosen->end());
+      const bool inner = i > 0 && i + 1 < chain.size();
+      if (std::find(chosen->begin(), chosen->end(), u) != chosen->end()) partition.vertex_path[u] = static_cast<int>(k);
+      if (inner && std::find(chosen->begin(), chosen->end(), s) == chosen->end()) partition.vertex_path[s] = -1;
+    }
+  }
+  // u is no feature: on one path at most, once.
+  if (u_uses > 1) return false;
+  // The recreated faces take the patch across an edge on no path (the other recreated
+  // face's, when that is all there is).
+  std::vector<std::uint32_t> recreated;
+  for (const VertexSplit::RemovedFace& r : split.removed_faces) {
+    recreated.push_back(r.face);
+    partition.face_patch[r.face] = -1;
+  }
+  for (int pass = 0; pass < 2; ++pass)
+    for (const std::uint32_t f : recreated) {
+      const FaceCorners& c = finer.faces()[f];
+      int patch = -1;
+      for (int e = 0; e < 3; ++e) {
+        const std::uint32_t a = c[e], b = c[(e + 1) % 3];
+        if (on_path_edge(partition, a, b)) continue;
+        for (const std::uint32_t g : edge_faces(finer, a, b)) {
+          if (g == f) continue;
+          const bool other_recreated = std::find(recreated.begin(), recreated.end(), g) != recreated.end();
+          if (other_recreated && pass == 0) continue;
+          const int q = partition.face_patch[g];
+          if (q < 0) continue;
+          if (patch >= 0 && patch != q) return false;  // a path is missing between them
+          patch = q;
+        }
+      }
+      if (pass == 0) partition.face_patch[f] = patch;
+      else if (partition.face_patch[f] < 0) partition.face_patch[f] = patch;
+    }
+  for (const std::uint32_t f : recreated)
+    if (partition.face_patch[f] < 0) return false;
+  // Around s and u, paths separate exactly the faces of different patches, and the
+  // mesh boundary runs along paths.
+  for (const std::uint32_t v : {s, u})
+    for (const std::uint32_t w : v == s ? near_s : near_u) {
+      const std::vector<std::uint32_t> faces = edge_faces(finer, v, w);
+      const bool path = on_path_edge(partition, v, w);
+      const bool apart = faces.size() == 1 || partition.face_patch[faces[0]] != partition.face_patch[faces[1]];
+      if (path != apart) return false;
+    }
+  return true;
+}
+
+}  // namespace ism

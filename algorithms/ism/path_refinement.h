@@ -1,0 +1,51 @@
+// Carrying a partition's paths through the vertex splits of a progressive mesh: the
+// first piece of crossing paths at coarse levels (docs/ism.md, "Next: crossing paths
+// at coarse levels"). Once a path has moved at a coarse level, the refined chains of
+// the original partition no longer describe it, and each split must say where the path
+// runs on the finer level. This is that rule, decided from connectivity alone.
+//
+// A split of s into s and u hands each edge of s to s or to u (a wing vertex, the
+// third corner of a recreated face, keeps both) and adds edge (s, u). A path p -> s ->
+// q becomes p -> s -> q, p -> u -> q or p -> s -> u -> q (p -> u -> s -> q), the route
+// whose edges exist on the finer level; where a wing leaves two routes, the one the
+// original partition had (u on this path or not) is taken, so unmoved paths come back
+// exactly as the partition traced them. The recreated faces take the patch of a
+// neighbour across an edge on no path, and the split is refused when the patches
+// around s and u are then not separated by paths exactly (two paths would share edge
+// (s, u), or a path would run between two faces of one patch).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "algorithms/ism/progressive_mesh.h"
+
+namespace ism {
+
+// One level's partition: its paths as vertex chains and every live face's patch.
+struct LevelPartition {
+  std::vector<std::vector<std::uint32_t>> paths;  // by path: feature, inner vertices, feature
+  std::vector<int> face_patch;                    // by face id; meaningful on live faces
+  std::vector<int> vertex_path;                   // by vertex: the path it is inside, or -1 (features: -1)
+};
+
+// How the original partition ran, for the choice a wing leaves open.
+struct OriginalPaths {
+  std::vector<int> vertex_path;                // by vertex: the path it is inside, or -1
+  std::vector<std::uint32_t> chain_index;      // by vertex inside a path: its index in the chain
+};
+
+OriginalPaths original_paths(const std::vector<std::vector<std::uint32_t>>& chains, std::size_t vertices);
+
+// The base level of a simplification: each path from its first to its last vertex,
+// the faces' patches as the simplification recorded them.
+LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>>& chains,
+                                    const std::vector<int>& face_patch, std::size_t vertices);
+
+// Carries `partition` from the level before `split` to `finer`, the level after it.
+// False when no route keeps the partition legal; `partition` is then unspecified.
+// \pre `split` was just applied to `finer`.
+bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const OriginalPaths& original,
+                         LevelPartition& partition);
+
+}  // namespace ism
