@@ -115,16 +115,7 @@ class Simplifier {
     return k;
   }
 
-  // Neighbours of v in the current level, sorted.
-  std::vector<std::uint32_t> neighbours(std::uint32_t v) const {
-    std::vector<std::uint32_t> out;
-    for (const std::uint32_t f : level_.incident_faces(v))
-      for (const std::uint32_t w : level_.faces()[f])
-        if (w != v) out.push_back(w);
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
+  std::vector<std::uint32_t> neighbours(std::uint32_t v) const { return level_.neighbours(v); }
 
   // The vertices v may collapse into: its path neighbours, or any neighbour for a patch vertex.
   std::vector<std::uint32_t> targets(std::uint32_t u) const {

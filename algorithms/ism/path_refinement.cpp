@@ -6,16 +6,6 @@
 namespace ism {
 namespace {
 
-std::vector<std::uint32_t> neighbours(const MeshLevel& m, std::uint32_t v) {
-  std::vector<std::uint32_t> out;
-  for (const std::uint32_t f : m.incident_faces(v))
-    for (const std::uint32_t w : m.faces()[f])
-      if (w != v) out.push_back(w);
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 bool holds(const std::vector<std::uint32_t>& sorted, std::uint32_t x) {
   return std::binary_search(sorted.begin(), sorted.end(), x);
 }
@@ -77,7 +67,7 @@ LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>
 bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const OriginalPaths& original,
                          LevelPartition& partition) {
   const std::uint32_t s = split.kept, u = split.removed;
-  const std::vector<std::uint32_t> near_s = neighbours(finer, s), near_u = neighbours(finer, u);
+  const std::vector<std::uint32_t> near_s = finer.neighbours(s), near_u = finer.neighbours(u);
   // Whether x -> first of a route exists on the finer level.
   const auto joins = [&](std::uint32_t x, std::uint32_t end) { return holds(end == s ? near_s : near_u, x); };
   constexpr std::uint32_t none = 0xffffffffu;

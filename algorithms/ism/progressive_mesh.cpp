@@ -69,6 +69,16 @@ std::vector<std::pair<std::uint32_t, FaceCorners>> MeshLevel::live_face_list() c
   return out;
 }
 
+std::vector<std::uint32_t> MeshLevel::neighbours(std::uint32_t v) const {
+  std::vector<std::uint32_t> out;
+  for (const std::uint32_t f : incident_[v])
+    for (const std::uint32_t w : faces_[f])
+      if (w != v) out.push_back(w);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 MeshLevel level_after(const ProgressiveMesh& pm, std::size_t count) {
   MeshLevel level(pm.faces, pm.points.size());
   for (std::size_t i = 0; i < count && i < pm.collapses.size(); ++i) level.collapse(pm.collapses[i]);

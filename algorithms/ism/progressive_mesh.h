@@ -64,6 +64,7 @@ class MeshLevel {
   bool face_alive(std::uint32_t f) const { return face_alive_[f] != 0; }
   bool vertex_alive(std::uint32_t v) const { return vertex_alive_[v] != 0; }
   const std::vector<std::uint32_t>& incident_faces(std::uint32_t v) const { return incident_[v]; }
+  std::vector<std::uint32_t> neighbours(std::uint32_t v) const;  // the live vertices adjacent to v, increasing
   std::size_t live_faces() const { return live_faces_; }
   std::size_t live_vertices() const { return live_vertices_; }
   // Live faces in increasing id, corners as stored.
