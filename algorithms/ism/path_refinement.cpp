@@ -64,6 +64,53 @@ LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>
   return out;
 }
 
+bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k, std::size_t i, bool left,
+               LevelPartition& partition) {
+  std::vector<std::uint32_t>& chain = partition.paths[k];
+  if (i + 1 >= chain.size()) return false;
+  const std::uint32_t a = chain[i], b = chain[i + 1];
+  const std::vector<std::uint32_t> faces = edge_faces(level, a, b);
+  if (faces.size() != 2) return false;  // a boundary edge stays on its path
+  // The face on the left of a -> b runs a -> b in its corner order.
+  const auto runs_a_to_b = [&](std::uint32_t f) {
+    const FaceCorners& c = level.faces()[f];
+    for (int e = 0; e < 3; ++e)
+      if (c[e] == a && c[(e + 1) % 3] == b) return true;
+    return false;
+  };
+  const std::uint32_t f = runs_a_to_b(faces[0]) == left ? faces[0] : faces[1], g = f == faces[0] ? faces[1] : faces[0];
+  const FaceCorners& c = level.faces()[f];
+  const std::uint32_t w = c[0] != a && c[0] != b ? c[0] : c[1] != a && c[1] != b ? c[1] : c[2];
+  // w inside f's patch: then that patch minus f, and the other plus f, stay disks.
+  if (vertex_feature[w] >= 0 || partition.vertex_path[w] >= 0) return false;
+  chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(i + 1), w);
+  partition.vertex_path[w] = static_cast<int>(k);
+  partition.face_patch[f] = partition.face_patch[g];
+  return true;
+}
+
+bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition) {
+  std::vector<std::uint32_t>& chain = partition.paths[k];
+  if (i == 0 || i + 1 >= chain.size()) return false;
+  const std::uint32_t a = chain[i - 1], v = chain[i], b = chain[i + 1];
+  // The face (a, v, b), alone on its side of the path at v.
+  std::uint32_t f = 0xffffffffu;
+  for (const std::uint32_t h : level.incident_faces(v))
+    if (face_has(level.faces()[h], a) && face_has(level.faces()[h], b)) f = h;
+  if (f == 0xffffffffu) return false;
+  // Edge (a, b) on no path and inside the mesh: the path can take it.
+  if (on_path_edge(partition, a, b) || edge_faces(level, a, b).size() != 2) return false;
+  // v's other faces lie on the path's other side, in one patch: f joins it.
+  int other = -1;
+  for (const std::uint32_t h : level.incident_faces(v))
+    if (h != f) other = partition.face_patch[h];
+  if (other < 0) return false;
+  chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i));
+  partition.vertex_path[v] = -1;
+  partition.face_patch[f] = other;
+  return true;
+}
+
 bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const OriginalPaths& original,
                          LevelPartition& partition) {
   const std::uint32_t s = split.kept, u = split.removed;

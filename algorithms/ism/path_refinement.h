@@ -42,6 +42,22 @@ OriginalPaths original_paths(const std::vector<std::vector<std::uint32_t>>& chai
 LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>>& chains,
                                     const std::vector<int>& face_patch, std::size_t vertices);
 
+// The two elementary moves of an edge path across one face (docs/ism.md), which
+// generate every deformation of a path across a disk; each keeps the partition legal
+// (paths simple and disjoint but at features, patches disks) or returns false and
+// changes nothing. `vertex_feature`: by vertex, its feature id or -1.
+//  push: path k's edge (chain[i], chain[i + 1]) = (a, b) moves over the face (a, b, w)
+//        beside it, w inside that face's patch and no feature: the path runs a -> w -> b
+//        and the face joins the patch on the edge's other side. `left`: the face on the
+//        left of a -> b (else the one on its right).
+//  lift: the inverse. Path k's chain[i - 1], chain[i], chain[i + 1] = a, v, b, with v no
+//        feature and the only face at v on one side of the path (a, v, b) (edge (a, b)
+//        on no path): the path runs a -> b, the face joins the patch across (a, b), and
+//        v is inside that patch.
+bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k, std::size_t i, bool left,
+               LevelPartition& partition);
+bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition);
+
 // Carries `partition` from the level before `split` to `finer`, the level after it.
 // False when no route keeps the partition legal; `partition` is then unspecified.
 // \pre `split` was just applied to `finer`.

@@ -1,8 +1,9 @@
-// Paths carried through vertex splits (algorithms/ism/path_refinement.h). Unmoved
-// paths come back exactly as traced (test_constrained_simplification checks that on
-// every shared landmark pair); here a path is moved across one face at a coarse level,
-// as crossing will move it, and carried to full resolution, where the exact partition
-// certificate must find the moved partition legal on the refined mesh.
+// Paths moved across faces and carried through vertex splits
+// (algorithms/ism/path_refinement.h). Unmoved paths come back exactly as traced
+// (test_constrained_simplification checks that on every shared landmark pair); here a
+// push is undone exactly by its lift, and a path pushed across one face at a coarse
+// level, as crossing will move it, is carried to full resolution, where the exact
+// partition certificate must find the moved partition legal on the refined mesh.
 #include <catch2/catch.hpp>
 
 #include "algorithms/ism/constrained_simplification.h"
@@ -15,60 +16,92 @@
 namespace ism {
 namespace {
 
-// Path k's edge (a, b) at chain index i moves over the face (a, b, w) on its other side,
-// w inside that face's patch: the path runs a -> w -> b and the face changes patch.
-// False when no such face is across that edge.
-bool push_across(const MeshLevel& level, const ConstrainedSimplification& s, LevelPartition& p, std::size_t k,
-                 std::size_t i) {
-  const std::uint32_t a = p.paths[k][i], b = p.paths[k][i + 1];
-  std::vector<std::uint32_t> faces;
-  for (const std::uint32_t f : level.incident_faces(a)) {
-    const FaceCorners& c = level.faces()[f];
-    if (c[0] == b || c[1] == b || c[2] == b) faces.push_back(f);
+// The partition of the level `done` splits up from the base, carried from the base.
+LevelPartition carried_to(const ConstrainedSimplification& s, const PartitionSide& side, const OriginalPaths& original,
+                          MeshLevel& level, std::size_t done) {
+  LevelPartition carried = base_level_partition(side.path_vertices, s.face_patch, s.pm.points.size());
+  level = level_after(s.pm, s.pm.collapses.size());
+  for (std::size_t k = 0; k < done; ++k) {
+    const VertexSplit& split = s.pm.collapses[s.pm.collapses.size() - 1 - k];
+    level.split(split);
+    REQUIRE(carry_through_split(level, split, original, carried));
   }
-  if (faces.size() != 2) return false;
-  for (int side = 0; side < 2; ++side) {
-    const std::uint32_t f = faces[side];
-    const FaceCorners& c = level.faces()[f];
-    const std::uint32_t w = c[0] != a && c[0] != b ? c[0] : c[1] != a && c[1] != b ? c[1] : c[2];
-    if (p.vertex_path[w] >= 0 || s.vertex_feature[w] >= 0) continue;
-    p.paths[k].insert(p.paths[k].begin() + static_cast<std::ptrdiff_t>(i + 1), w);
-    p.vertex_path[w] = static_cast<int>(k);
-    p.face_patch[f] = p.face_patch[faces[1 - side]];
-    return true;
-  }
-  return false;
+  return carried;
 }
+
+bool same(const LevelPartition& x, const LevelPartition& y, const MeshLevel& level) {
+  if (x.paths != y.paths || x.vertex_path != y.vertex_path) return false;
+  for (const auto& [f, corners] : level.live_face_list()) {
+    (void)corners;
+    if (x.face_patch[f] != y.face_patch[f]) return false;
+  }
+  return true;
+}
+
+struct SpherePair {
+  Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off"));
+  Mesh b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
+  MeshPartition partition;
+  ConstrainedSimplification s;
+  SpherePair() {
+    FeaturePairs pairs;
+    for (std::uint32_t i = 0; i < 6; ++i) pairs.push_back({i * 19 % 162, i * 19 % 162});
+    PartitionOptions options;
+    options.validate = [this](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
+    partition = partition_consistently(a, b, pairs, options);
+    REQUIRE(partition.legal());
+    s = simplify_to_base(partition, 0);
+    REQUIRE(s.reached_base);
+  }
+};
 
 }  // namespace
 
+TEST_CASE("a push of a path across a face is undone by the lift at its new vertex", "[algorithms][ism][simplification]") {
+  const SpherePair pair;
+  const ConstrainedSimplification& s = pair.s;
+  const OriginalPaths original = original_paths(pair.partition.side[0].path_vertices, s.pm.points.size());
+  MeshLevel level = level_after(s.pm, 0);
+  const LevelPartition before = carried_to(s, pair.partition.side[0], original, level, s.pm.collapses.size() / 3);
+  std::size_t pushes = 0, refused = 0;
+  for (std::size_t k = 0; k < before.paths.size(); ++k)
+    for (std::size_t i = 0; i + 1 < before.paths[k].size(); ++i)
+      for (const bool left : {true, false}) {
+        LevelPartition p = before;
+        if (!push_path(level, s.vertex_feature, k, i, left, p)) {
+          ++refused;
+          CHECK(same(p, before, level));  // a refused move changes nothing
+          continue;
+        }
+        ++pushes;
+        CHECK(p.paths[k].size() == before.paths[k].size() + 1);
+        REQUIRE(lift_path(level, k, i + 1, p));
+        CHECK(same(p, before, level));
+      }
+  INFO(refused << " refused");
+  CHECK(pushes > 0);
+  CHECK(refused > 0);  // edges whose faces' third corners lie on paths
+}
+
 TEST_CASE("a path pushed across a face at a coarse level is carried to a legal refined partition",
           "[algorithms][ism][simplification]") {
-  const Mesh a = read_mesh(test::shared_mesh("cgal/sphere.off"));
-  const Mesh b = read_mesh(test::shared_mesh("cgal/ellipsoid.off"));
-  FeaturePairs pairs;
-  for (std::uint32_t i = 0; i < 6; ++i) pairs.push_back({i * 19 % 162, i * 19 % 162});
-  PartitionOptions options;
-  options.validate = [&a, &b](const MeshPartition& p) { return certify_partition(p, a, b).failure; };
-  const MeshPartition partition = partition_consistently(a, b, pairs, options);
-  REQUIRE(partition.legal());
-  const ConstrainedSimplification s = simplify_to_base(partition, 0);
-  REQUIRE(s.reached_base);
-  const std::size_t n = s.pm.points.size(), splits = s.pm.collapses.size();
-  const OriginalPaths original = original_paths(partition.side[0].path_vertices, n);
+  const SpherePair pair;
+  const MeshPartition& partition = pair.partition;
+  const ConstrainedSimplification& s = pair.s;
+  const Mesh &a = pair.a, &b = pair.b;
+  const std::size_t splits = s.pm.collapses.size();
+  const OriginalPaths original = original_paths(partition.side[0].path_vertices, s.pm.points.size());
   std::size_t moved = 0, refused = 0;
   // A push on each path in turn, each time from the level a third of the way up.
   for (std::size_t k = 0; k < partition.side[0].path_vertices.size(); ++k) {
-    LevelPartition carried = base_level_partition(partition.side[0].path_vertices, s.face_patch, n);
-    MeshLevel level = level_after(s.pm, splits);
-    std::size_t next = splits;
+    MeshLevel level = level_after(s.pm, 0);
+    std::size_t next = 2 * splits / 3;  // collapses not yet undone
+    LevelPartition carried = carried_to(s, partition.side[0], original, level, splits - next);
     bool ok = true;
-    for (; next > 2 * splits / 3; --next) {
-      level.split(s.pm.collapses[next - 1]);
-      REQUIRE(carry_through_split(level, s.pm.collapses[next - 1], original, carried));
-    }
     bool pushed = false;
-    for (std::size_t i = 0; i + 1 < carried.paths[k].size() && !pushed; ++i) pushed = push_across(level, s, carried, k, i);
+    for (std::size_t i = 0; i + 1 < carried.paths[k].size() && !pushed; ++i)
+      for (const bool left : {true, false})
+        if (!pushed) pushed = push_path(level, s.vertex_feature, k, i, left, carried);
     if (!pushed) continue;
     for (; next > 0 && ok; --next) {
       level.split(s.pm.collapses[next - 1]);
