@@ -1017,7 +1017,11 @@ Witness Certifier::check_partition(MapCertificate& out) {
       w.cell = c0;
       return w;
     }
-    root[find(c0)] = find(c1);
+    // Union by the lower root: chains stay short (linking either way made finding the
+    // roots a third of the partition's check).
+    const std::uint32_t r0 = find(c0), r1 = find(c1);
+    if (r0 < r1) root[r1] = r0;
+    else root[r0] = r1;
   }
   std::vector<std::uint32_t> patch_root(part.patches, none);
   std::vector<long long> euler(part.patches, 0);
