@@ -1,6 +1,6 @@
 // Two independent pieces of work at once: b on a second thread when asked to (or, for
-// run_both, when there is enough work, `work` elements, at least 16 K, and the
-// process may use more than one thread: kernel/thread_limit.h), otherwise a then b. Returns when both are done; an exception
+// run_both, when there is enough work, `work` elements, at least 16 K) and the process's
+// thread limit leaves one free (kernel/thread_limit.h), otherwise a then b. Returns when both are done; an exception
 // from either reaches the caller (a's when both throw). For pieces whose results are
 // put together in a fixed order afterwards, so that the output is the same either way.
 #pragma once
@@ -20,7 +20,8 @@ inline bool worth_a_second_thread(std::size_t work) {
 
 template <class A, class B>
 void run_both_if(bool at_once, A&& a, B&& b) {
-  if (!at_once || thread_limit() < 2) {
+  const ThreadReservation second_thread(at_once ? 1 : 0);
+  if (second_thread.count() == 0) {
     a();
     b();
     return;

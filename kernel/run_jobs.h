@@ -1,5 +1,5 @@
-// Independent jobs 0 .. jobs - 1 on up to `threads` threads (and no more than the
-// process's limit, kernel/thread_limit.h): each thread takes the next
+// Independent jobs 0 .. jobs - 1 on up to `threads` threads, the caller's included
+// (those the process's thread limit leaves free, kernel/thread_limit.h): each thread takes the next
 // job not yet started (so a long job does not hold back a range of short ones), the
 // calling thread included. Returns when all are done; an exception from a job reaches
 // the caller, the lowest job's first when several throw. For jobs that write only
@@ -32,9 +32,10 @@ void run_jobs(std::size_t jobs, int threads, Work&& work) {
       }
     }
   };
-  const std::size_t count = std::clamp<std::size_t>(static_cast<std::size_t>(allowed_threads(threads)), 1, jobs);
+  const std::size_t wanted = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, jobs);
+  const ThreadReservation extra(static_cast<int>(wanted - 1));
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < count; ++t) pool.emplace_back(worker);
+  for (int t = 0; t < extra.count(); ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors)

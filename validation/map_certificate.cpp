@@ -377,14 +377,12 @@ void parallel_parts(Parts parts, int threads, std::size_t work,
       first_decided = 0;  // stop the others soon
     }
   };
-  if (threads <= 1 || work < 8192 || count < 2) {
-    run(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(run, std::size_t(t));
-    run(0);
-    for (std::thread& th : pool) th.join();
-  }
+  // The threads besides this one that the process's limit leaves free.
+  const ThreadReservation extra(threads <= 1 || work < 8192 || count < 2 ? 0 : threads - 1);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < extra.count(); ++t) pool.emplace_back(run, std::size_t(t + 1));
+  run(0);
+  for (std::thread& th : pool) th.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
 }
@@ -416,7 +414,7 @@ struct Counts {
 class Certifier {
  public:
   Certifier(const InterSurfaceMap& map, MeshTables& a, MeshTables& b, const MapCertifyOptions& options)
-      : map_(map), a_(a), b_(b), threads_(allowed_threads(options.threads)), faces_a_(options.faces_a) {}
+      : map_(map), a_(a), b_(b), threads_(std::max(1, options.threads)), faces_a_(options.faces_a) {}
 
   Witness run(MapCertificate& out);
 
@@ -1017,8 +1015,8 @@ Witness Certifier::check_partition(MapCertificate& out) {
       w.cell = c0;
       return w;
     }
-    // Union by the lower root: chains stay short (linking either way made finding the
-    // roots a third of the partition's check).
+    // The higher root under the lower: with find's halving the trees stay shallow here,
+    // where linking either way made finding roots a third of the partition's check.
     const std::uint32_t r0 = find(c0), r1 = find(c1);
     if (r0 < r1) root[r1] = r0;
     else root[r0] = r1;
@@ -1129,7 +1127,7 @@ MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3
   // hashes first, then A's edges, then B's).
   Witness edges_a, edges_b;
   both(
-      allowed_threads(options.threads), tris_a.size() + tris_b.size(),
+      options.threads, tris_a.size() + tris_b.size(),
       [&] { out.hash_a = mesh_hash(points_a, tris_a), edges_a = build_edges(a); },
       [&] { out.hash_b = mesh_hash(points_b, tris_b), edges_b = build_edges(b); });
   Witness w;

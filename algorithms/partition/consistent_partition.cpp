@@ -118,7 +118,7 @@ struct Tracer {
         failed[first] = std::current_exception();
       }
     };
-    if (thread_limit() > 1) {
+    if (const ThreadReservation second(1); second.count() == 1) {
       std::thread other(search, 1);
       search(0);
       other.join();

@@ -54,6 +54,34 @@ TEST_CASE("run_both carries either piece's exception to the caller", "[kernel][r
   }
 }
 
+// With the limit at two, a step inside another's second thread finds none free: N
+// threads in all, not N per step.
+TEST_CASE("nested parallel steps share the thread limit", "[kernel][run_both]") {
+  struct Unset {
+    ~Unset() { set_thread_limit(0); }
+  } unset;
+  set_thread_limit(2);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::thread::id inner_a, inner_b, outer_b;
+  run_both(
+      std::size_t(1) << 20,
+      [&] {
+        run_both(
+            std::size_t(1) << 20, [&] { inner_a = std::this_thread::get_id(); },
+            [&] { inner_b = std::this_thread::get_id(); });
+      },
+      [&] { outer_b = std::this_thread::get_id(); });
+  CHECK(inner_a == caller);
+  CHECK(inner_b == caller);  // the one free thread is the outer step's
+  CHECK(outer_b != caller);
+  {
+    const ThreadReservation one(1);
+    CHECK(one.count() == 1);
+    CHECK(ThreadReservation(1).count() == 0);
+  }
+  CHECK(ThreadReservation(1).count() == 1);  // given back
+}
+
 // What `ism map --threads 1` relies on: with the process's limit at one thread, every
 // step that would start a second one runs on the caller instead.
 TEST_CASE("a thread limit of one keeps run_both and run_jobs on the calling thread", "[kernel][run_both]") {
@@ -63,7 +91,7 @@ TEST_CASE("a thread limit of one keeps run_both and run_jobs on the calling thre
   const std::thread::id caller = std::this_thread::get_id();
   set_thread_limit(1);
   CHECK(thread_limit() == 1);
-  CHECK(allowed_threads(8) == 1);
+  CHECK(ThreadReservation(8).count() == 0);
   CHECK_FALSE(worth_a_second_thread(std::size_t(1) << 20));
   std::thread::id a_id, b_id;
   run_both(
