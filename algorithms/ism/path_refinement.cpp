@@ -6,6 +6,8 @@
 namespace ism {
 namespace {
 
+constexpr std::uint32_t none = 0xffffffffu;
+
 bool holds(const std::vector<std::uint32_t>& sorted, std::uint32_t x) {
   return std::binary_search(sorted.begin(), sorted.end(), x);
 }
@@ -47,6 +49,7 @@ OriginalPaths original_paths(const std::vector<std::vector<std::uint32_t>>& chai
   OriginalPaths out;
   out.vertex_path.assign(vertices, -1);
   out.chain_index.assign(vertices, 0);
+  for (const std::vector<std::uint32_t>& chain : chains) out.chain_size.push_back(chain.size());
   for (std::size_t k = 0; k < chains.size(); ++k)
     for (std::size_t i = 1; i + 1 < chains[k].size(); ++i) {
       out.vertex_path[chains[k][i]] = static_cast<int>(k);
@@ -94,10 +97,10 @@ bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartit
   if (i == 0 || i + 1 >= chain.size()) return false;
   const std::uint32_t a = chain[i - 1], v = chain[i], b = chain[i + 1];
   // The face (a, v, b), alone on its side of the path at v.
-  std::uint32_t f = 0xffffffffu;
+  std::uint32_t f = none;
   for (const std::uint32_t h : level.incident_faces(v))
     if (face_has(level.faces()[h], a) && face_has(level.faces()[h], b)) f = h;
-  if (f == 0xffffffffu) return false;
+  if (f == none) return false;
   // Edge (a, b) on no path and inside the mesh: the path can take it.
   if (on_path_edge(partition, a, b) || edge_faces(level, a, b).size() != 2) return false;
   // v's other faces lie on the path's other side, in one patch: f joins it.
@@ -117,29 +120,7 @@ bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const
   const std::vector<std::uint32_t> near_s = finer.neighbours(s), near_u = finer.neighbours(u);
   // Whether x -> first of a route exists on the finer level.
   const auto joins = [&](std::uint32_t x, std::uint32_t end) { return holds(end == s ? near_s : near_u, x); };
-  constexpr std::uint32_t none = 0xffffffffu;
   using Route = std::vector<std::uint32_t>;  // what replaces s in a chain
-  // Routes through s, in the order the original partition prefers: u on this path
-  // (in its chain order) or not.
-  const auto preferred = [&](std::size_t path) {
-    const bool wants_u = original.vertex_path[u] == static_cast<int>(path);
-    const bool u_first = wants_u && original.vertex_path[s] == static_cast<int>(path)
-                             ? original.chain_index[u] < original.chain_index[s]
-                             : false;
-    std::vector<Route> out;
-    if (wants_u) {
-      out.push_back(u_first ? Route{u, s} : Route{s, u});
-      out.push_back(u_first ? Route{s, u} : Route{u, s});
-      out.push_back({u});
-      out.push_back({s});
-    } else {
-      out.push_back({s});
-      out.push_back({u});
-      out.push_back({s, u});
-      out.push_back({u, s});
-    }
-    return out;
-  };
   std::size_t u_uses = 0;
   for (const std::size_t k : paths_at(partition, s)) {
     std::vector<std::uint32_t>& chain = partition.paths[k];
@@ -150,8 +131,33 @@ bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const
     for (auto it = at.rbegin(); it != at.rend(); ++it) {
       const std::size_t i = *it;
       const std::uint32_t before = i > 0 ? chain[i - 1] : none, after = i + 1 < chain.size() ? chain[i + 1] : none;
+      // Routes in the original partition's preference: with u where it was on this
+      // path (the original chain's order kept), else without u.
+      const std::size_t size = chain.size();
+      const auto original_index = [&](std::size_t position, std::uint32_t v) -> long long {
+        if (position == 0) return 0;
+        if (position + 1 == size) return static_cast<long long>(original.chain_size[k]) - 1;
+        return original.vertex_path[v] == static_cast<int>(k) ? static_cast<long long>(original.chain_index[v]) : -1LL;
+      };
+      const long long index_u =
+          original.vertex_path[u] == static_cast<int>(k) ? static_cast<long long>(original.chain_index[u]) : -1LL;
+      const auto keeps_order = [&](const Route& r) {
+        std::vector<long long> order;
+        if (before != none) order.push_back(original_index(i - 1, before));
+        for (const std::uint32_t v : r) order.push_back(v == s ? original_index(i, s) : index_u);
+        if (after != none) order.push_back(original_index(i + 1, after));
+        long long last = -1;
+        for (const long long x : order) {
+          if (x < 0) continue;  // not on this path originally: no order to keep
+          if (x <= last) return false;
+          last = x;
+        }
+        return true;
+      };
+      std::vector<Route> routes{{s, u}, {u, s}, {u}, {s}};
+      if (index_u < 0) routes = {{s}, {u}, {s, u}, {u, s}};
+      else std::stable_partition(routes.begin(), routes.end(), [&](const Route& r) { return r.size() == 2 && keeps_order(r); });
       const Route* chosen = nullptr;
-      const std::vector<Route> routes = preferred(k);
       for (const Route& r : routes) {
         // A feature stays the end of its paths.
         if ((i == 0 && r.front() != s) || (i + 1 == chain.size() && r.back() != s)) continue;

@@ -8,8 +8,9 @@
 // third corner of a recreated face, keeps both) and adds edge (s, u). A path p -> s ->
 // q becomes p -> s -> q, p -> u -> q or p -> s -> u -> q (p -> u -> s -> q), the route
 // whose edges exist on the finer level; where a wing leaves two routes, the one the
-// original partition had (u on this path or not) is taken, so unmoved paths come back
-// exactly as the partition traced them. The recreated faces take the patch of a
+// original partition had is taken (u on this path in its chain's order, or not), so
+// unmoved paths come back exactly as the partition traced them, loops at a feature
+// included. The recreated faces take the patch of a
 // neighbour across an edge on no path, and the split is refused when the patches
 // around s and u are then not separated by paths exactly (two paths would share edge
 // (s, u), or a path would run between two faces of one patch).
@@ -33,6 +34,7 @@ struct LevelPartition {
 struct OriginalPaths {
   std::vector<int> vertex_path;                // by vertex: the path it is inside, or -1
   std::vector<std::uint32_t> chain_index;      // by vertex inside a path: its index in the chain
+  std::vector<std::size_t> chain_size;         // by path: its chain's length
 };
 
 OriginalPaths original_paths(const std::vector<std::vector<std::uint32_t>>& chains, std::size_t vertices);
@@ -59,7 +61,9 @@ bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, s
 bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition);
 
 // Carries `partition` from the level before `split` to `finer`, the level after it.
-// False when no route keeps the partition legal; `partition` is then unspecified.
+// Each place of s in a chain takes the first route, in the original's preference, that
+// joins its neighbours; false when the routes so chosen leave the partition illegal
+// (the other routes are not searched), `partition` then unspecified.
 // \pre `split` was just applied to `finer`.
 bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const OriginalPaths& original,
                          LevelPartition& partition);

@@ -202,14 +202,19 @@ class Builder {
     }
   }
 
-  // The places on A of B's vertices (B's traces): a B vertex on an A vertex must be
-  // that A vertex's place on B.
+  // The places on A of B's vertices (B's traces): a B vertex lies on an A vertex exactly
+  // when that A vertex lies on it.
   void place_b_vertex_nodes(const Traces& tb) {
     for (Vertex_index v : mesh(1).vertices()) {
       const MeshPlace on_a = place_of(0, tb.place_in_other[v.idx()]);
       out_.b_vertex_in_a.push_back(on_a);
-      if (shared_b_vertex_[v.idx()]) continue;
-      if (on_a.kind == MeshPlace::Kind::vertex) {
+      const bool on_a_vertex = on_a.kind == MeshPlace::Kind::vertex;
+      if (shared_b_vertex_[v.idx()]) {
+        if (!on_a_vertex || out_.node_of_a_vertex[on_a.index] != out_.node_of_b_vertex[v.idx()])
+          throw PreconditionError("overlay_planar: vertex location is not symmetric (inconsistent input)");
+        continue;
+      }
+      if (on_a_vertex) {
         throw PreconditionError("overlay_planar: vertex location is not symmetric (inconsistent input)");
       }
       out_.nodes[out_.node_of_b_vertex[v.idx()]].on_a = on_a;
