@@ -853,13 +853,16 @@ Witness Certifier::run_checks(MapCertificate& out) {
     }
   }
   // The partition's checks read only the cells' node lists and the partition (whose
-  // indices they check themselves; the nodes' were checked above), so on two threads
-  // they run beside the geometric checks. The verdict is still the sequential one: a
-  // geometric failure comes first, and the partition's counts are kept only after it.
+  // indices they check themselves; the nodes' were checked above), so they can run
+  // beside the geometric checks: they do when a third thread is allowed. On two, the
+  // geometric passes take both threads and the partition follows (beside them it held
+  // a thread the passes then lacked for their whole length). The verdict is still the
+  // sequential one: a geometric failure comes first, and the partition's counts are
+  // kept only after it.
   Witness geometric, partition;
   MapCertificate partition_counts;
   both(
-      threads_, map_.cell_count(), [&] { geometric = check_geometry(); },
+      map_.has_partition && threads_ > 2 ? threads_ : 1, map_.cell_count(), [&] { geometric = check_geometry(); },
       [&] {
         if (map_.has_partition) partition = check_partition(partition_counts);
       });
