@@ -115,7 +115,6 @@ class Simplifier {
     return k;
   }
 
-  std::vector<std::uint32_t> neighbours(std::uint32_t v) const { return level_.neighbours(v); }
 
   // The vertices v may collapse into: its path neighbours, or any neighbour for a patch vertex.
   std::vector<std::uint32_t> targets(std::uint32_t u) const {
@@ -125,7 +124,7 @@ class Simplifier {
         throw PreconditionError("simplify_to_base: path vertex " + std::to_string(u) + " lost a path neighbour");
       return {path_prev_[u], path_next_[u]};
     }
-    return neighbours(u);
+    return level_.neighbours(u);
   }
 
   double cost(std::uint32_t u, std::uint32_t v) const {
@@ -172,7 +171,7 @@ class Simplifier {
     ConstrainedSimplification::Rejections& r = out_.rejected;
     if (s.removed_faces.empty() || s.removed_faces.size() > 2) return reject(r.not_an_edge);
     // Link condition: the common neighbours of u and v are exactly the opposite corners.
-    std::vector<std::uint32_t> nu = neighbours(u), nv = neighbours(v), common;
+    std::vector<std::uint32_t> nu = level_.neighbours(u), nv = level_.neighbours(v), common;
     std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
     std::sort(opposite.begin(), opposite.end());
     if (common != opposite) return reject(r.link_condition);
@@ -345,7 +344,7 @@ class Simplifier {
     ++version_[u];
     ++version_[v];
     schedule(v);
-    for (const std::uint32_t w : neighbours(v)) {
+    for (const std::uint32_t w : level_.neighbours(v)) {
       ++version_[w];
       schedule(w);
     }
