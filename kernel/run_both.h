@@ -1,7 +1,8 @@
 // Two independent pieces of work at once: b on a second thread when asked to (or, for
-// run_both, when there is enough work, `work` elements, at least 16 K) and the process's
-// thread limit leaves one free (kernel/thread_limit.h), otherwise a then b. Returns when both are done; an exception
-// from either reaches the caller (a's when both throw). For pieces whose results are
+// run_both, when there is enough work, `work` elements, at least 16 K) and the
+// process's thread limit leaves one free (kernel/thread_limit.h), otherwise a then b.
+// Returns when both are done; an exception from either reaches the caller (a's when
+// both throw). For pieces whose results are
 // put together in a fixed order afterwards, so that the output is the same either way.
 #pragma once
 

@@ -1,7 +1,7 @@
-// Independent jobs 0 .. jobs - 1 on up to `threads` threads, the caller's included
-// (those the process's thread limit leaves free, kernel/thread_limit.h): each thread takes the next
-// job not yet started (so a long job does not hold back a range of short ones), the
-// calling thread included. Returns when all are done; an exception from a job reaches
+// Independent jobs 0 .. jobs - 1 on up to `threads` threads, the caller's included (as
+// many as the process's thread limit leaves free, kernel/thread_limit.h): each thread
+// takes the next job not yet started (so a long job does not hold back a range of
+// short ones). Returns when all are done; an exception from a job reaches
 // the caller, the lowest job's first when several throw. For jobs that write only
 // their own results, put together in job order afterwards, so that the output is the
 // same for any thread count.

@@ -192,14 +192,9 @@ class Builder {
       out_.node_of_a_vertex[v.idx()] = id;
       if (on_b.kind == MeshPlace::Kind::vertex) out_.node_of_b_vertex[on_b.index] = id;
     }
-    shared_b_vertex_.assign(mesh(1).number_of_vertices(), false);
-    for (Vertex_index v : mesh(1).vertices()) {
-      if (out_.node_of_b_vertex[v.idx()] != none) {
-        shared_b_vertex_[v.idx()] = true;  // an A vertex lies on it
-        continue;
-      }
-      out_.node_of_b_vertex[v.idx()] = add_node({MeshPlace{}, vertex_place(1, v.idx())});
-    }
+    for (Vertex_index v : mesh(1).vertices())
+      if (out_.node_of_b_vertex[v.idx()] == none)  // else an A vertex lies on it
+        out_.node_of_b_vertex[v.idx()] = add_node({MeshPlace{}, vertex_place(1, v.idx())});
   }
 
   // The places on A of B's vertices (B's traces): a B vertex lies on an A vertex exactly
@@ -208,16 +203,12 @@ class Builder {
     for (Vertex_index v : mesh(1).vertices()) {
       const MeshPlace on_a = place_of(0, tb.place_in_other[v.idx()]);
       out_.b_vertex_in_a.push_back(on_a);
-      const bool on_a_vertex = on_a.kind == MeshPlace::Kind::vertex;
-      if (shared_b_vertex_[v.idx()]) {
-        if (!on_a_vertex || out_.node_of_a_vertex[on_a.index] != out_.node_of_b_vertex[v.idx()])
-          throw PreconditionError("overlay_planar: vertex location is not symmetric (inconsistent input)");
-        continue;
-      }
-      if (on_a_vertex) {
+      // Shared with an A vertex: its node is one of the first, A's vertices'.
+      const std::uint32_t node = out_.node_of_b_vertex[v.idx()];
+      const bool shared = node < mesh(0).number_of_vertices(), on_a_vertex = on_a.kind == MeshPlace::Kind::vertex;
+      if (shared != on_a_vertex || (shared && out_.node_of_a_vertex[on_a.index] != node))
         throw PreconditionError("overlay_planar: vertex location is not symmetric (inconsistent input)");
-      }
-      out_.nodes[out_.node_of_b_vertex[v.idx()]].on_a = on_a;
+      if (!shared) out_.nodes[node].on_a = on_a;
     }
   }
 
@@ -326,17 +317,7 @@ class Builder {
         if (p.carrier_side == 0) return forward ? 0 : 2;
         return forward == (p.carrier == node.on_b.index) ? 1 : 3;
       };
-      // Four half-pieces of four ranks: each put in its place.
-      std::array<std::uint32_t, 4> slot;
-      unsigned filled = 0;
-      if (last - first == 4)
-        for (auto it = first; it != last; ++it) {
-          const int r = rank(*it);
-          filled |= 1u << r;
-          slot[static_cast<std::size_t>(r)] = *it;
-        }
-      if (filled == 15) std::copy(slot.begin(), slot.end(), first);
-      else std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
+      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
       return;
     }
     if (order_by_rotation(node, first, last)) return;
@@ -386,19 +367,17 @@ class Builder {
     std::array<std::uint32_t, 32> order;  // the range's half-pieces in rotation order
     if (degree > order.size()) return false;  // rare: the slope sort handles any degree
     std::size_t placed = 0;
-    bool too_many = false;
     for_each_outgoing_ccw(m, Vertex_index(s == 0 ? node.on_a.index : node.on_b.index), [&](Halfedge_index h) {
       const std::uint32_t edge = m.edge(h).idx();
       for (auto it = first; it != last; ++it) {
         const Piece& p = pieces_[*it / 2];
         if (p.carrier_side == s && m.edge(Halfedge_index(p.carrier)).idx() == edge) {
-          if (placed == degree) too_many = true;
-          else order[placed++] = *it;
+          order[placed++] = *it;  // each half-piece has one carrier edge: placed <= degree
           break;
         }
       }
     });
-    if (too_many || placed != degree) return false;
+    if (placed != degree) return false;
     std::copy(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(placed), first);
     return true;
   }
@@ -487,7 +466,6 @@ class Builder {
   std::array<const Embedded<Point>*, 2> e_;
   MutualTessellation out_;
   std::vector<Piece> pieces_;
-  std::vector<bool> shared_b_vertex_;  // by B vertex: an A vertex lies on it (their node is A's)
   KeyIndexMap piece_of_;     // node pair (lower first) -> piece
   KeyIndexMap crossing_of_;  // (edge of A, edge of B) -> crossing node
 };
