@@ -9,6 +9,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "algorithms/ism/path_refinement.h"
 #include "algorithms/ism/piece_metric.h"
 #include "algorithms/map/tile_map.h"
 #include "kernel/error.h"
@@ -250,38 +251,27 @@ class Drawing {
     const PartitionSide& part = partition.side[side];
     const std::size_t n = s_.pm.points.size();
     chart_.assign(n, Point_2(0, 0));
-    vertex_path_.assign(n, -1);
     fraction_.assign(n, 0.0);
     vertex_patch_.assign(n, -1);
-    chain_index_.assign(n, 0);
-    chains_ = &part.path_vertices;
-    for (std::size_t p = 0; p < part.path_vertices.size(); ++p) {
-      const std::vector<std::uint32_t>& chain = part.path_vertices[p];
-      // Arc-length fractions of the tile layout, so the final tiles see the same points.
+    refined_chains_ = &part.path_vertices;
+    // The partition is this drawing's state: the base level's, carried through every
+    // split by the rule of path_refinement.h (which gives back the original partition's
+    // paths and patches when nothing moved them, as its tests check on every shared pair).
+    original_ = original_paths(part.path_vertices, n);
+    partition_ = base_level_partition(part.path_vertices, s_.face_patch, n);
+    // Arc-length fractions of the tile layout, so the final tiles see the same points.
+    recorded_fraction_.assign(n, 0.0);
+    for (const std::vector<std::uint32_t>& chain : part.path_vertices) {
       const std::vector<double> s = arc_fractions(part.refined, chain);
-      for (std::size_t k = 1; k + 1 < chain.size(); ++k) {
-        vertex_path_[chain[k]] = static_cast<int>(p);
-        fraction_[chain[k]] = s[k];
-        chain_index_[chain[k]] = k;
-      }
+      for (std::size_t k = 1; k + 1 < chain.size(); ++k) recorded_fraction_[chain[k]] = s[k];
     }
-    recorded_fraction_ = fraction_;
     alive_on_path_.resize(part.path_vertices.size());
-    alive_index_.resize(part.path_vertices.size());
-    for (std::uint32_t v = 0; v < n; ++v)
-      if (vertex_path_[v] >= 0 && level_.vertex_alive(v)) {
-        alive_on_path_[static_cast<std::size_t>(vertex_path_[v])].insert({fraction_[v], v});
-        alive_index_[static_cast<std::size_t>(vertex_path_[v])].insert(chain_index_[v]);
-      }
-    for (std::uint32_t f = 0; f < s_.pm.faces.size(); ++f)
-      for (const std::uint32_t v : s_.pm.faces[f])
-        if (is_patch_vertex(v)) vertex_patch_[v] = s_.face_patch[f];
     // Features never move and path vertices move along their path only: their place in
     // each chart that holds them (a feature at its corner, a path vertex at its
     // fraction of a side), computed when the fraction changes.
     fixed_position_.resize(n);
     for (std::uint32_t v = 0; v < n; ++v)
-      if (!is_patch_vertex(v)) place_on_sides(v);
+      if (level_.vertex_alive(v) && !is_patch_vertex(v)) place_on_sides(v);
     patch_epoch_.assign(frames.size(), 1);
     drawn_.resize(s_.pm.faces.size());
     boundary_.resize(s_.pm.faces.size());
@@ -306,8 +296,9 @@ class Drawing {
 
   const MeshLevel& level() const { return level_; }
   const ConstrainedSimplification& simplified() const { return s_; }
-  bool is_patch_vertex(std::uint32_t v) const { return s_.vertex_feature[v] < 0 && vertex_path_[v] < 0; }
-  int patch_of_face(std::uint32_t f) const { return s_.face_patch[f]; }
+  // Of alive vertices and faces, on the current level's partition.
+  bool is_patch_vertex(std::uint32_t v) const { return s_.vertex_feature[v] < 0 && partition_.vertex_path[v] < 0; }
+  int patch_of_face(std::uint32_t f) const { return partition_.face_patch[f]; }
   int patch_of_vertex(std::uint32_t v) const { return vertex_patch_[v]; }
   const Point_3& point(std::uint32_t v) const { return s_.pm.points[v]; }
   double total_area() const { return total_area_; }
@@ -365,10 +356,25 @@ class Drawing {
   // put exactly on it: two points a few ulps apart on a side round to one chart point,
   // or to one 1 - s, and the tile layout could not tell them apart.
   std::uint32_t split(const VertexSplit& vs, bool snap) {
-    const std::uint32_t u = vs.removed;
-    if (is_patch_vertex(u)) chart_[u] = place_position(vs.place);  // on the coarser level, before the split
-    if (vertex_path_[u] >= 0) {
-      const std::size_t path = static_cast<std::size_t>(vertex_path_[u]);
+    const std::uint32_t u = vs.removed, kept = vs.kept;
+    // u's recorded place, on the coarser level (used if u is a patch vertex).
+    const Point_2 placed = place_position(vs.place);
+    const int kept_path = partition_.vertex_path[kept];
+    for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
+      unregister_face(c.face);
+      total_area_ -= area_3(c.face);
+    }
+    level_.split(vs);
+    // The split's paths and the recreated faces' patches, from connectivity alone.
+    if (!carry_through_split(level_, vs, original_, partition_))
+      throw PreconditionError("ISM: a vertex split cannot carry the level's paths");
+    // A kept vertex keeps its role: it has its place (chart point or fraction) already.
+    if (partition_.vertex_path[kept] != kept_path) throw PreconditionError("ISM: a vertex split moved a path off its kept vertex");
+    if (is_patch_vertex(u)) {
+      chart_[u] = placed;
+      vertex_patch_[u] = patch_of_face(level_.incident_faces(u).front());
+    } else {
+      const std::size_t path = static_cast<std::size_t>(partition_.vertex_path[u]);
       double f = split_fraction(u);
       if (snap && other_) {
         const auto [lo, hi] = slide_range(u);
@@ -377,13 +383,7 @@ class Drawing {
       }
       set_fraction(u, f);
       alive_on_path_[path].insert({fraction_[u], u});
-      alive_index_[path].insert(chain_index_[u]);
     }
-    for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
-      unregister_face(c.face);
-      total_area_ -= area_3(c.face);
-    }
-    level_.split(vs);
     // Which edges of a face lie on its patch's boundary can change only for faces
     // around the split (those that gained a corner, came back, or share an edge with them).
     for (const std::uint32_t f : level_.incident_faces(u))
@@ -413,19 +413,15 @@ class Drawing {
   // The fractions of the alive neighbours of path vertex u along its path (the
   // features at its ends count 0 and 1): u may slide strictly between them.
   std::pair<double, double> slide_range(std::uint32_t u) const {
-    const std::size_t path = static_cast<std::size_t>(vertex_path_[u]), i = chain_index_[u];
-    const std::set<std::size_t>& alive = alive_index_[path];
-    const auto below = alive.lower_bound(i), above = alive.upper_bound(i);
-    const std::size_t last = (*chains_)[path].size() - 1;
-    return {below == alive.begin() ? fraction_at(path, 0) : fraction_at(path, *std::prev(below)),
-            fraction_at(path, above == alive.end() ? last : *above)};
+    const std::size_t path = static_cast<std::size_t>(partition_.vertex_path[u]), i = chain_position(u);
+    return {fraction_at(path, i - 1), fraction_at(path, i + 1)};
   }
 
   // Slides alive path vertex u to `fraction` of its path, keeping the grid current; the
   // other mesh's faces that hold u's point on their sides must then be redrawn
   // (redraw). \pre fraction strictly inside slide_range(u).
   void slide(std::uint32_t u, double fraction) {
-    const std::size_t path = static_cast<std::size_t>(vertex_path_[u]);
+    const std::size_t path = static_cast<std::size_t>(partition_.vertex_path[u]);
     for (const std::uint32_t f : level_.incident_faces(u)) unregister_face(f);
     alive_on_path_[path].erase({fraction_[u], u});
     set_fraction(u, fraction);
@@ -485,10 +481,15 @@ class Drawing {
   }
 
   // By path: the fraction of every vertex of its refined chain (PathFractions).
+  // \pre full resolution.
   std::vector<std::vector<double>> path_fractions() const {
-    std::vector<std::vector<double>> out(chains_->size());
-    for (std::size_t p = 0; p < chains_->size(); ++p)
-      for (std::size_t k = 0; k < (*chains_)[p].size(); ++k) out[p].push_back(fraction_at(p, k));
+    // Nothing moves a path yet, so the carried paths are the refined chains the tile
+    // layout draws (path_refinement's tests check the carrying on every shared pair).
+    if (partition_.paths != *refined_chains_)
+      throw PreconditionError("ISM: the paths at full resolution are not the partition's");
+    std::vector<std::vector<double>> out(partition_.paths.size());
+    for (std::size_t p = 0; p < partition_.paths.size(); ++p)
+      for (std::size_t k = 0; k < partition_.paths[p].size(); ++k) out[p].push_back(fraction_at(p, k));
     return out;
   }
 
@@ -582,7 +583,7 @@ class Drawing {
       for (int k = 0; k < 3; ++k)
         if ((*frames_)[p].path[k] == path) ++patch_epoch_[p];
   }
-  int vertex_path(std::uint32_t v) const { return vertex_path_[v]; }
+  int vertex_path(std::uint32_t v) const { return partition_.vertex_path[v]; }
 
  private:
   const FaceBoundary& boundary(std::uint32_t f) const {
@@ -619,7 +620,7 @@ class Drawing {
       const FaceCorners& c = level_.faces()[g];
       if (c[0] == b || c[1] == b || c[2] == b) return std::nullopt;
     }
-    const int path = vertex_path_[a] >= 0 ? vertex_path_[a] : vertex_path_[b];
+    const int path = partition_.vertex_path[a] >= 0 ? partition_.vertex_path[a] : partition_.vertex_path[b];
     const PatchFrame& frame = (*frames_)[static_cast<std::size_t>(patch)];
     for (int k = 0; k < 3; ++k) {
       if (path >= 0 && frame.path[k] != static_cast<std::uint32_t>(path)) continue;
@@ -633,8 +634,8 @@ class Drawing {
   // The fraction along side k of patch frame of vertex v, an end of a boundary edge
   // whose other end is w; nothing when v is not on that side.
   std::optional<double> fraction_on_side(std::uint32_t v, std::uint32_t w, int k, const PatchFrame& frame) const {
-    if (vertex_path_[v] >= 0) {
-      if (frame.path[k] != static_cast<std::uint32_t>(vertex_path_[v])) return std::nullopt;
+    if (partition_.vertex_path[v] >= 0) {
+      if (frame.path[k] != static_cast<std::uint32_t>(partition_.vertex_path[v])) return std::nullopt;
       return frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v];
     }
     const int feature = s_.vertex_feature[v];
@@ -645,7 +646,7 @@ class Drawing {
     if (at_end && !at_start) return 1.0;
     if (!at_start && !at_end) return std::nullopt;
     // A loop side (both corners this feature): decided by the other end.
-    const std::optional<double> other = vertex_path_[w] >= 0 ? fraction_on_side(w, v, k, frame) : std::nullopt;
+    const std::optional<double> other = partition_.vertex_path[w] >= 0 ? fraction_on_side(w, v, k, frame) : std::nullopt;
     return other && *other > 0.5 ? 1.0 : 0.0;
   }
 
@@ -678,12 +679,18 @@ class Drawing {
 
   static Point_2 on_circle(int k, double fraction) { return tile_boundary_point(static_cast<std::size_t>(k), fraction, 3); }
 
-  // The fraction of chain entry k of path p: its ends, the features, at 0 and 1.
+  // The fraction of entry k of path p's current chain: its ends, the features, at 0 and 1.
   double fraction_at(std::size_t p, std::size_t k) const {
-    const std::vector<std::uint32_t>& chain = (*chains_)[p];
+    const std::vector<std::uint32_t>& chain = partition_.paths[p];
     if (k == 0) return 0.0;
     if (k + 1 == chain.size()) return 1.0;
     return fraction_[chain[k]];
+  }
+
+  // Where alive path vertex u is in its path's current chain (inside it: never an end).
+  std::size_t chain_position(std::uint32_t u) const {
+    const std::vector<std::uint32_t>& chain = partition_.paths[static_cast<std::size_t>(partition_.vertex_path[u])];
+    return static_cast<std::size_t>(std::find(chain.begin() + 1, chain.end() - 1, u) - chain.begin());
   }
 
   void set_fraction(std::uint32_t v, double fraction) {
@@ -701,7 +708,7 @@ class Drawing {
           fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, 0.0));
           break;
         }
-        if (vertex_path_[v] >= 0 && frame.path[k] == static_cast<std::uint32_t>(vertex_path_[v])) {
+        if (partition_.vertex_path[v] >= 0 && frame.path[k] == static_cast<std::uint32_t>(partition_.vertex_path[v])) {
           fixed_position_[v].emplace_back(static_cast<int>(p), on_circle(k, frame.reversed[k] ? 1.0 - fraction_[v] : fraction_[v]));
           break;
         }
@@ -713,20 +720,25 @@ class Drawing {
   // is the tile layout's), else at the same proportion of the edge they now span, as the
   // seed places a new vertex from its recorded place on the coarser edge.
   double split_fraction(std::uint32_t u) const {
-    const std::size_t path = static_cast<std::size_t>(vertex_path_[u]), i = chain_index_[u];
-    const std::set<std::size_t>& alive = alive_index_[path];
-    const auto above = alive.upper_bound(i);
-    const std::size_t last = (*chains_)[path].size() - 1;
-    const std::size_t a = above == alive.begin() ? 0 : *std::prev(above), b = above == alive.end() ? last : *above;
-    auto recorded = [&](std::size_t k) {
-      return k == 0 ? 0.0 : k == last ? 1.0 : recorded_fraction_[(*chains_)[path][k]];
+    const std::size_t path = static_cast<std::size_t>(partition_.vertex_path[u]), i = chain_position(u);
+    const std::vector<std::uint32_t>& chain = partition_.paths[path];
+    // A recorded fraction is known for the features and the vertices the partition
+    // traced on this path.
+    const auto recorded = [&](std::size_t k) -> std::optional<double> {
+      if (k == 0) return 0.0;
+      if (k + 1 == chain.size()) return 1.0;
+      if (original_.vertex_path[chain[k]] != static_cast<int>(path)) return std::nullopt;
+      return recorded_fraction_[chain[k]];
     };
-    const double fa = fraction_at(path, a), fb = fraction_at(path, b);
-    const double ra = recorded(a), rb = recorded(b);
-    if (fa == ra && fb == rb) return recorded_fraction_[u];
-    const double lambda = (recorded_fraction_[u] - ra) / (rb - ra);
-    for (const double f : {fa + lambda * (fb - fa), fa + 0.5 * (fb - fa)})
+    const double fa = fraction_at(path, i - 1), fb = fraction_at(path, i + 1);
+    const std::optional<double> ra = recorded(i - 1), rb = recorded(i + 1), ru = recorded(i);
+    if (ra && rb && ru) {
+      if (fa == *ra && fb == *rb) return *ru;
+      const double lambda = (*ru - *ra) / (*rb - *ra), f = fa + lambda * (fb - fa);
       if (strictly_between(f, fa, fb)) return f;
+    }
+    const double middle = fa + 0.5 * (fb - fa);
+    if (strictly_between(middle, fa, fb)) return middle;
     throw PreconditionError("ISM: no room on a path for a split between two fractions");
   }
 
@@ -734,17 +746,16 @@ class Drawing {
   const std::vector<PatchFrame>* frames_;
   MeshLevel level_;
   std::vector<Point_2> chart_;
-  std::vector<int> vertex_path_;
   std::vector<double> fraction_;
-  std::vector<int> vertex_patch_;
+  std::vector<int> vertex_patch_;  // by alive patch vertex
   std::vector<FaceGrid> grids_;
   std::vector<FaceGrid::Range> face_range_;
   std::vector<std::vector<std::uint32_t>> face_slots_;  // by face: its index in each cell of its range
   std::vector<std::set<std::pair<double, std::uint32_t>>> alive_on_path_;  // by path: (fraction, vertex)
-  std::vector<std::set<std::size_t>> alive_index_;                        // by path: alive chain entries
-  const std::vector<std::vector<std::uint32_t>>* chains_ = nullptr;       // by path: the refined chain
-  std::vector<std::size_t> chain_index_;                                  // by path vertex: its chain entry
-  std::vector<double> recorded_fraction_;                                 // by path vertex: its arc-length fraction
+  LevelPartition partition_;                                              // the current level's
+  OriginalPaths original_;                                                // the partition's, for the splits' choices
+  const std::vector<std::vector<std::uint32_t>>* refined_chains_ = nullptr;  // by path: the partition's
+  std::vector<double> recorded_fraction_;  // by vertex the partition traced on a path: its arc-length fraction
   std::vector<std::vector<std::pair<int, Point_2>>> fixed_position_;  // by vertex: (patch, chart point)
   std::vector<std::uint64_t> patch_epoch_;                           // by patch: bumped by the other's path points
   mutable std::vector<DrawnFace> drawn_;                             // by face
