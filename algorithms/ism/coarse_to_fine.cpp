@@ -253,7 +253,6 @@ class Drawing {
     chart_.assign(n, Point_2(0, 0));
     fraction_.assign(n, 0.0);
     vertex_patch_.assign(n, -1);
-    refined_chains_ = &part.path_vertices;
     // The partition is this drawing's state: the base level's, carried through every
     // split by the rule of path_refinement.h (which gives back the original partition's
     // paths and patches when nothing moved them, as its tests check on every shared pair).
@@ -403,6 +402,170 @@ class Drawing {
     return u;
   }
 
+  // A lift of path vertex v (docs/ism.md, "Next: crossing paths at coarse levels"):
+  // its path runs a -> b instead of a -> v -> b, the face (a, v, b) joins the patch of
+  // v's other faces and v becomes one of that patch's vertices. What it changed, for
+  // undo_lift.
+  struct Lift {
+    std::uint32_t v = 0, face = 0;
+    std::size_t path = 0, position = 0;
+    int from = -1, to = -1;  // the face's patch before and after
+    double fraction = 0;
+    Point_2 chart;
+    std::vector<std::uint32_t> redrawn;  // the faces whose drawing the lift changes
+  };
+
+  // The faces whose own drawing a lift of v changes: v's and those of the edge between
+  // its neighbours on the path (sorted). \pre v is an alive path vertex.
+  std::vector<std::uint32_t> lift_faces(std::uint32_t v) const {
+    const std::vector<std::uint32_t>& chain = partition_.paths[static_cast<std::size_t>(partition_.vertex_path[v])];
+    const std::size_t i = chain_position(v);
+    std::vector<std::uint32_t> out = level_.incident_faces(v);
+    for (const std::uint32_t f : level_.incident_faces(chain[i - 1])) {
+      const FaceCorners& c = level_.faces()[f];
+      if (c[0] == chain[i + 1] || c[1] == chain[i + 1] || c[2] == chain[i + 1]) out.push_back(f);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  // Lifts path vertex v when lift_path allows it (nothing otherwise), drawing it at
+  // its position before the lift: the caller places it inside its new patch's chart.
+  // The other mesh's faces that held v's point must then be redrawn
+  // (other_changed_path_point).
+  std::optional<Lift> lift(std::uint32_t v) {
+    Lift l;
+    l.v = v;
+    l.path = static_cast<std::size_t>(partition_.vertex_path[v]);
+    l.position = chain_position(v);
+    l.fraction = fraction_[v];
+    l.redrawn = lift_faces(v);
+    const std::vector<int> before = patches_of(l.redrawn);
+    const std::vector<std::pair<int, Point_2>> on_sides = fixed_position_[v];
+    if (!lift_path(level_, l.path, l.position, partition_)) return std::nullopt;
+    for (std::size_t k = 0; k < l.redrawn.size(); ++k)
+      if (partition_.face_patch[l.redrawn[k]] != before[k]) {
+        l.face = l.redrawn[k];
+        l.from = before[k];
+        l.to = partition_.face_patch[l.face];
+      }
+    for (const auto& [q, x] : on_sides)
+      if (q == l.to) l.chart = x;
+    partition_.face_patch[l.face] = l.from;  // until the face has left its grid
+    rewire(l.redrawn, [&] {
+      partition_.face_patch[l.face] = l.to;
+      alive_on_path_[l.path].erase({l.fraction, v});
+      fixed_position_[v].clear();
+      vertex_patch_[v] = l.to;
+      chart_[v] = l.chart;
+    });
+    return l;
+  }
+
+  // Undoes lift l, restoring every state it changed.
+  void undo_lift(const Lift& l) {
+    rewire(l.redrawn, [&] {
+      std::vector<std::uint32_t>& chain = partition_.paths[l.path];
+      chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(l.position), l.v);
+      partition_.vertex_path[l.v] = static_cast<int>(l.path);
+      partition_.face_patch[l.face] = l.from;
+      vertex_patch_[l.v] = -1;
+      set_fraction(l.v, l.fraction);
+      alive_on_path_[l.path].insert({l.fraction, l.v});
+    });
+  }
+
+  // A push of a path edge (a, b) over the face (a, b, w) beside it (push_path): the path
+  // runs a -> w -> b, the face joins the patch across the edge, and w, a vertex of the
+  // face's patch, becomes a path vertex at `fraction`. What it changed, for undo_push.
+  struct Push {
+    std::uint32_t w = 0, face = 0;
+    std::size_t path = 0, position = 0;  // w's entry in the chain after the push
+    int from = -1, to = -1;
+    Point_2 chart;
+    std::vector<std::uint32_t> redrawn;
+  };
+
+  // The face beside path `path`'s edge from chain entry i, on its left or right, and its
+  // third corner; nothing on the mesh's boundary.
+  std::optional<std::pair<std::uint32_t, std::uint32_t>> face_beside(std::size_t path, std::size_t i, bool left) const {
+    const std::vector<std::uint32_t>& chain = partition_.paths[path];
+    const std::uint32_t a = chain[i], b = chain[i + 1];
+    for (const std::uint32_t f : level_.incident_faces(a)) {
+      const FaceCorners& c = level_.faces()[f];
+      if (c[0] != b && c[1] != b && c[2] != b) continue;
+      bool runs_a_to_b = false;  // the face on the left of a -> b holds it in its corner order
+      for (int e = 0; e < 3; ++e) runs_a_to_b = runs_a_to_b || (c[e] == a && c[(e + 1) % 3] == b);
+      if (runs_a_to_b != left) continue;
+      const std::uint32_t w = c[0] != a && c[0] != b ? c[0] : c[1] != a && c[1] != b ? c[1] : c[2];
+      return std::make_pair(f, w);
+    }
+    return std::nullopt;
+  }
+
+  // The faces whose own drawing a push over (a, b, w) changes: w's and edge (a, b)'s.
+  std::vector<std::uint32_t> push_faces(std::size_t path, std::size_t i, std::uint32_t w) const {
+    const std::vector<std::uint32_t>& chain = partition_.paths[path];
+    std::vector<std::uint32_t> out = level_.incident_faces(w);
+    for (const std::uint32_t f : level_.incident_faces(chain[i])) {
+      const FaceCorners& c = level_.faces()[f];
+      if (c[0] == chain[i + 1] || c[1] == chain[i + 1] || c[2] == chain[i + 1]) out.push_back(f);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  // Pushes path `path`'s edge from chain entry i over the face on its `left` (or right)
+  // when push_path allows it, w then at `fraction` \pre strictly between the edge's ends.
+  std::optional<Push> push(std::size_t path, std::size_t i, bool left, double fraction) {
+    const auto beside = face_beside(path, i, left);
+    if (!beside) return std::nullopt;
+    Push p;
+    p.face = beside->first;
+    p.w = beside->second;
+    p.path = path;
+    p.position = i + 1;
+    p.from = partition_.face_patch[p.face];
+    p.chart = chart_[p.w];
+    p.redrawn = push_faces(path, i, p.w);
+    if (!push_path(level_, s_.vertex_feature, path, i, left, partition_)) return std::nullopt;
+    p.to = partition_.face_patch[p.face];
+    partition_.face_patch[p.face] = p.from;  // until the face has left its grid
+    rewire(p.redrawn, [&] {
+      partition_.face_patch[p.face] = p.to;
+      vertex_patch_[p.w] = -1;
+      set_fraction(p.w, fraction);
+      alive_on_path_[path].insert({fraction, p.w});
+    });
+    return p;
+  }
+
+  void undo_push(const Push& p) {
+    rewire(p.redrawn, [&] {
+      std::vector<std::uint32_t>& chain = partition_.paths[p.path];
+      alive_on_path_[p.path].erase({fraction_[p.w], p.w});
+      chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(p.position));
+      partition_.vertex_path[p.w] = -1;
+      partition_.face_patch[p.face] = p.from;
+      fixed_position_[p.w].clear();
+      vertex_patch_[p.w] = p.from;
+      chart_[p.w] = p.chart;
+    });
+  }
+
+  // The fraction of entry k of path p's current chain: its ends, the features, at 0 and 1.
+  double fraction_at(std::size_t p, std::size_t k) const {
+    const std::vector<std::uint32_t>& chain = partition_.paths[p];
+    if (k == 0) return 0.0;
+    if (k + 1 == chain.size()) return 1.0;
+    return fraction_[chain[k]];
+  }
+
+  const LevelPartition& partition() const { return partition_; }
+  const OriginalPaths& original() const { return original_; }
+
   // Moves patch vertex u to x, keeping the grid current.
   void move(std::uint32_t u, const Point_2& x) {
     for (const std::uint32_t f : level_.incident_faces(u)) unregister_face(f);
@@ -480,13 +643,8 @@ class Drawing {
     return out;
   }
 
-  // By path: the fraction of every vertex of its refined chain (PathFractions).
-  // \pre full resolution.
+  // By path: the fraction of every vertex of its current chain (PathFractions).
   std::vector<std::vector<double>> path_fractions() const {
-    // Nothing moves a path yet, so the carried paths are the refined chains the tile
-    // layout draws (path_refinement's tests check the carrying on every shared pair).
-    if (partition_.paths != *refined_chains_)
-      throw PreconditionError("ISM: the paths at full resolution are not the partition's");
     std::vector<std::vector<double>> out(partition_.paths.size());
     for (std::size_t p = 0; p < partition_.paths.size(); ++p)
       for (std::size_t k = 0; k < partition_.paths[p].size(); ++k) out[p].push_back(fraction_at(p, k));
@@ -568,13 +726,13 @@ class Drawing {
     return d;
   }
 
-  // The other mesh added a point at `fraction` of path `path`: the faces whose edge on
+  // The other mesh added (or removed) a point at `fraction` of path `path`: the faces whose edge on
   // the path spans it are drawn anew when next read (only they insert it). When this
   // mesh has no vertex on the path yet, those faces are not found from the path, and
   // every face of the patches it bounds is. Redrawing every face of both patches at
   // each added point instead (as before) gave the same drawings at a cost that grew
   // with the patches: two thirds of pyramid / Eiffel's level 8.
-  void other_added_path_point(std::uint32_t path, double fraction) {
+  void other_changed_path_point(std::uint32_t path, double fraction) {
     if (!alive_on_path_[path].empty()) {
       redraw(faces_along_path(path, fraction, fraction));
       return;
@@ -607,6 +765,22 @@ class Drawing {
     }
     b.epoch = epoch;
     return b;
+  }
+
+  std::vector<int> patches_of(const std::vector<std::uint32_t>& faces) const {
+    std::vector<int> out;
+    for (const std::uint32_t f : faces) out.push_back(partition_.face_patch[f]);
+    return out;
+  }
+
+  // Applies `change` to the partition of `faces` (a move's): they leave the grids of
+  // the patches they were in and enter those they are in after, drawn anew.
+  template <class Change>
+  void rewire(const std::vector<std::uint32_t>& faces, Change&& change) {
+    for (const std::uint32_t f : faces) unregister_face(f);
+    change();
+    for (const std::uint32_t f : faces) boundary_[f].epoch = 0;
+    for (const std::uint32_t f : faces) register_face(f);
   }
 
   // When edge (a, b) of face f lies on patch `patch`'s boundary (a path edge): the side
@@ -679,14 +853,6 @@ class Drawing {
 
   static Point_2 on_circle(int k, double fraction) { return tile_boundary_point(static_cast<std::size_t>(k), fraction, 3); }
 
-  // The fraction of entry k of path p's current chain: its ends, the features, at 0 and 1.
-  double fraction_at(std::size_t p, std::size_t k) const {
-    const std::vector<std::uint32_t>& chain = partition_.paths[p];
-    if (k == 0) return 0.0;
-    if (k + 1 == chain.size()) return 1.0;
-    return fraction_[chain[k]];
-  }
-
   // Where alive path vertex u is in its path's current chain (inside it: never an end).
   std::size_t chain_position(std::uint32_t u) const {
     const std::vector<std::uint32_t>& chain = partition_.paths[static_cast<std::size_t>(partition_.vertex_path[u])];
@@ -754,7 +920,6 @@ class Drawing {
   std::vector<std::set<std::pair<double, std::uint32_t>>> alive_on_path_;  // by path: (fraction, vertex)
   LevelPartition partition_;                                              // the current level's
   OriginalPaths original_;                                                // the partition's, for the splits' choices
-  const std::vector<std::vector<std::uint32_t>>* refined_chains_ = nullptr;  // by path: the partition's
   std::vector<double> recorded_fraction_;  // by vertex the partition traced on a path: its arc-length fraction
   std::vector<std::vector<std::pair<int, Point_2>>> fixed_position_;  // by vertex: (patch, chart point)
   std::vector<std::uint64_t> patch_epoch_;                           // by patch: bumped by the other's path points
@@ -815,7 +980,8 @@ class CoarseToFine {
   }
 
   CoarseToFineResult run() {
-    std::array<std::size_t, 2> next{simplified_[0].pm.collapses.size(), simplified_[1].pm.collapses.size()};
+    std::array<std::size_t, 2>& next = next_;  // by side: the collapses not yet undone
+    next = {simplified_[0].pm.collapses.size(), simplified_[1].pm.collapses.size()};
     const std::array<std::size_t, 2> total = next;
     std::size_t milestone = live_vertices();
     CoarseToFineLevel level;
@@ -848,10 +1014,13 @@ class CoarseToFine {
       out.certification_failures += l.certification_failures;
       out.repairs += l.repairs;
       out.path_moves_accepted += l.path_moves_accepted;
+      out.crossings_accepted += l.crossings_accepted;
     }
     for (int s = 0; s < 2; ++s) {
       out.chart[s] = drawing_[s]->charts();
       out.path_fractions[s] = drawing_[s]->path_fractions();
+      out.path_vertices[s] = drawing_[s]->partition().paths;
+      out.face_patch[s] = drawing_[s]->partition().face_patch;
     }
     out.stretch_final = stretch();
     if (!optimize_) out.stretch_unoptimized = out.stretch_final;
@@ -900,7 +1069,7 @@ class CoarseToFine {
     Drawing& d = *drawing_[side];
     const std::uint32_t u = d.split(vs, options_.slide_path_vertices);
     if (d.vertex_path(u) >= 0)
-      drawing_[1 - side]->other_added_path_point(static_cast<std::uint32_t>(d.vertex_path(u)), d.fraction(u));
+      drawing_[1 - side]->other_changed_path_point(static_cast<std::uint32_t>(d.vertex_path(u)), d.fraction(u));
     ++level.splits;
     if (!valid_star(side, u, level)) {
       ++level.repairs;
@@ -1582,6 +1751,150 @@ class CoarseToFine {
     }
   }
 
+  // Every alive path vertex of A, then of B, in increasing id, tried lifted off its
+  // path (try_lift); once per level, after the slides.
+  void lift_pass(CoarseToFineLevel& level) {
+    for (int side = 0; side < 2; ++side) {
+      const Drawing& d = *drawing_[side];
+      std::vector<std::uint32_t> on_paths;
+      for (std::uint32_t v = 0; v < d.charts().size(); ++v)
+        if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) on_paths.push_back(v);
+      for (const std::uint32_t v : on_paths)
+        if (d.vertex_path(v) >= 0) try_lift(side, v, level);
+      // Then every path edge pushed over the faces beside it, path by path; an edge
+      // pushed is followed by its two new ones (entries i and i + 1 then both new).
+      for (std::size_t path = 0; path < d.partition().paths.size(); ++path)
+        for (std::size_t i = 0; i + 1 < d.partition().paths[path].size(); ++i)
+          for (const bool left : {true, false})
+            if (try_push(side, path, i, left, level)) break;
+    }
+  }
+
+  // Path `path`'s edge from chain entry i (a, b) of `side` moves over the face (a, b, w)
+  // on its `left` (or right), w a vertex of that face's patch (Drawing::push): w joins
+  // the path at the fraction dividing (a, b)'s range as its 3D distances to a and b do,
+  // then slides along it (optimize_path_vertex). Kept as a lift is (try_lift); true
+  // when kept.
+  bool try_push(int side, std::size_t path, std::size_t i, bool left, CoarseToFineLevel& level) {
+    Drawing& d = *drawing_[side];
+    Drawing& o = *drawing_[1 - side];
+    const auto beside = d.face_beside(path, i, left);
+    if (!beside) return false;
+    const std::uint32_t w = beside->second;
+    if (!d.is_patch_vertex(w)) return false;
+    const double lo = d.fraction_at(path, i), hi = d.fraction_at(path, i + 1);
+    const std::vector<std::uint32_t> theirs = o.faces_along_path(static_cast<std::uint32_t>(path), lo, hi);
+    if (theirs.empty()) return false;  // the other mesh has no vertex on this path yet
+    const std::uint32_t a = d.partition().paths[path][i], b = d.partition().paths[path][i + 1];
+    const double to_a = std::sqrt(CGAL::squared_distance(d.point(w), d.point(a)));
+    const double to_b = std::sqrt(CGAL::squared_distance(d.point(w), d.point(b)));
+    double fraction = lo + (hi - lo) * to_a / (to_a + to_b);
+    if (!strictly_between(fraction, lo, hi)) fraction = lo + 0.5 * (hi - lo);
+    if (!strictly_between(fraction, lo, hi)) return false;
+    const std::vector<std::uint32_t> ours = d.push_faces(path, i, w);
+    const double before = cells_energy(side, ours, theirs);
+    if (!std::isfinite(before)) return false;
+    const std::optional<Drawing::Push> push = d.push(path, i, left, fraction);
+    if (!push) return false;
+    o.redraw(theirs);
+    const auto undo = [&] {
+      d.undo_push(*push);
+      o.redraw(theirs);
+      ++level.crossings_rejected;
+      return false;
+    };
+    if (!positive_exactly(star_triangles(side, w))) return undo();
+    CoarseToFineLevel trial;
+    optimize_path_vertex(side, w, trial);
+    if (!keep_crossing(side, w, before, ours, theirs, trial, level)) return undo();
+    return true;
+  }
+
+  // Whether a crossing of `side` that moved vertex v stays: the energy of the cells it
+  // changed (`before` it) fell, v's faces certify, and the remaining splits can follow.
+  // A kept one counts, with the moves made for it (`trial`).
+  bool keep_crossing(int side, std::uint32_t v, double before, const std::vector<std::uint32_t>& ours,
+                     const std::vector<std::uint32_t>& theirs, const CoarseToFineLevel& trial, CoarseToFineLevel& level) {
+    const double after = cells_energy(side, ours, theirs);
+    if (!(after < before - 1e-12 * std::abs(before)) || !valid_star(side, v, level) || !splits_can_follow(side))
+      return false;
+    ++level.crossings_accepted;
+    level.moves_accepted += trial.moves_accepted;
+    level.moves_rejected += trial.moves_rejected;
+    level.steps_certified += trial.steps_certified;
+    level.certification_failures += trial.certification_failures;
+    return true;
+  }
+
+  // The energy of the cells of `ours` (faces of `side`) and of `theirs` (faces of the
+  // other mesh, without their cells with `ours`): each cell once. Infinite when a face
+  // of either is not positive in its chart.
+  double cells_energy(int side, const std::vector<std::uint32_t>& ours, const std::vector<std::uint32_t>& theirs) {
+    double energy = 0;
+    for (const std::uint32_t f : ours) {
+      FaceTermCache fresh;
+      if (!add_face_energy(side, f, options_.metric, nullptr, fresh, energy)) return infinite;
+    }
+    for (const std::uint32_t g : theirs) {
+      FaceTermCache fresh;
+      if (!add_face_energy(1 - side, g, options_.metric, &ours, fresh, energy)) return infinite;
+    }
+    return energy;
+  }
+
+  // Path vertex v of `side` crosses the path it is on, into the patch of its other
+  // faces, when it has one face on one side (Drawing::lift; the other mesh's patches are
+  // unchanged, so v's image leaves the patch it was on the side of): placed at the
+  // kernel point of its new one-ring and optimized there. Kept when the energy of every
+  // cell whose drawing changed (v's faces, the face beyond its path neighbours' edge, the
+  // other mesh's faces that held v's point) is lower, v's faces certify in its new
+  // chart, and the remaining splits can carry the moved path (splits_can_follow);
+  // otherwise undone exactly, counted.
+  void try_lift(int side, std::uint32_t v, CoarseToFineLevel& level) {
+    Drawing& d = *drawing_[side];
+    Drawing& o = *drawing_[1 - side];
+    if (d.simplified().vertex_feature[v] >= 0) return;
+    const std::uint32_t path = static_cast<std::uint32_t>(d.vertex_path(v));
+    const double fraction = d.fraction(v);
+    const std::vector<std::uint32_t> theirs = o.faces_along_path(path, fraction, fraction);
+    if (theirs.empty()) return;  // the other mesh has no vertex on this path yet
+    const std::vector<std::uint32_t> ours = d.lift_faces(v);
+    const double before = cells_energy(side, ours, theirs);
+    if (!std::isfinite(before)) return;
+    const std::optional<Drawing::Lift> lift = d.lift(v);
+    if (!lift) return;
+    o.other_changed_path_point(path, fraction);
+    const auto undo = [&] {
+      d.undo_lift(*lift);
+      o.other_changed_path_point(path, fraction);
+      ++level.crossings_rejected;
+    };
+    const std::optional<Point_2> x = kernel_point(side, v);
+    if (!x) return undo();
+    d.move(v, *x);
+    if (!positive_exactly(star_triangles(side, v))) return undo();
+    CoarseToFineLevel trial;
+    optimize_vertex(side, v, trial);
+    if (!keep_crossing(side, v, before, ours, theirs, trial, level)) undo();
+  }
+
+  // Whether the splits of `side` not yet undone carry its current paths to full
+  // resolution (path_refinement.h's rule refuses none, and no split takes its kept
+  // vertex on or off a path): replayed on copies, from connectivity alone.
+  bool splits_can_follow(int side) const {
+    const Drawing& d = *drawing_[side];
+    MeshLevel level = d.level();
+    LevelPartition partition = d.partition();
+    const std::vector<VertexSplit>& collapses = simplified_[side].pm.collapses;
+    for (std::size_t k = next_[side]; k-- > 0;) {
+      level.split(collapses[k]);
+      const int kept_path = partition.vertex_path[collapses[k].kept];
+      if (!carry_through_split(level, collapses[k], d.original(), partition)) return false;
+      if (partition.vertex_path[collapses[k].kept] != kept_path) return false;  // Drawing::split keeps its role
+    }
+    return true;
+  }
+
   // Paths in classes whose members bound no common patch, in increasing path id, each
   // class in increasing id (greedy colouring): a slide reads and writes only the two
   // patches of its path on both meshes, so the paths of one class slide at once and
@@ -1701,6 +2014,10 @@ class CoarseToFine {
     phase.restart();
     report_if_quiet([&] { return level_name() + ": sliding the path vertices"; });
     slide_pass(level);
+    if (options_.cross_paths) {
+      report_if_quiet([&] { return level_name() + ": lifting path vertices off their paths"; });
+      lift_pass(level);
+    }
     level.seconds_slides = phase.seconds();
     level.stretch_after_sweep = stretch();
     if (options_.validate == IsmValidation::levels) {
@@ -1733,6 +2050,7 @@ class CoarseToFine {
   std::array<std::optional<Drawing>, 2> drawing_;
   std::vector<std::vector<int>> path_patches_;             // by path: the patches it bounds
   std::vector<std::vector<std::uint32_t>> path_classes_;  // colour_paths
+  std::array<std::size_t, 2> next_{};                     // by side: the collapses not yet undone
   std::vector<std::vector<std::uint32_t>> stamp_;
   std::vector<std::uint32_t> query_;  // by patch
   CoarseToFineResult result_;

@@ -21,9 +21,9 @@
 // the chart (the seed's critique of intermediate domains is about optimizing the two
 // charts separately).
 //
-// WARNING (a deviation, on purpose for now): features are hard and paths stay where the
-// partition put them, so a patch vertex moves inside its patch and a path vertex slides
-// along its path only (the correspondence along each path is optimized, its place on
+// WARNING (a deviation, on purpose for now): features are hard and, unless cross_paths
+// is set, paths stay where the partition put them, so a patch vertex moves inside its
+// patch and a path vertex slides along its path only (the correspondence along each path is optimized, its place on
 // the surface is not); the seed lets vertices cross paths and can treat features as
 // soft (slide 13). Energies and line searches run in doubles; every split and accepted
 // move is certified exactly through `certify_region` (the validation layer, wired by
@@ -69,6 +69,14 @@ struct CoarseToFineOptions {
   // correspondence. (A slide pass in each of the four final passes lowered spot/391's
   // stretch by 2 % more for 50 % more time.)
   bool slide_path_vertices = true;
+  // Vertices cross paths (the seed's freedom, slides 16-20): once per level, after the
+  // slides, each path vertex of A and of B is tried lifted off its path into the
+  // patch of its other faces where it has one face on one side (the path then runs
+  // across that face's third edge), placed inside its new one-ring and optimized there;
+  // kept when the energy of every cell whose drawing changed is lower, its faces
+  // certify, and the remaining splits can carry the moved path (docs/ism.md). Off: the
+  // paths stay where the partition traced them.
+  bool cross_paths = false;
   // A slide's evaluations reuse the cells of the pieces it left alone (the same sums in
   // the same order, hence the same map). False: each evaluation clips every cell
   // again; slower, for tests of that claim.
@@ -84,6 +92,9 @@ struct CoarseToFineLevel {
   std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, repairs = 0;
   std::size_t path_moves_accepted = 0;     // ... of the accepted moves, slides of path vertices
   std::size_t certification_failures = 0;  // steps the certificate refused (undone or repaired)
+  // Paths moved across one face at a time (cross_paths: a path vertex lifted off its
+  // path, a path edge pushed over a face), kept and undone.
+  std::size_t crossings_accepted = 0, crossings_rejected = 0;
   std::size_t reembeddings = 0;     // patches whose mean-value re-embedding lowered the energy
   std::size_t patch_repairs = 0;    // splits repaired by re-embedding their patch (mean-value weights)
   std::size_t uniform_repairs = 0;  // ... of which needed uniform weights
@@ -98,12 +109,17 @@ struct CoarseToFineResult {
   // By side and refined vertex: the position in its patch's chart (patch vertices;
   // network vertices sit on the chart's boundary, computed by the tile layout).
   std::array<std::vector<Point_2>, 2> chart;
-  // By side and path: each refined chain vertex's fraction along its path, for the
+  // By side: the paths and patches at full resolution, the partition's own unless
+  // cross_paths moved them (then to be certified again with certify_partition).
+  std::array<std::vector<std::vector<std::uint32_t>>, 2> path_vertices;
+  std::array<std::vector<int>, 2> face_patch;
+  // By side and path: each vertex of path_vertices' fraction along its path, for the
   // tile layout (TileMapOptions::path_fractions).
   std::array<std::vector<std::vector<double>>, 2> path_fractions;
   std::vector<CoarseToFineLevel> levels;  // one per global pass, the last at full resolution
   std::size_t splits = 0, moves_accepted = 0, moves_rejected = 0, steps_certified = 0, path_moves_accepted = 0;
   std::size_t certification_failures = 0;  // steps the certificate refused (undone or repaired)
+  std::size_t crossings_accepted = 0;
   std::size_t repairs = 0;                 // splits placed by kernel search or a patch re-embedding
   double stretch_unoptimized = 0;          // full resolution with the recorded places, no moves
   double stretch_final = 0;

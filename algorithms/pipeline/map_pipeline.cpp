@@ -13,6 +13,7 @@
 #include "kernel/topology.h"
 #include "validation/chart_certificate.h"
 #include "validation/embedding_certificate.h"
+#include "validation/partition_certificate.h"
 
 namespace ism {
 namespace {
@@ -210,6 +211,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   c2f.validate = options.ism_validate;
   c2f.threads = options.threads;
   c2f.slide_path_vertices = options.slide_path_vertices;
+  c2f.cross_paths = options.cross_paths;
   c2f.reuse_slide_cells = options.reuse_slide_cells;
   c2f.certify_region = [](const std::vector<std::array<Point_2, 3>>& triangles) {
     return certify_chart_region(triangles).valid;
@@ -222,12 +224,28 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
     throw MapPipelineError(Stage::optimization, 1, e.what());
   }
   out.seconds.emplace_back("optimize", seconds_since(stage));
+  // Where vertices crossed paths, the map's partition is the moved one, certified again
+  // (the tile layout and the written map's certificate take it as their partition).
+  MeshPartition moved;
+  const MeshPartition* tiled = &partition;
+  if (optimized.crossings_accepted > 0) {
+    moved = partition;
+    for (int s = 0; s < 2; ++s) {
+      moved.side[s].path_vertices = optimized.path_vertices[s];
+      moved.side[s].face_patch = optimized.face_patch[s];
+    }
+    const PartitionCertificate certificate = certify_partition(moved, a, b);
+    if (!certificate.legal)
+      throw MapPipelineError(Stage::optimization, certificate.failure_side, "the moved partition: " + certificate.failure);
+    tiled = &moved;
+  }
 
   stage = Clock::now();
   nlohmann::ordered_json recorded;
   recorded["method"] = "ism";
   recorded["metric"] = options.metric == IsmMetric::stretch ? "stretch" : "conformal";
   recorded["path_vertices"] = options.slide_path_vertices ? "slide" : "fixed";
+  if (options.cross_paths) recorded["cross_paths"] = true;
   recorded["path_order"] = to_string(out.path_order);
   recorded["features"] = pairs.size();
   recorded["inserted_features"] = partition.inserted_features;
@@ -238,7 +256,7 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
   tile_options.path_fractions = &optimized.path_fractions;
   report(options, "overlaying the optimized charts of " + std::to_string(partition.patches.size()) + " patches");
   try {
-    TileMapResult tiles = map_tiles(partition, a, b, recorded.dump(), tile_options);
+    TileMapResult tiles = map_tiles(*tiled, a, b, recorded.dump(), tile_options);
     out.map = std::move(tiles.map);
     out.crossings = tiles.crossings;
     out.centroid_splits = tiles.centroid_splits;

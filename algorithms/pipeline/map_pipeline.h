@@ -65,6 +65,7 @@ struct MapPipelineOptions {
   std::size_t max_cells = 10'000'000;                      // refuse maps whose tile overlays grow larger
   int threads = 2;                                         // ism: the two path orders traced, patches optimized and relaxation moves computed at once (same result for any count)
   bool slide_path_vertices = true;                         // ism: path vertices slide along their paths
+  bool cross_paths = false;                                // ism: CoarseToFineOptions::cross_paths
   bool reuse_slide_cells = true;                           // ism: CoarseToFineOptions::reuse_slide_cells (tests)
   PathOrder path_order = PathOrder::automatic;             // partition: the order candidate paths are tried in
   // ism: passes of vertex moves on the finished map that may cross the paths

@@ -25,7 +25,7 @@ namespace {
 struct MapArgs {
   std::string a, b, out, method = "kanai", sphere_method = "auto", disk_method = "eck";
   FeatureFiles features;
-  bool json = false, write_uncertified = false;
+  bool json = false, write_uncertified = false, cross_paths = false;
   std::size_t max_cells = 10'000'000;
   int threads = 2;
   std::string validate;  // empty: every-step for ism, end for kanai
@@ -44,6 +44,7 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
   j["splits"] = o.splits;
   j["moves_accepted"] = o.moves_accepted;
   j["path_moves_accepted"] = o.path_moves_accepted;
+  j["crossings_accepted"] = o.crossings_accepted;
   j["moves_rejected"] = o.moves_rejected;
   j["steps_certified"] = o.steps_certified;
   j["certification_failures"] = o.certification_failures;
@@ -56,6 +57,7 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
     levels.push_back({{"vertices_a", l.vertices_a}, {"vertices_b", l.vertices_b}, {"splits", l.splits},
                       {"moves_accepted", l.moves_accepted}, {"path_moves_accepted", l.path_moves_accepted},
                       {"moves_rejected", l.moves_rejected},
+                      {"crossings_accepted", l.crossings_accepted}, {"crossings_rejected", l.crossings_rejected},
                       {"steps_certified", l.steps_certified}, {"repairs", l.repairs},
                       {"stretch_before", l.stretch_before_sweep}, {"stretch_after", l.stretch_after_sweep},
                       {"seconds", {{"splits", l.seconds_splits}, {"reembedding", l.seconds_reembedding},
@@ -91,11 +93,12 @@ int run_map(const MapArgs& args) {
   options.metric = args.metric == "conformal" ? IsmMetric::conformal : IsmMetric::stretch;
   options.threads = args.threads;
   options.slide_path_vertices = args.path_vertices == "slide";
+  options.cross_paths = args.cross_paths;
   options.path_order = path_order_from_string(args.path_order);
   options.relaxation_passes = args.relax;
   options.soft_features = args.features_kind == "soft";
-  if (options.method != MapMethod::ism && (args.relax > 0 || options.soft_features))
-    throw PreconditionError("--relax and --features-kind soft are options of --method ism");
+  if (options.method != MapMethod::ism && (args.relax > 0 || options.soft_features || args.cross_paths))
+    throw PreconditionError("--relax, --cross-paths and --features-kind soft are options of --method ism");
   options.ism_validate = args.validate == "end"      ? IsmValidation::end
                          : args.validate == "levels" ? IsmValidation::levels
                                                      : IsmValidation::every_step;
@@ -179,6 +182,10 @@ void add_map_command(CLI::App& app, Action& run) {
                   "of their lengths on A and B, each over the root of its area (longer); auto: ism traces both and "
                   "keeps the one with the clearly lower stretch bound, kanai uses a")
       ->capture_default_str()->check(CLI::IsMember({"auto", "a", "longer"}));
+  cmd->add_flag("--cross-paths", args->cross_paths,
+                "ism: at every level, path vertices may cross their path into the patch beside it (the path moves "
+                "across one face), kept where the stretch falls; the map's partition is then the moved one, "
+                "certified again");
   cmd->add_option("--relax", args->relax,
                   "ism: passes of vertex moves on the finished map that may cross the partition's paths, each "
                   "move certified (0: the paths stay)")

@@ -126,3 +126,42 @@ TEST_CASE("A slide's reused cells give the map that clipping every cell again gi
 }
 
 }  // namespace ism
+
+namespace ism {
+
+TEST_CASE("ISM with vertices crossing paths moves the partition and the map still certifies", "[algorithms][ism][shared]") {
+  // SHREC'07 384 / 398 from their 21 landmarks: its paths, traced on each mesh alone,
+  // leave path vertices with one face on a side and path edges with a patch vertex
+  // beside them, at every level.
+  const std::string s = "surface-maps-via-adaptive-triangulations/shrec/";
+  const Mesh a = read_mesh(test::shared_mesh(s + "384.off"));
+  const Mesh b = read_mesh(test::shared_mesh(s + "398.off"));
+  const FeaturePairs pairs = pair_landmarks(read_landmarks(test::shared_mesh(s + "384.vts")),
+                                            read_landmarks(test::shared_mesh(s + "398.vts")), "398.vts");
+  MapPipelineOptions options;
+  options.method = MapMethod::ism;
+  const MapPipelineResult kept = compute_map(a, b, pairs, options);
+  options.cross_paths = true;
+  const MapPipelineResult crossed = compute_map(a, b, pairs, options);
+  REQUIRE(kept.certificate.valid);
+  REQUIRE(crossed.ism);
+  const CoarseToFineResult& o = crossed.ism->optimization;
+  CHECK(kept.ism->optimization.crossings_accepted == 0);
+  CHECK(o.crossings_accepted > 0);
+  // The paths moved on at least one mesh (the map without crossings keeps the
+  // partition's), and the tile layout took the moved ones: the written map, whose
+  // partition section holds them, certifies with the moved partition's cells.
+  CHECK((o.path_vertices[0] != kept.ism->optimization.path_vertices[0] ||
+         o.path_vertices[1] != kept.ism->optimization.path_vertices[1]));
+  CHECK(o.face_patch != kept.ism->optimization.face_patch);
+  CHECK(crossed.certificate.valid);
+  CHECK(crossed.map.cell_count() <= 10 * (a.number_of_faces() + b.number_of_faces()));
+  for (const auto& side : o.path_fractions)
+    for (const std::vector<double>& f : side) CHECK_NOTHROW(check_fractions(f));
+  // The energy reported is the written map's (to the drawings' model of the boundary
+  // caps; the map without crossings the same way).
+  CHECK(stretch_of(kept.map) == Approx(kept.ism->optimization.stretch_final).epsilon(1e-5));
+  CHECK(stretch_of(crossed.map) == Approx(o.stretch_final).epsilon(1e-5));
+}
+
+}  // namespace ism
