@@ -139,6 +139,12 @@ class FaceGrid {
       }
     slots[face].clear();
   }
+  // Every face of the grid, once per cell it is in.
+  template <class Visit>
+  void for_each_face(Visit&& visit) const {
+    for (const auto& list : cells_)
+      for (const std::uint32_t f : list) visit(f);
+  }
   template <class Visit>
   void query(const Range& r, Visit&& visit) const {
     for (int i = r[0]; i <= r[1]; ++i)
@@ -402,6 +408,33 @@ class Drawing {
     return u;
   }
 
+  // The grids of some patches with their faces' ranges and slots: a move tried and
+  // undone puts them back, so that the faces' order in the grids' lists, which orders
+  // the energies' sums, is as if it had not been tried (the map then is the one the
+  // move never tried gives, to the bit).
+  struct GridState {
+    std::vector<std::pair<int, FaceGrid>> grids;
+    std::vector<std::tuple<std::uint32_t, FaceGrid::Range, std::vector<std::uint32_t>>> faces;
+  };
+  GridState grid_state(std::vector<int> patches) const {
+    std::sort(patches.begin(), patches.end());
+    patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
+    GridState out;
+    std::vector<std::uint32_t> faces;
+    for (const int p : patches) {
+      out.grids.emplace_back(p, grids_[static_cast<std::size_t>(p)]);
+      grids_[static_cast<std::size_t>(p)].for_each_face([&](std::uint32_t f) { faces.push_back(f); });
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    for (const std::uint32_t f : faces) out.faces.emplace_back(f, face_range_[f], face_slots_[f]);
+    return out;
+  }
+  void restore(const GridState& state) {
+    for (const auto& [p, grid] : state.grids) grids_[static_cast<std::size_t>(p)] = grid;
+    for (const auto& [f, range, slots] : state.faces) face_range_[f] = range, face_slots_[f] = slots;
+  }
+
   // A lift of path vertex v (docs/ism.md, "Next: crossing paths at coarse levels"):
   // its path runs a -> b instead of a -> v -> b, the face (a, v, b) joins the patch of
   // v's other faces and v becomes one of that patch's vertices. What it changed, for
@@ -411,8 +444,9 @@ class Drawing {
     std::size_t path = 0, position = 0;
     int from = -1, to = -1;  // the face's patch before and after
     double fraction = 0;
-    Point_2 chart;
+    Point_2 chart, chart_before;  // v's chart point when lifted, and its stored one before
     std::vector<std::uint32_t> redrawn;  // the faces whose drawing the lift changes
+    GridState grids;                     // of the path's patches, before
   };
 
   // The faces whose own drawing a lift of v changes: v's and those of the edge between
@@ -441,7 +475,9 @@ class Drawing {
     l.position = chain_position(v);
     l.fraction = fraction_[v];
     l.redrawn = lift_faces(v);
+    l.chart_before = chart_[v];
     const std::vector<int> before = patches_of(l.redrawn);
+    l.grids = grid_state(before);
     const std::vector<std::pair<int, Point_2>> on_sides = fixed_position_[v];
     if (!lift_path(level_, l.path, l.position, partition_)) return std::nullopt;
     for (std::size_t k = 0; k < l.redrawn.size(); ++k)
@@ -471,9 +507,11 @@ class Drawing {
       partition_.vertex_path[l.v] = static_cast<int>(l.path);
       partition_.face_patch[l.face] = l.from;
       vertex_patch_[l.v] = -1;
+      chart_[l.v] = l.chart_before;
       set_fraction(l.v, l.fraction);
       alive_on_path_[l.path].insert({l.fraction, l.v});
     });
+    restore(l.grids);
   }
 
   // A push of a path edge (a, b) over the face (a, b, w) beside it (push_path): the path
@@ -484,7 +522,9 @@ class Drawing {
     std::size_t path = 0, position = 0;  // w's entry in the chain after the push
     int from = -1, to = -1;
     Point_2 chart;
+    double fraction_before = 0;  // w's stored fraction before (unused while it is a patch vertex)
     std::vector<std::uint32_t> redrawn;
+    GridState grids;  // of the path's patches, before
   };
 
   // The face beside path `path`'s edge from chain entry i, on its left or right, and its
@@ -529,7 +569,9 @@ class Drawing {
     p.position = i + 1;
     p.from = partition_.face_patch[p.face];
     p.chart = chart_[p.w];
+    p.fraction_before = fraction_[p.w];
     p.redrawn = push_faces(path, i, p.w);
+    p.grids = grid_state(patches_of(p.redrawn));
     if (!push_path(level_, s_.vertex_feature, path, i, left, partition_)) return std::nullopt;
     p.to = partition_.face_patch[p.face];
     partition_.face_patch[p.face] = p.from;  // until the face has left its grid
@@ -552,7 +594,9 @@ class Drawing {
       fixed_position_[p.w].clear();
       vertex_patch_[p.w] = p.from;
       chart_[p.w] = p.chart;
+      fraction_[p.w] = p.fraction_before;
     });
+    restore(p.grids);
   }
 
   // The fraction of entry k of path p's current chain: its ends, the features, at 0 and 1.
@@ -1000,11 +1044,11 @@ class CoarseToFine {
                std::to_string(2 * milestone) + " vertices";
       });
       if (live_vertices() >= 2 * milestone && (next[0] > 0 || next[1] > 0)) {
-        finish_level(level, 1);
+        finish_level(level, 1, false);
         milestone = live_vertices();
       }
     }
-    finish_level(level, options_.final_sweeps);
+    finish_level(level, options_.final_sweeps, true);
     CoarseToFineResult& out = result_;
     for (const CoarseToFineLevel& l : out.levels) {
       out.splits += l.splits;
@@ -1798,12 +1842,18 @@ class CoarseToFine {
     if (!push) return false;
     o.redraw(theirs);
     const auto undo = [&] {
-      d.undo_push(*push);
+      d.undo_push(*push);  // the grids too, as they were before it
       o.redraw(theirs);
       ++level.crossings_rejected;
       return false;
     };
     if (!positive_exactly(star_triangles(side, w))) return undo();
+    // Nearly every push is refused for its energy, most of them far above: the face
+    // pushed over is drawn between three points of the other chart's side. One whose
+    // energy at its first fraction is more than four times what it was is refused
+    // without the slide (on 384 / 398, 95 % of the refusals; the pushes kept had been at
+    // 0.7 to 3.4 times). An optimizer's shortcut: what is kept is decided as below.
+    if (!(cells_energy(side, ours, theirs) <= 4 * before)) return undo();
     CoarseToFineLevel trial;
     optimize_path_vertex(side, w, trial);
     if (!keep_crossing(side, w, before, ours, theirs, trial, level)) return undo();
@@ -1996,7 +2046,7 @@ class CoarseToFine {
 
   // A global pass (slide 15's "occasional global passes"), the level's statistics,
   // and with validate == levels the whole drawing certified exactly.
-  void finish_level(CoarseToFineLevel& level, int sweeps) {
+  void finish_level(CoarseToFineLevel& level, int sweeps, bool full_resolution) {
     level.vertices_a = drawing_[0]->level().live_vertices();
     level.vertices_b = drawing_[1]->level().live_vertices();
     if (!optimize_) return;  // the unoptimized run measures only its final level
@@ -2014,7 +2064,10 @@ class CoarseToFine {
     phase.restart();
     report_if_quiet([&] { return level_name() + ": sliding the path vertices"; });
     slide_pass(level);
-    if (options_.cross_paths) {
+    // Not at full resolution: a crossing there moves a path by one face of the input,
+    // and its candidates cost most there (on hand plain / vulcan, half the time of all
+    // levels' crossings for one kept move).
+    if (options_.cross_paths && !full_resolution) {
       report_if_quiet([&] { return level_name() + ": lifting path vertices off their paths"; });
       lift_pass(level);
     }

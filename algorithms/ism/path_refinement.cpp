@@ -154,8 +154,14 @@ bool carry_through_split(const MeshLevel& finer, const VertexSplit& split, const
         }
         return true;
       };
+      // Where a move put s or a neighbour of it on this path, the original has no place
+      // for u there: one-vertex routes first, as for a u the path never had (a route
+      // through both could run the path around a face, (before, s, u) or (s, u,
+      // after), drawn as a sliver between three points of its chart's side).
+      const bool moved_here = original_index(i, s) < 0 || (before != none && original_index(i - 1, before) < 0) ||
+                              (after != none && original_index(i + 1, after) < 0);
       std::vector<Route> routes{{s, u}, {u, s}, {u}, {s}};
-      if (index_u < 0) routes = {{s}, {u}, {s, u}, {u, s}};
+      if (index_u < 0 || moved_here) routes = {{s}, {u}, {s, u}, {u, s}};
       else std::stable_partition(routes.begin(), routes.end(), [&](const Route& r) { return r.size() == 2 && keeps_order(r); });
       const Route* chosen = nullptr;
       for (const Route& r : routes) {

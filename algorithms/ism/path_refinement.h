@@ -10,7 +10,9 @@
 // whose edges exist on the finer level; where a wing leaves two routes, the one the
 // original partition had is taken (u on this path in its chain's order, or not), so
 // unmoved paths come back exactly as the partition traced them, loops at a feature
-// included. The recreated faces take the patch of a
+// included. Where a move put s or a neighbour of it on the path, one-vertex routes come
+// first (the original has no place for u there, and a route through both could run
+// the path around a face). The recreated faces take the patch of a
 // neighbour across an edge on no path, and the split is refused when the patches
 // around s and u are then not separated by paths exactly (two paths would share edge
 // (s, u), or a path would run between two faces of one patch).

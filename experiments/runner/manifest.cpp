@@ -65,8 +65,11 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
       relax = static_cast<int>(*passes);
       f.resize(f.size() - 2);
     }
+    // A trailing `cross` (ism only) before that.
+    const bool cross = f.size() >= 5 && f.back() == "cross";
+    if (cross) f.pop_back();
     if (f.size() < 4)
-      throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [relax N] [truth FILE]'");
+      throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [cross] [relax N] [truth FILE]'");
     PairSpec pair;
     pair.name = f[0];
     pair.method = f[1];
@@ -79,6 +82,8 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     if (!truth.empty()) pair.truth = resolve(truth);
     if (relax > 0 && pair.method != "ism") throw bad("relax is an option of method ism");
     pair.relaxation_passes = relax;
+    if (cross && pair.method != "ism") throw bad("cross is an option of method ism");
+    pair.cross_paths = cross;
     if (f.size() == 6 && f[4] == "features") {
       pair.features = resolve(f[5]);
     } else if ((f.size() == 7 || f.size() == 9) && f[4] == "landmarks") {

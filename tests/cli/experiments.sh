@@ -89,6 +89,7 @@ expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exi
 { head -2 "$tmp/tiny.manifest"; echo "x kanai shared:no/such.off shared:no/such.off features self.pairs"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x ism $meshes/sphere.off $meshes/sphere.off landmarks self.lm self.lm heldout 2"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off features self.pairs cross"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; head -2 "$tmp/tiny.manifest" | tail -1; } >"$tmp/bad.manifest"; expect_error 3
 check; "$experiments" "$tmp/none.manifest" --out "$tmp/bad" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/none.manifest: " "$tmp/err" || fail "missing manifest"
 # A pair whose map fails is a row, the run goes on and exits 1.

@@ -125,9 +125,42 @@ TEST_CASE("A slide's reused cells give the map that clipping every cell again gi
   CHECK(reused.ism->optimization.stretch_final == clipped.ism->optimization.stretch_final);
 }
 
-}  // namespace ism
+namespace {
 
-namespace ism {
+// ISM with default options, with or without crossings.
+MapPipelineResult run_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, bool cross_paths) {
+  MapPipelineOptions options;
+  options.method = MapMethod::ism;
+  options.cross_paths = cross_paths;
+  return compute_map(a, b, pairs, options);
+}
+
+}  // namespace
+
+TEST_CASE("Crossings tried and undone leave the map exactly as without them", "[algorithms][ism]") {
+  // Every crossing undone must put back the partition, the drawings and the grids'
+  // order (which orders the energies' sums), or the optimization that follows drifts
+  // in the last bits. So until the first level that keeps one, every level's stretch is
+  // the one without crossings, to the bit, and with none kept so is the map.
+  for (const Pair& p : {sphere_ellipsoid(), nefertiti_blob()}) {
+    const MapPipelineResult kept = run_ism(p.a, p.b, p.features, false);
+    const MapPipelineResult crossed = run_ism(p.a, p.b, p.features, true);
+    REQUIRE(crossed.certificate.valid);
+    const std::vector<CoarseToFineLevel>& with = crossed.ism->optimization.levels;
+    const std::vector<CoarseToFineLevel>& without = kept.ism->optimization.levels;
+    REQUIRE(with.size() == without.size());
+    std::size_t undone = 0, level = 0;
+    for (; level < with.size() && with[level].crossings_accepted == 0; ++level) {
+      undone += with[level].crossings_rejected;
+      CHECK(with[level].stretch_before_sweep == without[level].stretch_before_sweep);
+      CHECK(with[level].stretch_after_sweep == without[level].stretch_after_sweep);
+    }
+    INFO(undone << " crossings undone before level " << level);
+    CHECK(undone > 50);
+    if (level < with.size()) CHECK(with[level].stretch_before_sweep == without[level].stretch_before_sweep);
+    else CHECK(same_map(crossed.map, kept.map));
+  }
+}
 
 TEST_CASE("ISM with vertices crossing paths moves the partition and the map still certifies", "[algorithms][ism][shared]") {
   // SHREC'07 384 / 398 from their 21 landmarks: its paths, traced on each mesh alone,
@@ -138,11 +171,8 @@ TEST_CASE("ISM with vertices crossing paths moves the partition and the map stil
   const Mesh b = read_mesh(test::shared_mesh(s + "398.off"));
   const FeaturePairs pairs = pair_landmarks(read_landmarks(test::shared_mesh(s + "384.vts")),
                                             read_landmarks(test::shared_mesh(s + "398.vts")), "398.vts");
-  MapPipelineOptions options;
-  options.method = MapMethod::ism;
-  const MapPipelineResult kept = compute_map(a, b, pairs, options);
-  options.cross_paths = true;
-  const MapPipelineResult crossed = compute_map(a, b, pairs, options);
+  const MapPipelineResult kept = run_ism(a, b, pairs, false);
+  const MapPipelineResult crossed = run_ism(a, b, pairs, true);
   REQUIRE(kept.certificate.valid);
   REQUIRE(crossed.ism);
   const CoarseToFineResult& o = crossed.ism->optimization;
@@ -158,10 +188,13 @@ TEST_CASE("ISM with vertices crossing paths moves the partition and the map stil
   CHECK(crossed.map.cell_count() <= 10 * (a.number_of_faces() + b.number_of_faces()));
   for (const auto& side : o.path_fractions)
     for (const std::vector<double>& f : side) CHECK_NOTHROW(check_fractions(f));
-  // The energy reported is the written map's (to the drawings' model of the boundary
-  // caps; the map without crossings the same way).
+  // Here the crossings pay: the stretch falls by a tenth (2.599 -> 2.340 as written).
+  CHECK(stretch_of(crossed.map) < 0.95 * stretch_of(kept.map));
+  // The energy reported is the written map's, to the drawings' model of the caps
+  // between a boundary face's chord and its arc (4e-6 without crossings; the faces
+  // pushed over lie between three points of a side, and their caps count more: 1.3e-4).
   CHECK(stretch_of(kept.map) == Approx(kept.ism->optimization.stretch_final).epsilon(1e-5));
-  CHECK(stretch_of(crossed.map) == Approx(o.stretch_final).epsilon(1e-5));
+  CHECK(stretch_of(crossed.map) == Approx(o.stretch_final).epsilon(1e-3));
 }
 
 }  // namespace ism

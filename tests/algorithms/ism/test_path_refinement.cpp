@@ -114,6 +114,18 @@ TEST_CASE("a path pushed across a face at a coarse level is carried to a legal r
     ++moved;
     INFO("path " << k);
     CHECK(carried.paths[k] != partition.side[0].path_vertices[k]);  // it did move
+    // The splits keep the push's bend: no new place where the path runs around a face
+    // (three consecutive vertices of it a face, drawn as a sliver on a chart's side);
+    // only the face pushed over may be one.
+    std::size_t around = 0;
+    const std::vector<std::uint32_t>& chain = carried.paths[k];
+    for (std::size_t i = 1; i + 1 < chain.size(); ++i)
+      for (const std::uint32_t f : level.incident_faces(chain[i])) {
+        const FaceCorners& c = level.faces()[f];
+        const auto has = [&](std::uint32_t x) { return c[0] == x || c[1] == x || c[2] == x; };
+        around += has(chain[i - 1]) && has(chain[i + 1]);
+      }
+    CHECK(around <= 1);
     MeshPartition moved_partition = partition;
     moved_partition.side[0].path_vertices = carried.paths;
     moved_partition.side[0].face_patch = carried.face_patch;
