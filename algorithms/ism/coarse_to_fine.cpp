@@ -477,9 +477,9 @@ class Drawing {
     l.redrawn = lift_faces(v);
     l.chart_before = chart_[v];
     const std::vector<int> before = patches_of(l.redrawn);
-    l.grids = grid_state(before);
     const std::vector<std::pair<int, Point_2>> on_sides = fixed_position_[v];
     if (!lift_path(level_, l.path, l.position, partition_)) return std::nullopt;
+    l.grids = grid_state(before);  // lift_path changed the partition only
     for (std::size_t k = 0; k < l.redrawn.size(); ++k)
       if (partition_.face_patch[l.redrawn[k]] != before[k]) {
         l.face = l.redrawn[k];
@@ -571,8 +571,9 @@ class Drawing {
     p.chart = chart_[p.w];
     p.fraction_before = fraction_[p.w];
     p.redrawn = push_faces(path, i, p.w);
-    p.grids = grid_state(patches_of(p.redrawn));
+    const std::vector<int> patches = patches_of(p.redrawn);
     if (!push_path(level_, s_.vertex_feature, path, i, left, partition_)) return std::nullopt;
+    p.grids = grid_state(patches);  // push_path changed the partition only
     p.to = partition_.face_patch[p.face];
     partition_.face_patch[p.face] = p.from;  // until the face has left its grid
     rewire(p.redrawn, [&] {
@@ -998,6 +999,8 @@ class CoarseToFine {
                const CoarseToFineOptions& options, bool optimize)
       : partition_(partition), simplified_(simplified), options_(options), optimize_(optimize) {
 
+    if (options.cross_paths && !options.slide_path_vertices)
+      throw PreconditionError("ISM: crossing paths needs path vertices that slide (a pushed vertex slides along its path)");
     for (const PartitionPatch& patch : partition.patches) {
       if (patch.sides.size() != 3 || patch.corners.size() != 3)
         throw PreconditionError("ISM: every patch must be a triangle (" + std::to_string(patch.sides.size()) + " sides)");
@@ -1805,8 +1808,8 @@ class CoarseToFine {
         if (d.level().vertex_alive(v) && d.vertex_path(v) >= 0) on_paths.push_back(v);
       for (const std::uint32_t v : on_paths)
         if (d.vertex_path(v) >= 0) try_lift(side, v, level);
-      // Then every path edge pushed over the faces beside it, path by path; an edge
-      // pushed is followed by its two new ones (entries i and i + 1 then both new).
+      // Then every path edge pushed over the faces beside it, path by path; after a
+      // push at entry i the next edge tried is its second half (w, b).
       for (std::size_t path = 0; path < d.partition().paths.size(); ++path)
         for (std::size_t i = 0; i + 1 < d.partition().paths[path].size(); ++i)
           for (const bool left : {true, false})

@@ -69,13 +69,15 @@ struct CoarseToFineOptions {
   // correspondence. (A slide pass in each of the four final passes lowered spot/391's
   // stretch by 2 % more for 50 % more time.)
   bool slide_path_vertices = true;
-  // Vertices cross paths (the seed's freedom, slides 16-20): once per level, after the
-  // slides, each path vertex of A and of B is tried lifted off its path into the
-  // patch of its other faces where it has one face on one side (the path then runs
-  // across that face's third edge), placed inside its new one-ring and optimized there;
-  // kept when the energy of every cell whose drawing changed is lower, its faces
-  // certify, and the remaining splits can carry the moved path (docs/ism.md). Off: the
-  // paths stay where the partition traced them.
+  // Vertices cross paths (the seed's freedom, slides 16-20): once per level but the
+  // last, after the slides, on A and on B, paths move across one face at a time. A path
+  // vertex with one face on a side is lifted off its path into the patch of its other
+  // faces (placed inside its new one-ring and optimized there); a path edge is pushed
+  // over the face beside it whose third corner is inside that patch (the corner joins
+  // the path and slides). A move is kept when the summed energy of the cells whose
+  // drawing changed is lower, the moved vertex's faces certify, and the remaining
+  // splits can carry the moved path; otherwise it is undone exactly (docs/ism.md).
+  // Needs slide_path_vertices. Off: the paths stay where the partition traced them.
   bool cross_paths = false;
   // A slide's evaluations reuse the cells of the pieces it left alone (the same sums in
   // the same order, hence the same map). False: each evaluation clips every cell

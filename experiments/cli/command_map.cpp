@@ -94,6 +94,8 @@ int run_map(const MapArgs& args) {
   options.threads = args.threads;
   options.slide_path_vertices = args.path_vertices == "slide";
   options.cross_paths = args.cross_paths;
+  if (args.cross_paths && args.path_vertices != "slide")
+    throw PreconditionError("--cross-paths needs --path-vertices slide (a pushed vertex slides along its new path)");
   options.path_order = path_order_from_string(args.path_order);
   options.relaxation_passes = args.relax;
   options.soft_features = args.features_kind == "soft";

@@ -50,6 +50,15 @@ check; "$ism" certify "$tmp/ism.ismap" "$n" "$b" --features "$tmp/shifted.pairs"
   grep -q "check features failed" "$tmp/out" || fail "certify --features refuses pairs the map does not honour"
 check; "$ism" map "$n" "$b" --method ism --validate levels --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/ism3.ismap" >/dev/null 2>&1 && "$ism" certify "$tmp/ism3.ismap" "$n" "$b" >/dev/null 2>&1 || fail "ism --validate levels"
 check; "$ism" map "$n" "$b" --method ism --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*--features" "$tmp/err" || fail "ism without features should exit 2"
+# --cross-paths: the map names it, keeps the moved partition and certifies from the file;
+# with fixed path vertices it is refused.
+check; "$ism" map "$n" "$b" --method ism --cross-paths --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/cross.ismap" --json >"$tmp/cross.json" 2>/dev/null &&
+  grep -q '"cross_paths":true' "$tmp/cross.ismap" && grep -q '"crossings_accepted": ' "$tmp/cross.json" && "$ism" certify "$tmp/cross.ismap" "$n" "$b" >/dev/null 2>&1 ||
+  fail "ism --cross-paths"
+check; "$ism" map "$n" "$b" --method ism --cross-paths --path-vertices fixed --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] &&
+  grep -q "^error: .*--cross-paths needs --path-vertices slide" "$tmp/err" || fail "--cross-paths with fixed path vertices should exit 2"
+check; "$ism" map "$n" "$b" --cross-paths --features "$data/partition/nefertiti_blob.pairs" --out "$tmp/x.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] &&
+  grep -q "^error: .*options of --method ism" "$tmp/err" || fail "--cross-paths with kanai should exit 2"
 check; "$ism" morph "$tmp/ism.ismap" --t 0.5 --out "$tmp/ism_half.obj" >/dev/null 2>&1 && [ -s "$tmp/ism_half.obj" ] || fail "morph of an ism map"
 
 # Sphere map of two closed genus-0 meshes.
