@@ -464,6 +464,10 @@ class Drawing {
     return out;
   }
 
+  bool can_lift(std::uint32_t v) const {
+    return can_lift_path(level_, static_cast<std::size_t>(partition_.vertex_path[v]), chain_position(v), partition_);
+  }
+
   // Lifts path vertex v when lift_path allows it (nothing otherwise), drawing it at
   // its position before the lift: the caller places it inside its new patch's chart.
   // The other mesh's faces that held v's point must then be redrawn
@@ -1906,7 +1910,7 @@ class CoarseToFine {
   void try_lift(int side, std::uint32_t v, CoarseToFineLevel& level) {
     Drawing& d = *drawing_[side];
     Drawing& o = *drawing_[1 - side];
-    if (d.simplified().vertex_feature[v] >= 0) return;
+    if (d.simplified().vertex_feature[v] >= 0 || !d.can_lift(v)) return;
     const std::uint32_t path = static_cast<std::uint32_t>(d.vertex_path(v));
     const double fraction = d.fraction(v);
     const std::vector<std::uint32_t> theirs = o.faces_along_path(path, fraction, fraction);

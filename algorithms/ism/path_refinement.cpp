@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <utility>
 
 namespace ism {
 namespace {
@@ -92,25 +94,43 @@ bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, s
   return true;
 }
 
-bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition) {
-  std::vector<std::uint32_t>& chain = partition.paths[k];
-  if (i == 0 || i + 1 >= chain.size()) return false;
+namespace {
+
+// The face a lift of path k's chain entry i moves and the patch it joins, when the lift
+// is legal (lift_path).
+std::optional<std::pair<std::uint32_t, int>> lifted_face(const MeshLevel& level, std::size_t k, std::size_t i,
+                                                         const LevelPartition& partition) {
+  const std::vector<std::uint32_t>& chain = partition.paths[k];
+  if (i == 0 || i + 1 >= chain.size()) return std::nullopt;
   const std::uint32_t a = chain[i - 1], v = chain[i], b = chain[i + 1];
   // The face (a, v, b), alone on its side of the path at v.
   std::uint32_t f = none;
   for (const std::uint32_t h : level.incident_faces(v))
     if (face_has(level.faces()[h], a) && face_has(level.faces()[h], b)) f = h;
-  if (f == none) return false;
+  if (f == none) return std::nullopt;
   // Edge (a, b) on no path and inside the mesh: the path can take it.
-  if (on_path_edge(partition, a, b) || edge_faces(level, a, b).size() != 2) return false;
+  if (on_path_edge(partition, a, b) || edge_faces(level, a, b).size() != 2) return std::nullopt;
   // v's other faces lie on the path's other side, in one patch: f joins it.
   int other = -1;
   for (const std::uint32_t h : level.incident_faces(v))
     if (h != f) other = partition.face_patch[h];
-  if (other < 0) return false;
+  if (other < 0) return std::nullopt;
+  return std::make_pair(f, other);
+}
+
+}  // namespace
+
+bool can_lift_path(const MeshLevel& level, std::size_t k, std::size_t i, const LevelPartition& partition) {
+  return lifted_face(level, k, i, partition).has_value();
+}
+
+bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition) {
+  const auto lifted = lifted_face(level, k, i, partition);
+  if (!lifted) return false;
+  std::vector<std::uint32_t>& chain = partition.paths[k];
+  partition.vertex_path[chain[i]] = -1;
   chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i));
-  partition.vertex_path[v] = -1;
-  partition.face_patch[f] = other;
+  partition.face_patch[lifted->first] = lifted->second;
   return true;
 }
 

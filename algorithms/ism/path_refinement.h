@@ -61,6 +61,8 @@ LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>
 bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k, std::size_t i, bool left,
                LevelPartition& partition);
 bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition);
+// Whether lift_path(level, k, i, partition) would lift (and change nothing).
+bool can_lift_path(const MeshLevel& level, std::size_t k, std::size_t i, const LevelPartition& partition);
 
 // Carries `partition` from the level before `split` to `finer`, the level after it.
 // Each place of s in a chain takes the first route, in the original's preference, that
