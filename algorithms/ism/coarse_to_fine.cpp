@@ -164,6 +164,15 @@ class FaceGrid {
 // ---------------------------------------------------------------------------------
 // One mesh's current level drawn in the patch charts.
 
+// carry_through_split, refused also where it would take the split's kept vertex off a
+// path: a kept vertex keeps its role, so the place a drawing has for it (a chart point,
+// or a fraction of its path) stays valid.
+bool carry_keeping_roles(const MeshLevel& finer, const VertexSplit& split, const OriginalPaths& original,
+                         LevelPartition& partition) {
+  const int kept_path = partition.vertex_path[split.kept];
+  return carry_through_split(finer, split, original, partition) && partition.vertex_path[split.kept] == kept_path;
+}
+
 // A piece of a face as drawn: its chart triangle and the 3D triangle it maps to.
 struct Piece {
   Triangle_2 chart;
@@ -361,20 +370,17 @@ class Drawing {
   // put exactly on it: two points a few ulps apart on a side round to one chart point,
   // or to one 1 - s, and the tile layout could not tell them apart.
   std::uint32_t split(const VertexSplit& vs, bool snap) {
-    const std::uint32_t u = vs.removed, kept = vs.kept;
+    const std::uint32_t u = vs.removed;
     // u's recorded place, on the coarser level (used if u is a patch vertex).
     const Point_2 placed = place_position(vs.place);
-    const int kept_path = partition_.vertex_path[kept];
     for (const VertexSplit::ChangedCorner& c : vs.changed_corners) {
       unregister_face(c.face);
       total_area_ -= area_3(c.face);
     }
     level_.split(vs);
     // The split's paths and the recreated faces' patches, from connectivity alone.
-    if (!carry_through_split(level_, vs, original_, partition_))
+    if (!carry_keeping_roles(level_, vs, original_, partition_))
       throw PreconditionError("ISM: a vertex split cannot carry the level's paths");
-    // A kept vertex keeps its role: it has its place (chart point or fraction) already.
-    if (partition_.vertex_path[kept] != kept_path) throw PreconditionError("ISM: a vertex split moved a path off its kept vertex");
     if (is_patch_vertex(u)) {
       chart_[u] = placed;
       vertex_patch_[u] = patch_of_face(level_.incident_faces(u).front());
@@ -449,23 +455,28 @@ class Drawing {
     GridState grids;                     // of the path's patches, before
   };
 
-  // The faces whose own drawing a lift of v changes: v's and those of the edge between
-  // its neighbours on the path (sorted). \pre v is an alive path vertex.
-  std::vector<std::uint32_t> lift_faces(std::uint32_t v) const {
-    const std::vector<std::uint32_t>& chain = partition_.paths[static_cast<std::size_t>(partition_.vertex_path[v])];
-    const std::size_t i = chain_position(v);
+  // The faces whose own drawing a crossing of path vertex v (or of v onto path edge
+  // (a, b)) changes: v's and those of edge (a, b) (sorted).
+  std::vector<std::uint32_t> crossing_faces(std::uint32_t v, std::uint32_t a, std::uint32_t b) const {
     std::vector<std::uint32_t> out = level_.incident_faces(v);
-    for (const std::uint32_t f : level_.incident_faces(chain[i - 1])) {
+    for (const std::uint32_t f : level_.incident_faces(a)) {
       const FaceCorners& c = level_.faces()[f];
-      if (c[0] == chain[i + 1] || c[1] == chain[i + 1] || c[2] == chain[i + 1]) out.push_back(f);
+      if (c[0] == b || c[1] == b || c[2] == b) out.push_back(f);
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
 
-  bool can_lift(std::uint32_t v) const {
-    return can_lift_path(level_, static_cast<std::size_t>(partition_.vertex_path[v]), chain_position(v), partition_);
+  // Where path vertex v would be lifted (lift_site), when it can be.
+  std::optional<LiftSite> lift_site_of(std::uint32_t v) const {
+    return lift_site(level_, static_cast<std::size_t>(partition_.vertex_path[v]), chain_position(v), partition_);
+  }
+  // The faces a lift of path vertex v changes.
+  std::vector<std::uint32_t> lift_faces(std::uint32_t v) const {
+    const std::vector<std::uint32_t>& chain = partition_.paths[static_cast<std::size_t>(partition_.vertex_path[v])];
+    const std::size_t i = chain_position(v);
+    return crossing_faces(v, chain[i - 1], chain[i + 1]);
   }
 
   // Lifts path vertex v when lift_path allows it (nothing otherwise), drawing it at
@@ -473,28 +484,22 @@ class Drawing {
   // The other mesh's faces that held v's point must then be redrawn
   // (other_changed_path_point).
   std::optional<Lift> lift(std::uint32_t v) {
+    const std::optional<LiftSite> site = lift_site_of(v);
+    if (!site) return std::nullopt;
     Lift l;
     l.v = v;
+    l.face = site->face;
     l.path = static_cast<std::size_t>(partition_.vertex_path[v]);
     l.position = chain_position(v);
+    l.from = partition_.face_patch[l.face];
+    l.to = site->joins;
     l.fraction = fraction_[v];
-    l.redrawn = lift_faces(v);
     l.chart_before = chart_[v];
-    const std::vector<int> before = patches_of(l.redrawn);
-    const std::vector<std::pair<int, Point_2>> on_sides = fixed_position_[v];
-    if (!lift_path(level_, l.path, l.position, partition_)) return std::nullopt;
-    l.grids = grid_state(before);  // lift_path changed the partition only
-    for (std::size_t k = 0; k < l.redrawn.size(); ++k)
-      if (partition_.face_patch[l.redrawn[k]] != before[k]) {
-        l.face = l.redrawn[k];
-        l.from = before[k];
-        l.to = partition_.face_patch[l.face];
-      }
-    for (const auto& [q, x] : on_sides)
-      if (q == l.to) l.chart = x;
-    partition_.face_patch[l.face] = l.from;  // until the face has left its grid
+    l.chart = position(v, l.to);
+    l.redrawn = lift_faces(v);
+    l.grids = grid_state(patches_of(l.redrawn));
     rewire(l.redrawn, [&] {
-      partition_.face_patch[l.face] = l.to;
+      lift_path(level_, l.path, l.position, partition_);
       alive_on_path_[l.path].erase({l.fraction, v});
       fixed_position_[v].clear();
       vertex_patch_[v] = l.to;
@@ -524,64 +529,37 @@ class Drawing {
   struct Push {
     std::uint32_t w = 0, face = 0;
     std::size_t path = 0, position = 0;  // w's entry in the chain after the push
-    int from = -1, to = -1;
+    int from = -1;  // the face's patch before
     Point_2 chart;
     double fraction_before = 0;  // w's stored fraction before (unused while it is a patch vertex)
     std::vector<std::uint32_t> redrawn;
     GridState grids;  // of the path's patches, before
   };
 
-  // The face beside path `path`'s edge from chain entry i, on its left or right, and its
-  // third corner; nothing on the mesh's boundary.
-  std::optional<std::pair<std::uint32_t, std::uint32_t>> face_beside(std::size_t path, std::size_t i, bool left) const {
-    const std::vector<std::uint32_t>& chain = partition_.paths[path];
-    const std::uint32_t a = chain[i], b = chain[i + 1];
-    for (const std::uint32_t f : level_.incident_faces(a)) {
-      const FaceCorners& c = level_.faces()[f];
-      if (c[0] != b && c[1] != b && c[2] != b) continue;
-      bool runs_a_to_b = false;  // the face on the left of a -> b holds it in its corner order
-      for (int e = 0; e < 3; ++e) runs_a_to_b = runs_a_to_b || (c[e] == a && c[(e + 1) % 3] == b);
-      if (runs_a_to_b != left) continue;
-      const std::uint32_t w = c[0] != a && c[0] != b ? c[0] : c[1] != a && c[1] != b ? c[1] : c[2];
-      return std::make_pair(f, w);
-    }
-    return std::nullopt;
-  }
-
-  // The faces whose own drawing a push over (a, b, w) changes: w's and edge (a, b)'s.
-  std::vector<std::uint32_t> push_faces(std::size_t path, std::size_t i, std::uint32_t w) const {
-    const std::vector<std::uint32_t>& chain = partition_.paths[path];
-    std::vector<std::uint32_t> out = level_.incident_faces(w);
-    for (const std::uint32_t f : level_.incident_faces(chain[i])) {
-      const FaceCorners& c = level_.faces()[f];
-      if (c[0] == chain[i + 1] || c[1] == chain[i + 1] || c[2] == chain[i + 1]) out.push_back(f);
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
+  // Where path `path`'s edge from chain entry i would be pushed over the face on its
+  // `left` (or right) (push_site), when it can be.
+  std::optional<PushSite> push_site_of(std::size_t path, std::size_t i, bool left) const {
+    return push_site(level_, s_.vertex_feature, path, i, left, partition_);
   }
 
   // Pushes path `path`'s edge from chain entry i over the face on its `left` (or right)
   // when push_path allows it, w then at `fraction` \pre strictly between the edge's ends.
   std::optional<Push> push(std::size_t path, std::size_t i, bool left, double fraction) {
-    const auto beside = face_beside(path, i, left);
-    if (!beside) return std::nullopt;
+    const std::optional<PushSite> site = push_site_of(path, i, left);
+    if (!site) return std::nullopt;
+    const std::vector<std::uint32_t>& chain = partition_.paths[path];
     Push p;
-    p.face = beside->first;
-    p.w = beside->second;
+    p.face = site->face;
+    p.w = site->vertex;
     p.path = path;
     p.position = i + 1;
     p.from = partition_.face_patch[p.face];
     p.chart = chart_[p.w];
     p.fraction_before = fraction_[p.w];
-    p.redrawn = push_faces(path, i, p.w);
-    const std::vector<int> patches = patches_of(p.redrawn);
-    if (!push_path(level_, s_.vertex_feature, path, i, left, partition_)) return std::nullopt;
-    p.grids = grid_state(patches);  // push_path changed the partition only
-    p.to = partition_.face_patch[p.face];
-    partition_.face_patch[p.face] = p.from;  // until the face has left its grid
+    p.redrawn = crossing_faces(p.w, chain[i], chain[i + 1]);
+    p.grids = grid_state(patches_of(p.redrawn));
     rewire(p.redrawn, [&] {
-      partition_.face_patch[p.face] = p.to;
+      push_path(level_, s_.vertex_feature, path, i, left, partition_);
       vertex_patch_[p.w] = -1;
       set_fraction(p.w, fraction);
       alive_on_path_[path].insert({fraction, p.w});
@@ -1802,9 +1780,10 @@ class CoarseToFine {
     }
   }
 
-  // Every alive path vertex of A, then of B, in increasing id, tried lifted off its
-  // path (try_lift); once per level, after the slides.
-  void lift_pass(CoarseToFineLevel& level) {
+  // On A, then on B: every alive path vertex in increasing id tried lifted off its path
+  // (try_lift), then every path edge tried pushed (try_push); once per coarse level,
+  // after the slides.
+  void cross_pass(CoarseToFineLevel& level) {
     for (int side = 0; side < 2; ++side) {
       const Drawing& d = *drawing_[side];
       std::vector<std::uint32_t> on_paths;
@@ -1829,10 +1808,9 @@ class CoarseToFine {
   bool try_push(int side, std::size_t path, std::size_t i, bool left, CoarseToFineLevel& level) {
     Drawing& d = *drawing_[side];
     Drawing& o = *drawing_[1 - side];
-    const auto beside = d.face_beside(path, i, left);
-    if (!beside) return false;
-    const std::uint32_t w = beside->second;
-    if (!d.is_patch_vertex(w)) return false;
+    const std::optional<PushSite> site = d.push_site_of(path, i, left);
+    if (!site) return false;
+    const std::uint32_t w = site->vertex;
     const double lo = d.fraction_at(path, i), hi = d.fraction_at(path, i + 1);
     const std::vector<std::uint32_t> theirs = o.faces_along_path(static_cast<std::uint32_t>(path), lo, hi);
     if (theirs.empty()) return false;  // the other mesh has no vertex on this path yet
@@ -1842,7 +1820,7 @@ class CoarseToFine {
     double fraction = lo + (hi - lo) * to_a / (to_a + to_b);
     if (!strictly_between(fraction, lo, hi)) fraction = lo + 0.5 * (hi - lo);
     if (!strictly_between(fraction, lo, hi)) return false;
-    const std::vector<std::uint32_t> ours = d.push_faces(path, i, w);
+    const std::vector<std::uint32_t> ours = d.crossing_faces(w, a, b);
     const double before = cells_energy(side, ours, theirs);
     if (!std::isfinite(before)) return false;
     const std::optional<Drawing::Push> push = d.push(path, i, left, fraction);
@@ -1910,7 +1888,7 @@ class CoarseToFine {
   void try_lift(int side, std::uint32_t v, CoarseToFineLevel& level) {
     Drawing& d = *drawing_[side];
     Drawing& o = *drawing_[1 - side];
-    if (d.simplified().vertex_feature[v] >= 0 || !d.can_lift(v)) return;
+    if (!d.lift_site_of(v)) return;
     const std::uint32_t path = static_cast<std::uint32_t>(d.vertex_path(v));
     const double fraction = d.fraction(v);
     const std::vector<std::uint32_t> theirs = o.faces_along_path(path, fraction, fraction);
@@ -1936,8 +1914,8 @@ class CoarseToFine {
   }
 
   // Whether the splits of `side` not yet undone carry its current paths to full
-  // resolution (path_refinement.h's rule refuses none, and no split takes its kept
-  // vertex on or off a path): replayed on copies, from connectivity alone.
+  // resolution (carry_keeping_roles refuses none): replayed on copies, from
+  // connectivity alone.
   bool splits_can_follow(int side) const {
     const Drawing& d = *drawing_[side];
     MeshLevel level = d.level();
@@ -1945,9 +1923,7 @@ class CoarseToFine {
     const std::vector<VertexSplit>& collapses = simplified_[side].pm.collapses;
     for (std::size_t k = next_[side]; k-- > 0;) {
       level.split(collapses[k]);
-      const int kept_path = partition.vertex_path[collapses[k].kept];
-      if (!carry_through_split(level, collapses[k], d.original(), partition)) return false;
-      if (partition.vertex_path[collapses[k].kept] != kept_path) return false;  // Drawing::split keeps its role
+      if (!carry_keeping_roles(level, collapses[k], d.original(), partition)) return false;
     }
     return true;
   }
@@ -2075,8 +2051,8 @@ class CoarseToFine {
     // and its candidates cost most there (on hand plain / vulcan, half the time of all
     // levels' crossings for one kept move).
     if (options_.cross_paths && !full_resolution) {
-      report_if_quiet([&] { return level_name() + ": lifting path vertices off their paths"; });
-      lift_pass(level);
+      report_if_quiet([&] { return level_name() + ": moving paths across faces"; });
+      cross_pass(level);
     }
     level.seconds_slides = phase.seconds();
     level.stretch_after_sweep = stretch();

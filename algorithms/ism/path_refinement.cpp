@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
-#include <utility>
 
 namespace ism {
 namespace {
@@ -69,13 +67,13 @@ LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>
   return out;
 }
 
-bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k, std::size_t i, bool left,
-               LevelPartition& partition) {
-  std::vector<std::uint32_t>& chain = partition.paths[k];
-  if (i + 1 >= chain.size()) return false;
+std::optional<PushSite> push_site(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k,
+                                  std::size_t i, bool left, const LevelPartition& partition) {
+  const std::vector<std::uint32_t>& chain = partition.paths[k];
+  if (i + 1 >= chain.size()) return std::nullopt;
   const std::uint32_t a = chain[i], b = chain[i + 1];
   const std::vector<std::uint32_t> faces = edge_faces(level, a, b);
-  if (faces.size() != 2) return false;  // a boundary edge stays on its path
+  if (faces.size() != 2) return std::nullopt;  // a boundary edge stays on its path
   // The face on the left of a -> b runs a -> b in its corner order.
   const auto runs_a_to_b = [&](std::uint32_t f) {
     const FaceCorners& c = level.faces()[f];
@@ -87,19 +85,22 @@ bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, s
   const FaceCorners& c = level.faces()[f];
   const std::uint32_t w = c[0] != a && c[0] != b ? c[0] : c[1] != a && c[1] != b ? c[1] : c[2];
   // w inside f's patch: then that patch minus f, and the other plus f, stay disks.
-  if (vertex_feature[w] >= 0 || partition.vertex_path[w] >= 0) return false;
-  chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(i + 1), w);
-  partition.vertex_path[w] = static_cast<int>(k);
-  partition.face_patch[f] = partition.face_patch[g];
+  if (vertex_feature[w] >= 0 || partition.vertex_path[w] >= 0) return std::nullopt;
+  return PushSite{f, w, partition.face_patch[g]};
+}
+
+bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k, std::size_t i, bool left,
+               LevelPartition& partition) {
+  const std::optional<PushSite> site = push_site(level, vertex_feature, k, i, left, partition);
+  if (!site) return false;
+  std::vector<std::uint32_t>& chain = partition.paths[k];
+  chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(i + 1), site->vertex);
+  partition.vertex_path[site->vertex] = static_cast<int>(k);
+  partition.face_patch[site->face] = site->joins;
   return true;
 }
 
-namespace {
-
-// The face a lift of path k's chain entry i moves and the patch it joins, when the lift
-// is legal (lift_path).
-std::optional<std::pair<std::uint32_t, int>> lifted_face(const MeshLevel& level, std::size_t k, std::size_t i,
-                                                         const LevelPartition& partition) {
+std::optional<LiftSite> lift_site(const MeshLevel& level, std::size_t k, std::size_t i, const LevelPartition& partition) {
   const std::vector<std::uint32_t>& chain = partition.paths[k];
   if (i == 0 || i + 1 >= chain.size()) return std::nullopt;
   const std::uint32_t a = chain[i - 1], v = chain[i], b = chain[i + 1];
@@ -115,22 +116,16 @@ std::optional<std::pair<std::uint32_t, int>> lifted_face(const MeshLevel& level,
   for (const std::uint32_t h : level.incident_faces(v))
     if (h != f) other = partition.face_patch[h];
   if (other < 0) return std::nullopt;
-  return std::make_pair(f, other);
-}
-
-}  // namespace
-
-bool can_lift_path(const MeshLevel& level, std::size_t k, std::size_t i, const LevelPartition& partition) {
-  return lifted_face(level, k, i, partition).has_value();
+  return LiftSite{f, other};
 }
 
 bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition) {
-  const auto lifted = lifted_face(level, k, i, partition);
-  if (!lifted) return false;
+  const std::optional<LiftSite> site = lift_site(level, k, i, partition);
+  if (!site) return false;
   std::vector<std::uint32_t>& chain = partition.paths[k];
   partition.vertex_path[chain[i]] = -1;
   chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i));
-  partition.face_patch[lifted->first] = lifted->second;
+  partition.face_patch[site->face] = site->joins;
   return true;
 }
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "algorithms/ism/progressive_mesh.h"
@@ -61,8 +62,19 @@ LevelPartition base_level_partition(const std::vector<std::vector<std::uint32_t>
 bool push_path(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k, std::size_t i, bool left,
                LevelPartition& partition);
 bool lift_path(const MeshLevel& level, std::size_t k, std::size_t i, LevelPartition& partition);
-// Whether lift_path(level, k, i, partition) would lift (and change nothing).
-bool can_lift_path(const MeshLevel& level, std::size_t k, std::size_t i, const LevelPartition& partition);
+
+// What a move would change, when it is legal (the same tests; nothing changes).
+struct PushSite {
+  std::uint32_t face = 0, vertex = 0;  // the face pushed over and its corner w
+  int joins = -1;                      // the patch the face joins
+};
+struct LiftSite {
+  std::uint32_t face = 0;  // the face (a, v, b)
+  int joins = -1;          // the patch it joins
+};
+std::optional<PushSite> push_site(const MeshLevel& level, const std::vector<int>& vertex_feature, std::size_t k,
+                                  std::size_t i, bool left, const LevelPartition& partition);
+std::optional<LiftSite> lift_site(const MeshLevel& level, std::size_t k, std::size_t i, const LevelPartition& partition);
 
 // Carries `partition` from the level before `split` to `finer`, the level after it.
 // Each place of s in a chain takes the first route, in the original's preference, that
