@@ -6,6 +6,7 @@ add_library(ism_kernel STATIC
   mesh.cpp
   mutual_tessellation.cpp
   exact_det.cpp
+  pass_team.cpp
   rounded_mean.cpp
   bounded_real.cpp
   map_place.cpp

@@ -45,23 +45,37 @@ struct WeightedCorners {
 WeightedCorners weighted_corners(const MapPlace& place, const std::vector<Triangle>& triangles);
 
 // The place's homogeneous weights over the corners of face `face` (whose corners are
-// `corners`, in the file's order), zero on corners that carry none; nothing when the
-// place does not lie on that closed face.
-// Inline: the certificate calls it for every node of every cell, twice per mesh.
+// `corners`, in the file's order), zero on corners that carry none, into `out`; false
+// (and `out` zero) when the place does not lie on that closed face.
+// Inline and written straight into `out`: the certificate calls it for every node of
+// every cell, twice per mesh (through a returned optional it cost a fifth more, in
+// stalls on the copied temporaries).
+inline bool weights_in_face(const MapPlace& place, const Triangle& corners, std::uint32_t face,
+                            std::array<double, 3>& out) {
+  out = {0.0, 0.0, 0.0};
+  if (place.kind == MapPlace::Kind::face) {
+    if (place.ids[0] != face) return false;
+    out = place.weights;
+    return true;
+  }
+  const bool edge = place.kind == MapPlace::Kind::edge;
+  for (int i = 0; i < (edge ? 2 : 1); ++i) {
+    const std::uint32_t v = place.ids[i];
+    const int k = corners[0] == v ? 0 : corners[1] == v ? 1 : corners[2] == v ? 2 : 3;
+    if (k == 3) {
+      out = {0.0, 0.0, 0.0};
+      return false;
+    }
+    out[k] = edge ? place.weights[i] : 1.0;
+  }
+  return true;
+}
+
+// The same, or nothing when the place does not lie on that closed face.
 inline std::optional<std::array<double, 3>> weights_in_face(const MapPlace& place, const Triangle& corners,
                                                             std::uint32_t face) {
-  if (place.kind == MapPlace::Kind::face) {
-    if (place.ids[0] != face) return std::nullopt;
-    return place.weights;
-  }
-  std::array<double, 3> out{0.0, 0.0, 0.0};
-  const int count = place.kind == MapPlace::Kind::edge ? 2 : 1;
-  for (int i = 0; i < count; ++i) {
-    int k = 0;
-    while (k < 3 && corners[k] != place.ids[i]) ++k;
-    if (k == 3) return std::nullopt;
-    out[k] = place.kind == MapPlace::Kind::vertex ? 1.0 : place.weights[i];
-  }
+  std::array<double, 3> out;
+  if (!weights_in_face(place, corners, face, out)) return std::nullopt;
   return out;
 }
 

@@ -5,6 +5,7 @@ add_executable(ism_tests
   kernel/test_bounded_real.cpp
   kernel/test_key_index_map.cpp
   kernel/test_run_both.cpp
+  kernel/test_pass_team.cpp
   kernel/test_mesh_io.cpp
   kernel/test_topology.cpp
   kernel/test_manifest.cpp

@@ -14,7 +14,8 @@
 
 #include "kernel/mesh_hash.h"
 #include "kernel/predicates.h"
-#include "kernel/run_both.h"
+#include "kernel/pass_team.h"
+#include "kernel/run_jobs.h"
 #include "kernel/thread_limit.h"
 
 namespace ism {
@@ -174,14 +175,6 @@ std::string place_problem(const MapPlace& p, const MeshTables& m) {
       return {};
   }
   return "unknown kind";
-}
-
-// The homogeneous coordinates of a place in face `face` with corners t; false when the
-// place is not on the closed face.
-bool frame(const MapPlace& p, const Triangle& t, std::uint32_t face, Vec3& out) {
-  const std::optional<Vec3> w = weights_in_face(p, t, face);
-  out = w.value_or(Vec3{0, 0, 0});
-  return w.has_value();
 }
 
 Orientation det_sign(const Vec3& p, const Vec3& q, const Vec3& r) {
@@ -346,54 +339,6 @@ bool sides_chained(const std::vector<std::array<std::uint32_t, 4>>& segments, co
   return true;
 }
 
-// Runs body(begin, end, part) over [0, n) cut into parts of `size` elements, handed
-// out in increasing order to `threads` threads (one when `work`, the elements the pass
-// touches, is too little to pay for a thread), each taking the next part when it has
-// finished its last: a thread slowed by other work (the partition's checks run beside
-// these passes) just takes fewer parts. Results kept per part and read in part order
-// do not depend on the thread count. body returns true when its part found a failure
-// that decides the pass; parts after the first such part are then skipped (their
-// results could not come first). An exception from any part is rethrown here, after
-// every thread has stopped.
-struct Parts {
-  std::size_t n, size;
-  std::size_t count() const { return (n + size - 1) / size; }
-};
-void parallel_parts(Parts parts, int threads, std::size_t work,
-                    const std::function<bool(std::size_t, std::size_t, std::size_t)>& body) {
-  const std::size_t count = parts.count();
-  std::atomic<std::size_t> next{0}, first_decided{count};
-  std::vector<std::exception_ptr> errors(std::size_t(std::max(1, threads)));
-  const auto run = [&](std::size_t worker) {
-    try {
-      for (std::size_t p = next++; p < count && p < first_decided.load(); p = next++)
-        if (body(p * parts.size, std::min(parts.n, (p + 1) * parts.size), p)) {
-          std::size_t seen = first_decided.load();
-          while (p < seen && !first_decided.compare_exchange_weak(seen, p)) {
-          }
-        }
-    } catch (...) {
-      errors[worker] = std::current_exception();
-      first_decided = 0;  // stop the others soon
-    }
-  };
-  // The threads besides this one that the process's limit leaves free.
-  const ThreadReservation extra(threads <= 1 || work < 8192 || count < 2 ? 0 : threads - 1);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < extra.count(); ++t) pool.emplace_back(run, std::size_t(t + 1));
-  run(0);
-  for (std::thread& th : pool) th.join();
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-}
-
-// Runs a and b, at once when threads >= 2 and there is enough work to pay for a thread
-// (`work`: elements the two passes touch; small maps are certified in loops), with
-// kernel/run_both.h's exceptions (a's first).
-void both(int threads, std::size_t work, const std::function<void()>& a, const std::function<void()>& b) {
-  run_both_if(threads > 1 && work >= 8192, a, b);
-}
-
 // The first set witness in part order.
 Witness first_of(std::vector<Witness>& per_part) {
   for (Witness& w : per_part)
@@ -423,6 +368,7 @@ class Certifier {
   Witness check_cell_structure();
   Witness check_places();
   Witness locate_vertices(MeshTables& m, bool on_a);
+  Witness check_nodes_used() const;
   void select_work();
   void group_cells(MeshTables& m, const std::vector<std::uint32_t>& cell_face);
   Witness check_geometry();
@@ -438,6 +384,7 @@ class Certifier {
   const InterSurfaceMap& map_;
   MeshTables &a_, &b_;
   int threads_;
+  PassTeam* team_ = nullptr;  // the passes' threads, for the length of run_checks
   const std::vector<std::uint32_t>& faces_a_;
   std::vector<std::uint8_t> cell_on_;  // cells to check (all unless local)
   // Per cell node (as cell_nodes): side_code of the edge to the next node in the
@@ -467,16 +414,22 @@ Witness Certifier::check_cell_structure() {
 
 Witness Certifier::check_places() {
   const std::size_t nn = map_.nodes.size();
-  for (std::size_t n = 0; n < nn; ++n) {
-    for (bool on_a : {true, false}) {
-      const std::string problem = place_problem(place(std::uint32_t(n), on_a), on_a ? a_ : b_);
-      if (!problem.empty()) {
-        Witness w = fail(MapCheck::places, "node " + std::to_string(n) + " on " + (on_a ? 'A' : 'B') + ": " + problem);
+  const Parts parts{nn, 4096};
+  std::vector<Witness> found(parts.count());
+  team_->run(parts, [&](std::size_t begin, std::size_t end, std::size_t part) {
+    for (std::size_t n = begin; n < end; ++n) {
+      for (bool on_a : {true, false}) {
+        const std::string problem = place_problem(place(std::uint32_t(n), on_a), on_a ? a_ : b_);
+        if (problem.empty()) continue;
+        Witness& w = found[part];
+        w = fail(MapCheck::places, "node " + std::to_string(n) + " on " + (on_a ? 'A' : 'B') + ": " + problem);
         w.node = static_cast<long long>(n);
-        return w;
+        return true;
       }
     }
-  }
+    return false;
+  });
+  if (Witness w = first_of(found); w.set) return w;
   for (std::size_t i = 0; i < map_.cell_nodes.size(); ++i) {
     if (map_.cell_nodes[i] >= nn) {
       const auto c = std::upper_bound(map_.cell_offsets.begin(), map_.cell_offsets.end(), std::uint32_t(i)) -
@@ -516,6 +469,18 @@ Witness Certifier::locate_vertices(MeshTables& m, bool on_a) {
   return {};
 }
 
+// Every node is a corner of some cell.
+Witness Certifier::check_nodes_used() const {
+  std::vector<std::uint8_t> used(map_.nodes.size(), 0);
+  for (std::uint32_t n : map_.cell_nodes) used[n] = 1;
+  const auto unused = std::find(used.begin(), used.end(), 0);
+  if (unused == used.end()) return {};
+  const std::size_t n = std::size_t(unused - used.begin());
+  Witness w = fail(MapCheck::vertex_location, "node " + std::to_string(n) + " is in no cell");
+  w.node = static_cast<long long>(n);
+  return w;
+}
+
 // Which cells and faces to check: everything, or (local) the cells of the given faces
 // of A, the faces of B they touch and all cells of those faces.
 void Certifier::select_work() {
@@ -552,7 +517,7 @@ Witness Certifier::check_cells() {
   const Parts parts{nc, 2048};
   std::vector<Witness> located(parts.count()), hard(parts.count()), backward(parts.count()), one_sided(parts.count());
   std::vector<Counts> part_counts(parts.count());
-  parallel_parts(parts, threads_, nc, [&](std::size_t begin, std::size_t end, std::size_t part) {
+  team_->run(parts, [&](std::size_t begin, std::size_t end, std::size_t part) {
     std::vector<Vec3> pa, pb;
     Counts counts;  // local: the parts' counters are written once, at the end
     for (std::size_t c = begin; c < end && !located[part].set; ++c) {
@@ -565,8 +530,8 @@ Witness Certifier::check_cells() {
       pb.resize(k);
       for (std::size_t i = 0; i < k; ++i) {
         const MapNode& node = map_.nodes[first[i]];
-        const bool in_a = frame(node.on_a, (*a_.tris)[fa], fa, pa[i]);
-        if (!in_a || !frame(node.on_b, (*b_.tris)[fb], fb, pb[i])) {
+        const bool in_a = weights_in_face(node.on_a, (*a_.tris)[fa], fa, pa[i]);
+        if (!in_a || !weights_in_face(node.on_b, (*b_.tris)[fb], fb, pb[i])) {
           Witness& w = located[part];
           w = fail(MapCheck::vertex_location, "node " + std::to_string(first[i]) + " of cell " + std::to_string(c) +
                                                   " is not placed on the cell's " + (in_a ? b_.face_text(fb) : a_.face_text(fa)));
@@ -652,7 +617,7 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
   const Parts parts{nf, std::max<std::size_t>(16, nf * 2048 / std::max<std::size_t>(1, cells))};
   std::vector<Witness> found(parts.count());
   std::vector<Counts> part_counts(parts.count());
-  parallel_parts(parts, threads_, cells, [&](std::size_t begin, std::size_t end, std::size_t part) {
+  team_->run(parts, [&](std::size_t begin, std::size_t end, std::size_t part) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> inner;  // edge key, cell * 2 + (from > to)
     std::vector<std::array<std::uint32_t, 4>> segments;           // side, from, to, cell
     FaceTable table;
@@ -824,49 +789,55 @@ Witness Certifier::run(MapCertificate& out) {
 Witness Certifier::check_geometry() {
   select_work();
   if (Witness w = check_cells(); w.set) return w;
-  both(threads_, map_.cell_count(), [&] { group_cells(a_, map_.cell_face_a); }, [&] { group_cells(b_, map_.cell_face_b); });
+  team_->run(Parts{2, 1}, [&](std::size_t, std::size_t, std::size_t part) {
+    if (part == 0) group_cells(a_, map_.cell_face_a);
+    else group_cells(b_, map_.cell_face_b);
+    return false;
+  });
   if (Witness w = tile_faces(a_, true); w.set) return w;
   if (Witness w = tile_faces(b_, false); w.set) return w;
-  if (Witness w = check_edges(a_); w.set) return w;
-  if (Witness w = check_edges(b_); w.set) return w;
-  return check_boundaries();
+  // Edges of A, of B, boundaries: independent, their witnesses read in this order.
+  Witness found[3];
+  team_->run(Parts{3, 1}, [&](std::size_t, std::size_t, std::size_t part) {
+    found[part] = part == 0 ? check_edges(a_) : part == 1 ? check_edges(b_) : check_boundaries();
+    return false;
+  });
+  for (Witness& w : found)
+    if (w.set) return std::move(w);
+  return {};
 }
 
 Witness Certifier::run_checks(MapCertificate& out) {
   if (Witness w = check_cell_structure(); w.set) return w;
+  // The partition's checks read only the cells' node lists and the partition (whose
+  // indices they check themselves), so once the cells' nodes are known to be in range
+  // they run beside every other check, as the team's side job: its helper joins the
+  // geometric passes when it is done (on one thread they run after them). The verdict
+  // is still the sequential one: a failure of the other checks comes first, and the
+  // partition's counts are kept only after them.
+  Witness partition;
+  MapCertificate partition_counts;
+  const std::size_t nn = map_.nodes.size();
+  const bool side = map_.has_partition && std::all_of(map_.cell_nodes.begin(), map_.cell_nodes.end(),
+                                                      [nn](std::uint32_t n) { return n < nn; });
+  PassTeam team(threads_, map_.cell_count(), side ? std::function<void()>([&] { partition = check_partition(partition_counts); })
+                                                  : std::function<void()>());
+  team_ = &team;
   if (Witness w = check_places(); w.set) return w;
   {
-    Witness wa, wb;
-    both(threads_, map_.nodes.size(), [&] { wa = locate_vertices(a_, true); }, [&] { wb = locate_vertices(b_, false); });
-    if (wa.set) return wa;
-    if (wb.set) return wb;
+    // Each mesh's vertices located, and every node used by a cell; in this order.
+    Witness found[3];
+    team.run(Parts{3, 1}, [&](std::size_t, std::size_t, std::size_t part) {
+      found[part] = part < 2 ? locate_vertices(part == 0 ? a_ : b_, part == 0) : check_nodes_used();
+      return false;
+    });
+    if (found[0].set) return std::move(found[0]);
+    if (found[1].set) return std::move(found[1]);
+    out.vertices_located = a_.points->size() + b_.points->size();
+    if (found[2].set) return std::move(found[2]);
   }
-  out.vertices_located = a_.points->size() + b_.points->size();
-  {
-    std::vector<std::uint8_t> used(map_.nodes.size(), 0);
-    for (std::uint32_t n : map_.cell_nodes) used[n] = 1;
-    for (std::size_t n = 0; n < used.size(); ++n) {
-      if (used[n]) continue;
-      Witness w = fail(MapCheck::vertex_location, "node " + std::to_string(n) + " is in no cell");
-      w.node = static_cast<long long>(n);
-      return w;
-    }
-  }
-  // The partition's checks read only the cells' node lists and the partition (whose
-  // indices they check themselves; the nodes' were checked above), so they can run
-  // beside the geometric checks: they do when a third thread is allowed. On two, the
-  // geometric passes take both threads and the partition follows (beside them it held
-  // a thread the passes then lacked for their whole length). The verdict is still the
-  // sequential one: a geometric failure comes first, and the partition's counts are
-  // kept only after it.
-  Witness geometric, partition;
-  MapCertificate partition_counts;
-  both(
-      map_.has_partition && threads_ > 2 ? threads_ : 1, map_.cell_count(), [&] { geometric = check_geometry(); },
-      [&] {
-        if (map_.has_partition) partition = check_partition(partition_counts);
-      });
-  if (geometric.set) return geometric;
+  if (Witness w = check_geometry(); w.set) return w;
+  team.finish();
   if (partition.set) return partition;
   out.paths = partition_counts.paths, out.patches = partition_counts.patches;
   if (!map_.has_partition) {
@@ -1129,10 +1100,15 @@ MapCertificate certify_map(const InterSurfaceMap& map, const std::vector<Point_3
   // Each mesh's hash and edge table at once; the verdict is the sequential one (the
   // hashes first, then A's edges, then B's).
   Witness edges_a, edges_b;
-  both(
-      options.threads, tris_a.size() + tris_b.size(),
-      [&] { out.hash_a = mesh_hash(points_a, tris_a), edges_a = build_edges(a); },
-      [&] { out.hash_b = mesh_hash(points_b, tris_b), edges_b = build_edges(b); });
+  // Four jobs, so that two threads stay busy when one mesh is much larger.
+  run_jobs(4, tris_a.size() + tris_b.size() >= 8192 ? options.threads : 1, [&](std::size_t job) {
+    switch (job) {
+      case 0: edges_a = build_edges(a); break;
+      case 1: edges_b = build_edges(b); break;
+      case 2: out.hash_a = mesh_hash(points_a, tris_a); break;
+      default: out.hash_b = mesh_hash(points_b, tris_b); break;
+    }
+  });
   Witness w;
   if (out.hash_a != map.mesh_a.hash || out.hash_b != map.mesh_b.hash) {
     w = fail(MapCheck::meshes, std::string("mesh ") + (out.hash_a != map.mesh_a.hash ? "A" : "B") + " has hash " +

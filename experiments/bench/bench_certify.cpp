@@ -60,12 +60,14 @@ void run(benchmark::State& state, const ism::InterSurfaceMap& map, int threads) 
 
 void certify_identity(benchmark::State& state, const std::string& file, int threads) { run(state, identity_of(file), threads); }
 
-void certify_overlay(benchmark::State& state, int n, int m, int threads) {
+const ism::InterSurfaceMap& overlay_of(int n, int m) {
   static std::map<std::pair<int, int>, ism::InterSurfaceMap> cache;
   auto it = cache.find({n, m});
   if (it == cache.end()) it = cache.emplace(std::make_pair(n, m), ism::test::overlay_map(n, m)).first;
-  run(state, it->second, threads);
+  return it->second;
 }
+
+void certify_overlay(benchmark::State& state, int n, int m, int threads) { run(state, overlay_of(n, m), threads); }
 
 void certify_tile_map(benchmark::State& state, int threads) { run(state, bob_donut_tile_map(), threads); }
 
@@ -90,6 +92,22 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   ism::bench::TimeKeepingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  // Per map: cells per second on one thread against issue 12's 5 million, and the
+  // two-thread speed-up against its 1.8, both from this run.
+  std::cout << "\nCertification rates (issue 12's targets: >= 5 M cells/s on one thread, >= 1.8x on two):\n";
+  std::vector<std::pair<std::string, std::size_t>> maps;
+  for (const std::string& file : meshes) maps.emplace_back("certify_identity/" + file, identity_of(file).cell_count());
+  maps.emplace_back("certify_overlay/grid60_x_grid83", overlay_of(60, 83).cell_count());
+  maps.emplace_back("certify_tile_map/bob_donut_kanai", bob_donut_tile_map().cell_count());
+  for (const auto& [name, cells] : maps) {
+    const auto one = reporter.time_of(name + "/threads:1"), two = reporter.time_of(name + "/threads:2");
+    if (!one) continue;
+    std::cout << "  " << name << ":";
+    // Times are in the benchmarks' unit, milliseconds.
+    if (one) std::cout << " " << double(cells) / *one / 1e3 << " M cells/s on one thread;";
+    if (one && two) std::cout << " " << *one / *two << "x on two";
+    std::cout << "\n";
+  }
   benchmark::Shutdown();
   return 0;
 }

@@ -492,10 +492,10 @@ TEST_CASE("two threads report the same first witness as one", "[map_certificate]
   }
 }
 
-TEST_CASE("two threads check the partition beside the geometry and report what one thread reports",
+TEST_CASE("two and three threads check the partition beside the other checks and report what one thread reports",
           "[map_certificate]") {
   // bob / donut's tile map (66 K cells, 9 landmarks): on two threads the partition's
-  // checks run beside the geometric ones; a geometric failure must still come first.
+  // checks run beside the others, as the team's side job; a failure of the others must still come first.
   const std::string dir = "HomologyInference/";
   const ism::Mesh a = ism::read_mesh(ism::test::shared_mesh(dir + "bob_tri.obj"));
   const ism::Mesh b = ism::read_mesh(ism::test::shared_mesh(dir + "donut.obj"));
@@ -514,13 +514,17 @@ TEST_CASE("two threads check the partition beside the geometry and report what o
     ism::MapCertifyOptions options;
     options.threads = 1;
     const ism::MapCertificate one = ism::certify_map(m, options);
-    options.threads = 2;
-    const ism::MapCertificate two = ism::certify_map(m, options);
-    CHECK(one.valid == two.valid);
-    CHECK(one.message == two.message);
-    CHECK(one.cell == two.cell);
-    CHECK(one.paths == two.paths);
-    CHECK(one.patches == two.patches);
+    for (const int threads : {2, 3}) {
+      options.threads = threads;
+      const ism::MapCertificate two = ism::certify_map(m, options);
+      CHECK(one.valid == two.valid);
+      CHECK(one.message == two.message);
+      CHECK(one.cell == two.cell);
+      CHECK(one.node == two.node);
+      CHECK(one.paths == two.paths);
+      CHECK(one.patches == two.patches);
+      CHECK(one.fan_triangles == two.fan_triangles);
+    }
     return one;
   };
   const ism::MapCertificate valid = both_agree(map);
@@ -537,6 +541,12 @@ TEST_CASE("two threads check the partition beside the geometry and report what o
   const ism::MapCertificate geometric = both_agree(moved);
   CHECK(geometric.check == MapCheck::cell_orientation);
   CHECK(geometric.cell == 20000);
+  // A malformed place as well, checked while the partition's check runs: still first.
+  moved.nodes[30000].on_b.weights[0] = -1;
+  moved.nodes[30000].on_b.kind = ism::MapPlace::Kind::face;
+  const ism::MapCertificate place = both_agree(moved);
+  CHECK(place.check == MapCheck::places);
+  CHECK(place.node == 30000);
 }
 
 TEST_CASE("two threads name the same mesh when both meshes are broken", "[map_certificate]") {
