@@ -98,6 +98,7 @@ PairResult run_pair(const PairSpec& pair, std::size_t max_cells, double time_lim
     options.max_cells = max_cells;
     options.relaxation_passes = pair.relaxation_passes;
     options.cross_paths = pair.cross_paths;
+    options.metric = pair.conformal ? IsmMetric::conformal : IsmMetric::stretch;
     options.progress = [&pair, &total, time_limit](const std::string& line) {
       std::cerr << "experiments: " << pair.name << ": " << line << "\n";
       {

@@ -65,11 +65,18 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
       relax = static_cast<int>(*passes);
       f.resize(f.size() - 2);
     }
+    // A trailing `metric M` (ism only) before that.
+    std::string metric;
+    if (f.size() >= 6 && f[f.size() - 2] == "metric") {
+      metric = f.back();
+      if (metric != "stretch" && metric != "conformal") throw bad("metric wants 'stretch' or 'conformal'");
+      f.resize(f.size() - 2);
+    }
     // A trailing `cross` (ism only) before that.
     const bool cross = f.size() >= 5 && f.back() == "cross";
     if (cross) f.pop_back();
     if (f.size() < 4)
-      throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [cross] [relax N] [truth FILE]'");
+      throw bad("want 'name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [cross] [metric M] [relax N] [truth FILE]'");
     PairSpec pair;
     pair.name = f[0];
     pair.method = f[1];
@@ -84,6 +91,8 @@ std::vector<PairSpec> read_manifest(const std::string& path, const std::string& 
     pair.relaxation_passes = relax;
     if (cross && pair.method != "ism") throw bad("cross is an option of method ism");
     pair.cross_paths = cross;
+    if (!metric.empty() && pair.method != "ism") throw bad("metric is an option of method ism");
+    pair.conformal = metric == "conformal";
     if (f.size() == 6 && f[4] == "features") {
       pair.features = resolve(f[5]);
     } else if ((f.size() == 7 || f.size() == 9) && f[4] == "landmarks") {

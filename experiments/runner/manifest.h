@@ -1,7 +1,7 @@
 // The experiments manifest: one mesh pair per line (docs/experiments.md).
 //
 //   # comment
-//   name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [cross] [relax N] [truth FILE]
+//   name method mesh_a mesh_b [features FILE | landmarks LA LB [heldout K]] [cross] [metric M] [relax N] [truth FILE]
 //
 // method is `ism` or `kanai` (need features or landmarks) or `sphere` (takes neither).
 // `heldout K` maps from K of the landmarks (farthest-point order on A from the first)
@@ -25,6 +25,7 @@ struct PairSpec {
   std::size_t given_landmarks = 0;            // heldout K: map from K, measure the rest (0: all given)
   int relaxation_passes = 0;                  // ism: a trailing `relax N` (MapPipelineOptions::relaxation_passes)
   bool cross_paths = false;                   // ism: a trailing `cross` (MapPipelineOptions::cross_paths)
+  bool conformal = false;                     // ism: `metric conformal` (MapPipelineOptions::metric), else stretch
   std::string truth;                          // a ground truth file, or empty
   int line = 0;                               // in the manifest, 1-based
 };

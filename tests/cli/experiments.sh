@@ -90,7 +90,14 @@ expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exi
 { head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x ism $meshes/sphere.off $meshes/sphere.off landmarks self.lm self.lm heldout 2"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off features self.pairs cross"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off features self.pairs metric conformal"; } >"$tmp/bad.manifest"; expect_error 3
+{ head -2 "$tmp/tiny.manifest"; echo "x ism $meshes/sphere.off $meshes/sphere.off features self.pairs metric angle"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; head -2 "$tmp/tiny.manifest" | tail -1; } >"$tmp/bad.manifest"; expect_error 3
+# `metric conformal`: the row's map was optimized for it (its options say so), and it certifies.
+echo "sphere_self_conformal ism $meshes/sphere.off $meshes/sphere.off features self.pairs metric conformal" >"$tmp/conformal.manifest"
+check; "$experiments" "$tmp/conformal.manifest" --out "$tmp/conformal" --shared "$shared" --no-plots >/dev/null 2>&1 &&
+  grep -q '^sphere_self_conformal,ism,.*,ok,.*metric.*conformal' "$tmp/conformal/results.csv" ||
+  fail "metric conformal: $(cut -c1-300 "$tmp/conformal/results.csv" 2>&1)"
 check; "$experiments" "$tmp/none.manifest" --out "$tmp/bad" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/none.manifest: " "$tmp/err" || fail "missing manifest"
 # A pair whose map fails is a row, the run goes on and exits 1.
 printf '0 0\n0 40\n' >"$tmp/repeat.pairs"
