@@ -107,13 +107,15 @@ FeaturePairs pair_landmarks(const std::vector<std::uint32_t>& a, const std::vect
   return pairs;
 }
 
-void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file) {
+void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file_a,
+                    const std::string& file_b) {
   std::set<std::uint32_t> seen[2];
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const std::uint32_t id[2] = {pairs[k].first, pairs[k].second};
     const Mesh* m[2] = {&a, &b};
     for (int s = 0; s < 2; ++s) {
       const std::string where = "feature " + std::to_string(k) + " on mesh " + (s == 0 ? "A" : "B");
+      const std::string& file = s == 0 ? file_a : file_b;
       if (id[s] >= m[s]->number_of_vertices()) {
         throw InputError(file, "vertex " + std::to_string(id[s]) + " is out of range (" + std::to_string(m[s]->number_of_vertices()) + " vertices)", where);
       }
@@ -168,7 +170,8 @@ FeaturePairs read_feature_correspondence(const FeatureFiles& files, const Mesh& 
   require_one_feature_form(files, file_a);
   check_partitionable(a, file_a, b, file_b);
   const FeaturePairs pairs = read_feature_files(files);
-  check_features(pairs, a, b, files.pairs.empty() ? files.landmarks_b : files.pairs);
+  if (files.pairs.empty()) check_features(pairs, a, b, files.landmarks_a, files.landmarks_b);
+  else check_features(pairs, a, b, files.pairs, files.pairs);
   return pairs;
 }
 

@@ -30,8 +30,10 @@ FeaturePairs pair_landmarks(const std::vector<std::uint32_t>& a, const std::vect
 // InputError when a face is too short, repeats a corner or names an id >= features.
 std::vector<std::vector<std::uint32_t>> read_control_mesh(const std::string& path, std::size_t features);
 
-// Out-of-range or repeated ids (InputError naming `file`).
-void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file);
+// Out-of-range or repeated ids (InputError naming the file the id came from: `file_a`
+// for ids on A, `file_b` for ids on B; the same pair file twice).
+void check_features(const FeaturePairs& pairs, const Mesh& a, const Mesh& b, const std::string& file_a,
+                    const std::string& file_b);
 
 // One connected component each, same genus, same number of boundary loops
 // (InputError naming file_b, or file_a for a mesh that is unusable on its own).

@@ -50,6 +50,19 @@ printf '0 0\n0 19\n' >"$tmp/repeat.txt"
 expect_error "$tmp/repeat.txt" "$s" "$e" --features "$tmp/repeat.txt"
 printf '0\n19\n38\n' >"$tmp/lb3.txt"
 expect_error "$tmp/lb3.txt" "$s" "$e" --landmarks-a "$tmp/la.txt" --landmarks-b "$tmp/lb3.txt"
+# A bad id in one landmark list: the message names that list, not the other.
+printf '0
+19
+9999
+57
+' >"$tmp/la_range.txt"
+expect_error "$tmp/la_range.txt" "$s" "$e" --landmarks-a "$tmp/la_range.txt" --landmarks-b "$tmp/lb.txt"
+printf '0
+19
+0
+57
+' >"$tmp/lb_repeat.txt"
+expect_error "$tmp/lb_repeat.txt" "$s" "$e" --landmarks-a "$tmp/la.txt" --landmarks-b "$tmp/lb_repeat.txt"
 expect_error "$tmp/missing.txt" "$s" "$e" --features "$tmp/missing.txt"
 expect_error "$tmp/missing.off" "$tmp/missing.off" "$e" --features "$tmp/five.txt"
 printf '0 zero\n' >"$tmp/bad.txt"
