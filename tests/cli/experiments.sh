@@ -93,11 +93,15 @@ expect_error() {  # expect_error LINE: the manifest's line LINE is reported, exi
 { head -2 "$tmp/tiny.manifest"; echo "x kanai $meshes/sphere.off $meshes/sphere.off features self.pairs metric conformal"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; echo "x ism $meshes/sphere.off $meshes/sphere.off features self.pairs metric angle"; } >"$tmp/bad.manifest"; expect_error 3
 { head -2 "$tmp/tiny.manifest"; head -2 "$tmp/tiny.manifest" | tail -1; } >"$tmp/bad.manifest"; expect_error 3
-# `metric conformal`: the row's map was optimized for it (its options say so), and it certifies.
-echo "sphere_self_conformal ism $meshes/sphere.off $meshes/sphere.off features self.pairs metric conformal" >"$tmp/conformal.manifest"
-check; "$experiments" "$tmp/conformal.manifest" --out "$tmp/conformal" --shared "$shared" --no-plots >/dev/null 2>&1 &&
-  grep -q '^sphere_self_conformal,ism,.*,ok,.*metric.*conformal' "$tmp/conformal/results.csv" ||
-  fail "metric conformal: $(cut -c1-300 "$tmp/conformal/results.csv" 2>&1)"
+# `metric conformal`: the row's map was optimized for it (its options say so), and it certifies;
+# `cross`: the row's map let vertices cross paths (its options say so).
+{ echo "sphere_self_conformal ism $meshes/sphere.off $meshes/sphere.off features self.pairs metric conformal"
+  echo "sphere_self_cross ism $meshes/sphere.off $meshes/sphere.off features self.pairs cross"; } >"$tmp/options.manifest"
+check; "$experiments" "$tmp/options.manifest" --out "$tmp/options" --shared "$shared" --no-plots >/dev/null 2>&1 &&
+  grep -q '^sphere_self_conformal,ism,.*,ok,.*metric.*conformal' "$tmp/options/results.csv" &&
+  grep -q '^sphere_self_cross,ism,.*,ok,.*cross_paths"*:true' "$tmp/options/results.csv" &&
+  ! grep -q '^sphere_self_conformal,.*cross_paths"*:true' "$tmp/options/results.csv" ||
+  fail "metric conformal / cross: $(cut -c1-300 "$tmp/options/results.csv" 2>&1)"
 check; "$experiments" "$tmp/none.manifest" --out "$tmp/bad" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: $tmp/none.manifest: " "$tmp/err" || fail "missing manifest"
 # A pair whose map fails is a row, the run goes on and exits 1.
 printf '0 0\n0 40\n' >"$tmp/repeat.pairs"
