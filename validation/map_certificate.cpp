@@ -1015,21 +1015,28 @@ Witness Certifier::check_partition(MapCertificate& out) {
       if (part.cell_patch[edges[k].second / 2] != q0) euler[part.cell_patch[edges[k].second / 2]] -= 1;
     i = j;
   }
-  // Nodes: once for every distinct patch among the cells at the node (node -> cells in
-  // compressed rows; a node touches few patches, so a short scan dedupes them).
-  std::vector<std::uint32_t> start(nn + 1, 0), at_node(map_.cell_nodes.size());
-  for (std::uint32_t n : map_.cell_nodes) ++start[n + 1];
-  for (std::size_t n = 0; n < nn; ++n) start[n + 1] += start[n];
+  // Nodes: once for every distinct patch among the cells at the node. A node touches
+  // few patches (one inside a patch, two on a path, more at a feature), so the first
+  // two are kept per node and any further ones listed and deduplicated at the end: one
+  // pass over the cells' corners (a node -> cells table built for this was a quarter
+  // of the partition's check).
   {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t c = 0; c < nc; ++c)
-      for (std::uint32_t k = map_.cell_offsets[c]; k < map_.cell_offsets[c + 1]; ++k)
-        at_node[fill[map_.cell_nodes[k]]++] = part.cell_patch[c];
+    std::vector<std::array<std::uint32_t, 2>> seen(nn, {none, none});
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> more;  // (node, patch)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::uint32_t q = part.cell_patch[c];
+      for (std::uint32_t k = map_.cell_offsets[c]; k < map_.cell_offsets[c + 1]; ++k) {
+        std::array<std::uint32_t, 2>& at = seen[map_.cell_nodes[k]];
+        if (at[0] == q || at[1] == q) continue;
+        if (at[0] == none) at[0] = q, euler[q] += 1;
+        else if (at[1] == none) at[1] = q, euler[q] += 1;
+        else more.emplace_back(map_.cell_nodes[k], q);
+      }
+    }
+    std::sort(more.begin(), more.end());
+    more.erase(std::unique(more.begin(), more.end()), more.end());
+    for (const auto& [n, q] : more) euler[q] += 1;
   }
-  for (std::size_t n = 0; n < nn; ++n)
-    for (std::uint32_t k = start[n]; k < start[n + 1]; ++k)
-      if (std::find(at_node.begin() + start[n], at_node.begin() + k, at_node[k]) == at_node.begin() + k)
-        euler[at_node[k]] += 1;
   for (std::size_t q = 0; q < part.patches; ++q) {
     if (patch_root[q] == none) return bad("patch " + std::to_string(q) + " has no cell");
     if (euler[q] != 1) return bad("patch " + std::to_string(q) + " has Euler characteristic " + std::to_string(euler[q]) + ", a disk has 1");

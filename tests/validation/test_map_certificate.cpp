@@ -436,6 +436,55 @@ TEST_CASE("the partition check refuses what is not a layout of triangular patche
     map.partition.paths.push_back({0, static_cast<std::uint32_t>(map.partition.feature_nodes.size() - 1), {feature, free_node}});
     expect_partition_failure(map, "on both sides");
   }
+  SECTION("a patch with a hole (an annulus)") {
+    // The cells around a node that no path comes near become a patch of their own,
+    // bounded by one closed path from a new feature on their outer boundary: the rest of
+    // the old patch is connected but an annulus, Euler characteristic 0.
+    InterSurfaceMap map = base;
+    std::vector<std::uint8_t> near_path = nodes_on_paths(map);
+    for (int ring = 0; ring < 2; ++ring) {  // grow the marks by two rings of cells
+      std::vector<std::uint8_t> grown = near_path;
+      for (std::size_t c = 0; c < map.cell_count(); ++c) {
+        bool touches = false;
+        for (std::uint32_t k = map.cell_offsets[c]; k < map.cell_offsets[c + 1]; ++k) touches |= near_path[map.cell_nodes[k]] != 0;
+        if (touches)
+          for (std::uint32_t k = map.cell_offsets[c]; k < map.cell_offsets[c + 1]; ++k) grown[map.cell_nodes[k]] = 1;
+      }
+      near_path = grown;
+    }
+    const auto centre = std::find(near_path.begin(), near_path.end(), 0);
+    REQUIRE(centre != near_path.end());
+    const std::uint32_t n = static_cast<std::uint32_t>(centre - near_path.begin());
+    // Each cell at n holds a chain of its other nodes from the one after n to the one
+    // before it; the chains join into the island's boundary loop.
+    std::map<std::uint32_t, std::vector<std::uint32_t>> chain_from;
+    const std::uint32_t island = static_cast<std::uint32_t>(map.partition.patches);
+    std::uint32_t old_patch = 0;
+    for (std::size_t c = 0; c < map.cell_count(); ++c) {
+      const std::uint32_t b = map.cell_offsets[c], k = map.cell_offsets[c + 1] - b;
+      for (std::uint32_t j = 0; j < k; ++j) {
+        if (map.cell_nodes[b + j] != n) continue;
+        std::vector<std::uint32_t> chain;
+        for (std::uint32_t i = 1; i < k; ++i) chain.push_back(map.cell_nodes[b + (j + i) % k]);
+        chain_from[chain.front()] = chain;
+        old_patch = map.partition.cell_patch[c];
+        map.partition.cell_patch[c] = island;
+      }
+    }
+    REQUIRE(chain_from.size() >= 3);
+    std::vector<std::uint32_t> loop{chain_from.begin()->first};
+    while (loop.size() == 1 || loop.back() != loop.front()) {
+      const auto it = chain_from.find(loop.back());
+      REQUIRE(it != chain_from.end());
+      loop.insert(loop.end(), it->second.begin() + 1, it->second.end());
+    }
+    ++map.partition.patches;
+    map.partition.feature_nodes.push_back(loop.front());
+    const std::uint32_t f = static_cast<std::uint32_t>(map.partition.feature_nodes.size() - 1);
+    map.partition.paths.push_back({f, f, loop});
+    CHECK(old_patch < island);
+    expect_partition_failure(map, "patch " + std::to_string(old_patch) + " has Euler characteristic 0, a disk has 1");
+  }
   SECTION("a map built from features without its partition") {
     InterSurfaceMap map = base;
     map.has_partition = false;
