@@ -50,8 +50,9 @@ TEST_CASE("a team runs every part of every pass once and the side job once", "[k
 
 TEST_CASE("the side job's helper joins the passes once it is done", "[kernel][pass_team]") {
   if (thread_limit() < 2) return;
+  const std::thread::id caller = std::this_thread::get_id();
   std::thread::id side_thread;
-  std::atomic<bool> side_done{false};
+  std::atomic<bool> side_done{false}, helper_took_one{false};
   std::set<std::thread::id> pass_threads;
   std::mutex seen;
   PassTeam team(2, much_work, [&] {
@@ -59,18 +60,24 @@ TEST_CASE("the side job's helper joins the passes once it is done", "[kernel][pa
     side_done = true;
   });
   REQUIRE(team.helpers() == 1);
-  // Parts that wait for the side job: the helper, free after it, must take some.
+  // The caller's first part waits (up to 10 s) until another thread has taken a part:
+  // only the helper, free after its side job, can.
   team.run(Parts{64, 1}, [&](std::size_t, std::size_t, std::size_t) {
-    while (!side_done) std::this_thread::yield();
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (std::this_thread::get_id() != caller) {
+      helper_took_one = true;
+    } else {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (!helper_took_one && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+    }
     std::lock_guard<std::mutex> lock(seen);
     pass_threads.insert(std::this_thread::get_id());
     return false;
   });
   team.finish();
-  CHECK(side_thread != std::this_thread::get_id());
+  CHECK(side_done);
+  CHECK(helper_took_one);
+  CHECK(side_thread != caller);
   CHECK(pass_threads.count(side_thread) == 1);
-  CHECK(pass_threads.count(std::this_thread::get_id()) == 1);
 }
 
 TEST_CASE("a deciding part skips only the parts after it", "[kernel][pass_team]") {
