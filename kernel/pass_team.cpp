@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <system_error>
+#include <utility>
 
 namespace ism {
 
@@ -11,35 +13,54 @@ constexpr std::size_t worth_helpers = 8192;
 }  // namespace
 
 // One pass: its parts are claimed through `next`; `first_decided` is the lowest part
-// whose body returned true so far (parts after it are skipped).
+// so far that returned true or threw (parts after it are skipped).
 struct PassTeam::Pass {
   Parts parts;
   const Body* body = nullptr;
   std::atomic<std::size_t> next{0}, first_decided{0};
-  std::vector<std::exception_ptr> errors;  // per worker: the caller 0, helper i at i + 1
-  int inside = 0;                          // helpers in this pass, guarded by mutex_
+  // Per worker (the caller 0, helper i at i + 1): the part that threw, and what.
+  std::vector<std::pair<std::size_t, std::exception_ptr>> errors;
+  int inside = 0;  // helpers in this pass, guarded by mutex_
+
+  void decide(std::size_t p) {
+    std::size_t seen = first_decided.load();
+    while (p < seen && !first_decided.compare_exchange_weak(seen, p)) {
+    }
+  }
 
   void work(std::size_t worker) {
     const std::size_t count = parts.count();
+    std::size_t p = 0;
     try {
-      for (std::size_t p = next++; p < count && p < first_decided.load(); p = next++)
-        if ((*body)(p * parts.size, std::min(parts.n, (p + 1) * parts.size), p)) {
-          std::size_t seen = first_decided.load();
-          while (p < seen && !first_decided.compare_exchange_weak(seen, p)) {
-          }
-        }
+      for (p = next++; p < count && p < first_decided.load(); p = next++)
+        if ((*body)(p * parts.size, std::min(parts.n, (p + 1) * parts.size), p)) decide(p);
     } catch (...) {
-      errors[worker] = std::current_exception();
-      first_decided = 0;  // stop the others soon
+      // A throw ends the pass where it happened, as it would one part after another.
+      errors[worker] = {p, std::current_exception()};
+      decide(p);
     }
+  }
+
+  // The exception of the lowest part that threw, when no part before it decided the
+  // pass: what running the parts one after another would have thrown.
+  void rethrow() const {
+    const std::pair<std::size_t, std::exception_ptr>* lowest = nullptr;
+    for (const auto& e : errors)
+      if (e.second && (!lowest || e.first < lowest->first)) lowest = &e;
+    if (lowest && lowest->first == first_decided.load()) std::rethrow_exception(lowest->second);
   }
 };
 
 PassTeam::PassTeam(int threads, std::size_t work, std::function<void()> side)
     : reservation_(threads <= 1 || work < worth_helpers ? 0 : threads - 1), side_(std::move(side)) {
   if (!side_) side_done_ = finished_ = true;
-  for (int t = 0; t < reservation_.count(); ++t)
-    threads_.emplace_back(&PassTeam::help, this, std::size_t(t + 1), t == 0 && bool(side_));
+  try {
+    for (int t = 0; t < reservation_.count(); ++t)
+      threads_.emplace_back(&PassTeam::help, this, std::size_t(t + 1), t == 0 && bool(side_));
+  } catch (const std::system_error&) {
+    // No thread to be had (a loaded machine): the team runs on the ones it has, the
+    // side job on the caller when it has none.
+  }
 }
 
 PassTeam::~PassTeam() {
@@ -100,8 +121,7 @@ void PassTeam::run(Parts parts, const Body& body) {
     if (pass_ == &pass) pass_ = nullptr;
     left_.wait(lock, [&] { return pass.inside == 0; });
   }
-  for (const std::exception_ptr& e : pass.errors)
-    if (e) std::rethrow_exception(e);
+  pass.rethrow();
 }
 
 void PassTeam::finish() {

@@ -12,9 +12,11 @@
 // Invariant: results that a body keeps per part and that are read in part order do
 // not depend on the thread count or on the timing. A body returns true when its part
 // decided the pass (a failure that comes first); parts after the first such part are
-// then skipped, since their results could not come first. An exception from a part
-// is rethrown by run(), after every thread has left the pass; one from the side job by
-// finish().
+// then skipped, since their results could not come first. A part that throws decides
+// the pass too: run() rethrows, after every thread has left the pass, the exception of
+// the lowest part that threw when no part before it decided the pass (what running
+// the parts one after another would have thrown). One from the side job is rethrown
+// by finish().
 #pragma once
 
 #include <condition_variable>

@@ -366,7 +366,7 @@ class Certifier {
  private:
   Witness run_checks(MapCertificate& out);
   Witness check_cell_structure();
-  Witness check_places();
+  Witness check_places(bool cell_nodes_in_range);
   Witness locate_vertices(MeshTables& m, bool on_a);
   Witness check_nodes_used() const;
   void select_work();
@@ -385,6 +385,9 @@ class Certifier {
   MeshTables &a_, &b_;
   int threads_;
   PassTeam* team_ = nullptr;  // the passes' threads, for the length of run_checks
+  // Set when run_checks returns: a partition check still running beside it (its
+  // result no longer needed after an earlier failure) stops at its next stage.
+  std::atomic<bool> abandoned_{false};
   const std::vector<std::uint32_t>& faces_a_;
   std::vector<std::uint8_t> cell_on_;  // cells to check (all unless local)
   // Per cell node (as cell_nodes): side_code of the edge to the next node in the
@@ -412,7 +415,9 @@ Witness Certifier::check_cell_structure() {
   return {};
 }
 
-Witness Certifier::check_places() {
+// `cell_nodes_in_range`: every cell names existing nodes (known beforehand), so only
+// the nodes' places need reading.
+Witness Certifier::check_places(bool cell_nodes_in_range) {
   const std::size_t nn = map_.nodes.size();
   const Parts parts{nn, 4096};
   std::vector<Witness> found(parts.count());
@@ -430,7 +435,7 @@ Witness Certifier::check_places() {
     return false;
   });
   if (Witness w = first_of(found); w.set) return w;
-  for (std::size_t i = 0; i < map_.cell_nodes.size(); ++i) {
+  for (std::size_t i = 0; i < map_.cell_nodes.size() && !cell_nodes_in_range; ++i) {
     if (map_.cell_nodes[i] >= nn) {
       const auto c = std::upper_bound(map_.cell_offsets.begin(), map_.cell_offsets.end(), std::uint32_t(i)) -
                      map_.cell_offsets.begin() - 1;
@@ -818,12 +823,17 @@ Witness Certifier::run_checks(MapCertificate& out) {
   Witness partition;
   MapCertificate partition_counts;
   const std::size_t nn = map_.nodes.size();
-  const bool side = map_.has_partition && std::all_of(map_.cell_nodes.begin(), map_.cell_nodes.end(),
-                                                      [nn](std::uint32_t n) { return n < nn; });
+  const bool in_range =
+      std::all_of(map_.cell_nodes.begin(), map_.cell_nodes.end(), [nn](std::uint32_t n) { return n < nn; });
+  const bool side = map_.has_partition && in_range;
   PassTeam team(threads_, map_.cell_count(), side ? std::function<void()>([&] { partition = check_partition(partition_counts); })
                                                   : std::function<void()>());
   team_ = &team;
-  if (Witness w = check_places(); w.set) return w;
+  struct Leave {  // destroyed before the team, which then waits for its helpers
+    Certifier& certifier;
+    ~Leave() { certifier.abandoned_ = true, certifier.team_ = nullptr; }
+  } leave{*this};
+  if (Witness w = check_places(in_range); w.set) return w;
   {
     // Each mesh's vertices located, and every node used by a cell; in this order.
     Witness found[3];
@@ -928,6 +938,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
   if (part.cell_patch.size() != nc) return bad("the patch list does not name every cell");
   // Every cell edge once per cell: (key, cell * 2 + way), sorted.
   const CellEdges edges = sorted_cell_edges(map_);
+  if (abandoned_) return {};
   const auto is_cell_edge = [&](std::uint32_t u, std::uint32_t v) {
     const auto [first, last] = edge_group(edges, edge_key(u, v));
     return first != last;
@@ -964,6 +975,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
   std::sort(path_edges.begin(), path_edges.end());
   for (std::size_t i = 1; i < path_edges.size(); ++i)
     if (path_edges[i] == path_edges[i - 1]) return bad("two paths share a cell edge");
+  if (abandoned_) return {};
   // Patches: union cells across non-path edges; those must not change patch.
   std::vector<std::uint32_t> root(nc);
   for (std::size_t c = 0; c < nc; ++c) root[c] = std::uint32_t(c);
@@ -995,6 +1007,7 @@ Witness Certifier::check_partition(MapCertificate& out) {
     if (r0 < r1) root[r1] = r0;
     else root[r0] = r1;
   }
+  if (abandoned_) return {};
   std::vector<std::uint32_t> patch_root(part.patches, none);
   std::vector<long long> euler(part.patches, 0);
   for (std::size_t c = 0; c < nc; ++c) {

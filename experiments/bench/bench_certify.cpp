@@ -10,6 +10,7 @@
 // Usage: ism_bench_certify [--shared DIR] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -95,17 +96,19 @@ int main(int argc, char** argv) {
   // Per map: cells per second on one thread against issue 12's 5 million, and the
   // two-thread speed-up against its 1.8, both from this run.
   std::cout << "\nCertification rates (issue 12's targets: >= 5 M cells/s on one thread, >= 1.8x on two):\n";
-  std::vector<std::pair<std::string, std::size_t>> maps;
-  for (const std::string& file : meshes) maps.emplace_back("certify_identity/" + file, identity_of(file).cell_count());
-  maps.emplace_back("certify_overlay/grid60_x_grid83", overlay_of(60, 83).cell_count());
-  maps.emplace_back("certify_tile_map/bob_donut_kanai", bob_donut_tile_map().cell_count());
+  // The maps' cell counts are read only for benchmarks that ran (a filter may have
+  // skipped the others, whose maps were then never built).
+  std::vector<std::pair<std::string, std::function<std::size_t()>>> maps;
+  for (const std::string& file : meshes)
+    maps.emplace_back("certify_identity/" + file, [file] { return identity_of(file).cell_count(); });
+  maps.emplace_back("certify_overlay/grid60_x_grid83", [] { return overlay_of(60, 83).cell_count(); });
+  maps.emplace_back("certify_tile_map/bob_donut_kanai", [] { return bob_donut_tile_map().cell_count(); });
   for (const auto& [name, cells] : maps) {
     const auto one = reporter.time_of(name + "/threads:1"), two = reporter.time_of(name + "/threads:2");
     if (!one) continue;
-    std::cout << "  " << name << ":";
     // Times are in the benchmarks' unit, milliseconds.
-    if (one) std::cout << " " << double(cells) / *one / 1e3 << " M cells/s on one thread;";
-    if (one && two) std::cout << " " << *one / *two << "x on two";
+    std::cout << "  " << name << ": " << double(cells()) / *one / 1e3 << " M cells/s on one thread;";
+    if (two) std::cout << " " << *one / *two << "x on two";
     std::cout << "\n";
   }
   benchmark::Shutdown();

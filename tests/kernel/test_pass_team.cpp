@@ -22,7 +22,15 @@ namespace {
 constexpr std::size_t much_work = std::size_t(1) << 20;
 }
 
+// Raises the process's thread limit for one test (3 threads on a 2-core machine: a
+// helper in the side job while another runs the passes), and restores it.
+struct ThreadLimitFor {
+  explicit ThreadLimitFor(int threads) { set_thread_limit(threads); }
+  ~ThreadLimitFor() { set_thread_limit(0); }
+};
+
 TEST_CASE("a team runs every part of every pass once and the side job once", "[kernel][pass_team]") {
+  const ThreadLimitFor limit(3);
   for (const int threads : {1, 2, 3}) {
     for (const std::size_t work : {std::size_t(10), much_work}) {
       std::atomic<int> side_runs{0};
@@ -31,19 +39,20 @@ TEST_CASE("a team runs every part of every pass once and the side job once", "[k
         std::this_thread::sleep_for(std::chrono::milliseconds(5));  // still busy as the first pass starts
         ++side_runs;
       });
+      std::atomic<bool> bounds_ok{true};  // Catch2's assertions are for the caller's thread only
       for (int pass = 0; pass < 3; ++pass) {
         team.run(Parts{runs.size(), 7}, [&](std::size_t begin, std::size_t end, std::size_t part) {
-          CHECK(begin == 7 * part);
-          CHECK(end == std::min(runs.size(), begin + 7));
+          if (begin != 7 * part || end != std::min(runs.size(), begin + 7)) bounds_ok = false;
           for (std::size_t i = begin; i < end; ++i) ++runs[i];
           return false;
         });
         for (const std::atomic<int>& r : runs) CHECK(r.load() == pass + 1);
       }
+      CHECK(bounds_ok);
       team.finish();
       CHECK(side_runs == 1);
       if (work == 10) CHECK(team.helpers() == 0);
-      else CHECK(team.helpers() == std::min(threads, thread_limit()) - 1);
+      else CHECK(team.helpers() == threads - 1);
     }
   }
 }
@@ -113,6 +122,21 @@ TEST_CASE("a team carries exceptions from parts and from the side job to the cal
       });
       CHECK(parts == 50);
       CHECK_THROWS_WITH(team.finish(), "side");
+    }
+    {
+      // As one part after another: the lowest part that throws or decides ends the pass.
+      PassTeam team(threads, much_work);
+      CHECK_THROWS_WITH(team.run(Parts{50, 1},
+                                 [](std::size_t, std::size_t, std::size_t part) -> bool {
+                                   if (part == 10) throw std::runtime_error("ten");
+                                   if (part == 20) throw std::runtime_error("twenty");
+                                   return false;
+                                 }),
+                        "ten");
+      CHECK_NOTHROW(team.run(Parts{50, 1}, [](std::size_t, std::size_t, std::size_t part) -> bool {
+        if (part == 20) throw std::runtime_error("after the deciding part");
+        return part == 10;
+      }));
     }
     // Destroyed without finish(): the side job's exception is dropped, not terminate().
     PassTeam team(threads, much_work, [] { throw std::runtime_error("dropped"); });

@@ -16,6 +16,7 @@
 #include "algorithms/pipeline/map_pipeline.h"
 #include "kernel/io/read_mesh.h"
 #include "kernel/mesh_hash.h"
+#include "kernel/thread_limit.h"
 #include "tests/brute_force_overlay.h"
 #include "tests/test_paths.h"
 #include "validation/map_certificate.h"
@@ -559,6 +560,12 @@ TEST_CASE("two and three threads check the partition beside the other checks and
           .map;
   REQUIRE(map.has_partition);
   REQUIRE(map.cell_count() > 16384);
+  // Three threads even on two cores: one helper in the partition's check while the
+  // other runs the passes from the start.
+  struct ThreeThreads {
+    ThreeThreads() { ism::set_thread_limit(3); }
+    ~ThreeThreads() { ism::set_thread_limit(0); }
+  } three_threads;
   const auto both_agree = [](const InterSurfaceMap& m) {
     ism::MapCertifyOptions options;
     options.threads = 1;
