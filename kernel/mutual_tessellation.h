@@ -38,9 +38,23 @@ struct TessellationNode {
   bool is_crossing() const { return on_a.kind == MeshPlace::Kind::edge && on_b.kind == MeshPlace::Kind::edge; }
 };
 
+// A cell: its nodes are MutualTessellation::cell_nodes[first_node, first_node +
+// node_count), counterclockwise in the domain (read them with nodes_of). Kept in one
+// flat array for all cells: a vector per cell was an allocation and a free for each of
+// an overlay's hundreds of thousands of cells, a tenth of its time.
 struct TessellationCell {
-  std::vector<std::uint32_t> nodes;  // counterclockwise in the domain
+  std::uint32_t first_node = 0, node_count = 0;
   std::uint32_t face_a = 0, face_b = 0;
+};
+
+// A cell's nodes, as a range over MutualTessellation::cell_nodes.
+struct CellNodes {
+  const std::uint32_t* first = nullptr;
+  const std::uint32_t* last = nullptr;
+  const std::uint32_t* begin() const { return first; }
+  const std::uint32_t* end() const { return last; }
+  std::size_t size() const { return static_cast<std::size_t>(last - first); }
+  std::uint32_t operator[](std::size_t k) const { return first[k]; }
 };
 
 struct MutualTessellation {
@@ -54,6 +68,12 @@ struct MutualTessellation {
   std::size_t crossings = 0;  // nodes that are proper edge-edge crossings
   std::size_t edges = 0;      // edges of the refinement (overlapping A- and B-pieces counted once)
   std::vector<TessellationCell> cells;
+  std::vector<std::uint32_t> cell_nodes;  // every cell's nodes, cell after cell
+
+  CellNodes nodes_of(const TessellationCell& cell) const {
+    const std::uint32_t* first = cell_nodes.data() + cell.first_node;
+    return {first, first + cell.node_count};
+  }
 };
 
 // The exact position of a node in the common domain (planar overlays).

@@ -257,7 +257,7 @@ std::vector<std::uint32_t> add_overlay(MapBuilder& builder, const MutualTessella
   std::vector<std::uint32_t> cell;
   for (const TessellationCell& c : m.cells) {
     cell.clear();
-    for (std::uint32_t node : c.nodes) cell.push_back(index[node]);
+    for (std::uint32_t node : m.nodes_of(c)) cell.push_back(index[node]);
     builder.add_cell(refine_a.face_original.at(c.face_a), refine_b.face_original.at(c.face_b), cell, tag);
   }
   return index;
@@ -268,7 +268,7 @@ InterSurfaceMap map_from_overlay(const MutualTessellation& m, OverlayDomain doma
                                  std::vector<std::uint32_t>* node_of) {
   MapBuilder builder(mesh_points(mesh_a), mesh_triangles(mesh_a), mesh_points(mesh_b), mesh_triangles(mesh_b));
   std::size_t corners = 0;
-  for (const TessellationCell& c : m.cells) corners += c.nodes.size();
+  for (const TessellationCell& c : m.cells) corners += c.node_count;
   builder.reserve(m.nodes.size(), m.cells.size(), corners);
   std::vector<std::uint32_t> index =
       add_overlay(builder, m, domain, mesh_a, identity_refinement(mesh_a), mesh_b, identity_refinement(mesh_b));

@@ -426,9 +426,10 @@ class Builder {
     run_both(n, [&] { order_nodes(0, n / 2); }, [&] { order_nodes(n / 2, n); });
     const auto head = [&](std::uint32_t hp) { return hp % 2 == 0 ? pieces_[hp / 2].to : pieces_[hp / 2].from; };
     std::vector<bool> used(2 * pieces_.size(), false);
-    // Euler: about E - V + 1 cells. Each cell's nodes are gathered in one scratch
-    // buffer and copied once (growing every cell's own vector was a tenth of the time).
+    // Euler: about E - V + 1 cells, whose node lists hold each half-piece's tail once
+    // (less the outer face's).
     if (pieces_.size() > n) out_.cells.reserve(pieces_.size() - n + 2);
+    out_.cell_nodes.reserve(2 * pieces_.size());
     std::vector<std::uint32_t> nodes;
     for (std::uint32_t start = 0; start < 2 * pieces_.size(); ++start) {
       if (used[start]) continue;
@@ -456,10 +457,12 @@ class Builder {
       } while (hp != start);
       if (outside || face[0] == none || face[1] == none) continue;  // the outer face
       TessellationCell cell;
-      cell.nodes.assign(nodes.begin(), nodes.end());
+      cell.first_node = static_cast<std::uint32_t>(out_.cell_nodes.size());
+      cell.node_count = static_cast<std::uint32_t>(nodes.size());
       cell.face_a = face[0];
       cell.face_b = face[1];
-      out_.cells.push_back(std::move(cell));
+      out_.cell_nodes.insert(out_.cell_nodes.end(), nodes.begin(), nodes.end());
+      out_.cells.push_back(cell);
     }
   }
 

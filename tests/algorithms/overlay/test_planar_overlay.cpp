@@ -146,9 +146,10 @@ std::size_t last_crossings = 0;
 // Twice the exact signed area of a cell, from its nodes' exact positions.
 Number twice_area(const ism::MutualTessellation& m, const ism::TessellationCell& cell) {
   Number twice = 0;
-  for (std::size_t k = 0; k < cell.nodes.size(); ++k) {
-    const auto [pu, pv] = ism::exact_position(m, m.nodes[cell.nodes[k]]);
-    const auto [qu, qv] = ism::exact_position(m, m.nodes[cell.nodes[(k + 1) % cell.nodes.size()]]);
+  const ism::CellNodes nodes = m.nodes_of(cell);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const auto [pu, pv] = ism::exact_position(m, m.nodes[nodes[k]]);
+    const auto [qu, qv] = ism::exact_position(m, m.nodes[nodes[(k + 1) % nodes.size()]]);
     twice += pu * qv - pv * qu;
   }
   return twice;
@@ -160,7 +161,7 @@ Counts check_overlay(const Triangulation& a, const Triangulation& b) {
   Number total = 0;
   for (const ism::TessellationCell& cell : m.cells) {
     const Number twice = twice_area(m, cell);
-    for (std::uint32_t n : cell.nodes) {
+    for (std::uint32_t n : m.nodes_of(cell)) {
       // Every cell corner lies in the cell's face of A and its face of B, exactly.
       const auto [u, v] = ism::exact_position(m, m.nodes[n]);
       CHECK(inside_closed_triangle(a, cell.face_a, u, v));

@@ -95,13 +95,14 @@ void check_sphere_overlay(const SphereMapped& a, const SphereMapped& b) {
     return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
   };
   for (const ism::TessellationCell& cell : m.cells) {
-    CHECK(cell.nodes.size() >= 3);
-    const std::size_t n = cell.nodes.size();
+    CHECK(cell.node_count >= 3);
+    const ism::CellNodes nodes = m.nodes_of(cell);
+    const std::size_t n = nodes.size();
     for (std::size_t k = 0; k < n; ++k) {
-      CHECK(det(ism::exact_direction(m, m.nodes[cell.nodes[k]]), ism::exact_direction(m, m.nodes[cell.nodes[(k + 1) % n]]),
-                ism::exact_direction(m, m.nodes[cell.nodes[(k + 2) % n]])) >= 0);
+      CHECK(det(ism::exact_direction(m, m.nodes[nodes[k]]), ism::exact_direction(m, m.nodes[nodes[(k + 1) % n]]),
+                ism::exact_direction(m, m.nodes[nodes[(k + 2) % n]])) >= 0);
     }
-    for (std::uint32_t n : cell.nodes) {
+    for (std::uint32_t n : nodes) {
       const ism::TessellationNode& node = m.nodes[n];
       const ism::MeshPlace* vertex = node.on_a.kind == ism::MeshPlace::Kind::vertex ? &node.on_a
                                      : node.on_b.kind == ism::MeshPlace::Kind::vertex ? &node.on_b : nullptr;
