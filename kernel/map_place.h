@@ -48,8 +48,8 @@ WeightedCorners weighted_corners(const MapPlace& place, const std::vector<Triang
 // `corners`, in the file's order), zero on corners that carry none, into `out`; false
 // (and `out` zero) when the place does not lie on that closed face.
 // Inline and written straight into `out`: the certificate calls it for every node of
-// every cell, twice per mesh (through a returned optional it cost a fifth more, in
-// stalls on the copied temporaries).
+// every cell, twice per mesh, and the copies through a returned optional showed as
+// stalls in its profile (the whole certificate about 2 % faster without them).
 inline bool weights_in_face(const MapPlace& place, const Triangle& corners, std::uint32_t face,
                             std::array<double, 3>& out) {
   out = {0.0, 0.0, 0.0};

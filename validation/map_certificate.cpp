@@ -5,18 +5,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <thread>
 
 #include "kernel/mesh_hash.h"
 #include "kernel/predicates.h"
 #include "kernel/pass_team.h"
 #include "kernel/run_jobs.h"
-#include "kernel/thread_limit.h"
 
 namespace ism {
 
@@ -378,6 +374,8 @@ class Certifier {
   Witness check_boundaries();
   Witness check_partition(MapCertificate& out);
   Witness check_triangular_patches(const CellEdges& edges, const std::vector<std::uint8_t>& on_path) const;
+  // Independent checks run as the parts of one team pass; their witnesses, in order.
+  std::vector<Witness> each(const std::vector<std::function<Witness()>>& checks);
 
   const MapPlace& place(std::uint32_t node, bool on_a) const { return on_a ? map_.nodes[node].on_a : map_.nodes[node].on_b; }
 
@@ -790,26 +788,31 @@ Witness Certifier::run(MapCertificate& out) {
   return w;
 }
 
+std::vector<Witness> Certifier::each(const std::vector<std::function<Witness()>>& checks) {
+  std::vector<Witness> found(checks.size());
+  team_->run(Parts{checks.size(), 1}, [&](std::size_t, std::size_t, std::size_t part) {
+    found[part] = checks[part]();
+    return false;
+  });
+  return found;
+}
+
 // Cells, face tilings, edges and boundaries, in this order (the first failure).
 Witness Certifier::check_geometry() {
   select_work();
   if (Witness w = check_cells(); w.set) return w;
-  team_->run(Parts{2, 1}, [&](std::size_t, std::size_t, std::size_t part) {
-    if (part == 0) group_cells(a_, map_.cell_face_a);
-    else group_cells(b_, map_.cell_face_b);
-    return false;
-  });
+  each({[&] {
+          group_cells(a_, map_.cell_face_a);
+          return Witness{};
+        },
+        [&] {
+          group_cells(b_, map_.cell_face_b);
+          return Witness{};
+        }});
   if (Witness w = tile_faces(a_, true); w.set) return w;
   if (Witness w = tile_faces(b_, false); w.set) return w;
-  // Edges of A, of B, boundaries: independent, their witnesses read in this order.
-  Witness found[3];
-  team_->run(Parts{3, 1}, [&](std::size_t, std::size_t, std::size_t part) {
-    found[part] = part == 0 ? check_edges(a_) : part == 1 ? check_edges(b_) : check_boundaries();
-    return false;
-  });
-  for (Witness& w : found)
-    if (w.set) return std::move(w);
-  return {};
+  std::vector<Witness> found = each({[&] { return check_edges(a_); }, [&] { return check_edges(b_); }, [&] { return check_boundaries(); }});
+  return first_of(found);
 }
 
 Witness Certifier::run_checks(MapCertificate& out) {
@@ -831,16 +834,17 @@ Witness Certifier::run_checks(MapCertificate& out) {
   team_ = &team;
   struct Leave {  // destroyed before the team, which then waits for its helpers
     Certifier& certifier;
-    ~Leave() { certifier.abandoned_ = true, certifier.team_ = nullptr; }
+    ~Leave() {
+      certifier.abandoned_ = true;
+      certifier.team_ = nullptr;
+    }
   } leave{*this};
   if (Witness w = check_places(in_range); w.set) return w;
   {
     // Each mesh's vertices located, and every node used by a cell; in this order.
-    Witness found[3];
-    team.run(Parts{3, 1}, [&](std::size_t, std::size_t, std::size_t part) {
-      found[part] = part < 2 ? locate_vertices(part == 0 ? a_ : b_, part == 0) : check_nodes_used();
-      return false;
-    });
+    std::vector<Witness> found =
+        each({[&] { return locate_vertices(a_, true); }, [&] { return locate_vertices(b_, false); },
+              [&] { return check_nodes_used(); }});
     if (found[0].set) return std::move(found[0]);
     if (found[1].set) return std::move(found[1]);
     out.vertices_located = a_.points->size() + b_.points->size();
@@ -1031,8 +1035,8 @@ Witness Certifier::check_partition(MapCertificate& out) {
   // Nodes: once for every distinct patch among the cells at the node. A node touches
   // few patches (one inside a patch, two on a path, more at a feature), so the first
   // two are kept per node and any further ones listed and deduplicated at the end: one
-  // pass over the cells' corners (a node -> cells table built for this was a quarter
-  // of the partition's check).
+  // pass over the cells' corners, without the node -> cells table (2 MB on bob / donut)
+  // this step built before.
   {
     std::vector<std::array<std::uint32_t, 2>> seen(nn, {none, none});
     std::vector<std::pair<std::uint32_t, std::uint32_t>> more;  // (node, patch)
