@@ -185,9 +185,9 @@ void add_map_command(CLI::App& app, Action& run) {
                   "keeps the one with the clearly lower stretch bound, kanai uses a")
       ->capture_default_str()->check(CLI::IsMember({"auto", "a", "longer"}));
   cmd->add_flag("--cross-paths", args->cross_paths,
-                "ism: at every level, path vertices may cross their path into the patch beside it (the path moves "
-                "across one face), kept where the stretch falls; the map's partition is then the moved one, "
-                "certified again");
+                "ism: at every coarse level (not at full resolution), paths move across one face at a time (a path "
+                "vertex lifted off its path, or a path edge pushed over the face beside it), kept where the stretch "
+                "falls; the map's partition is then the moved one, certified again. Needs --path-vertices slide");
   cmd->add_option("--relax", args->relax,
                   "ism: passes of vertex moves on the finished map that may cross the partition's paths, each "
                   "move certified (0: the paths stay)")
