@@ -27,15 +27,15 @@ struct Embedded {
 };
 
 MeshElement trace_between(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                          const MeshElement& start, TraceBuffers& out) {
-  return trace_segment(m, uv, p, q, start, out);
+                          const MeshElement& start, TraceBuffers& out, const std::optional<MeshElement>& end) {
+  return trace_segment(m, uv, p, q, start, out, end);
 }
 MeshElement trace_between(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
-                          const MeshElement& start, TraceBuffers& out) {
-  return trace_arc(m, xyz, p, q, start, out);
+                          const MeshElement& start, TraceBuffers& out, const std::optional<MeshElement>& end) {
+  return trace_arc(m, xyz, p, q, start, out, end);
 }
 MeshElement locate_scan(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) {
-  return locate_by_scan(m, uv, p);
+  return locate_by_walk(m, uv, p);
 }
 MeshElement locate_scan(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p) {
   return locate_on_sphere_by_scan(m, xyz, p);
@@ -80,13 +80,22 @@ Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
         const Vertex_index w = m.target(h);
         traces.edges.push_back({h, static_cast<std::uint32_t>(traces.buffers.stations.size()),
                                 static_cast<std::uint32_t>(traces.buffers.pieces.size())});
-        const MeshElement end = trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()],
-                                              traces.place_in_other[u.idx()], traces.buffers);
-        if (!known[w.idx()]) {
-          traces.place_in_other[w.idx()] = end;
-          known[w.idx()] = true;
-          queue.push(w);
+        const MeshElement& start = traces.place_in_other[u.idx()];
+        if (known[w.idx()]) {
+          const MeshElement& end = traces.place_in_other[w.idx()];
+          if (start.kind == MeshElement::Kind::face && end == start) {
+            // Both ends strictly inside one face, which is convex: the edge is one piece
+            // inside it, crossing nothing (what the trace would find, without its tests).
+            traces.buffers.pieces.push_back(start);
+          } else {  // the walk stops on reaching a known face without testing the end
+            trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()], start, traces.buffers, end);
+          }
+          continue;
         }
+        traces.place_in_other[w.idx()] = trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()],
+                                                       start, traces.buffers, std::nullopt);
+        known[w.idx()] = true;
+        queue.push(w);
       }
     }
   }
@@ -96,14 +105,20 @@ Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
 }
 
 // One edge of the refinement, from -> to, with what it lies on in each mesh: along a
-// halfedge pointing from -> to, or inside a face. Its direction is that of its
-// carrier: the original edge whose trace made it (which runs from -> to).
+// halfedge pointing from -> to, or inside a face (the face's index with inside_bit).
+// Its carrier is the original edge whose trace made it, which runs from -> to, on A
+// unless the piece lies inside a face of A; that halfedge is what it lies on there.
+// Sixteen bytes: the cells' walk and the nodes' ordering read nothing else, and are
+// bound by memory.
+constexpr std::uint32_t inside_bit = 0x80000000u;
+
 struct Piece {
   std::uint32_t from = 0, to = 0;
-  std::array<std::uint32_t, 2> along{none, none};
-  std::array<std::uint32_t, 2> inside{none, none};
-  Side carrier_side = 0;
-  std::uint32_t carrier = 0;
+  std::array<std::uint32_t, 2> on{none, none};
+
+  bool inside(Side s) const { return on[s] != none && (on[s] & inside_bit) != 0; }
+  Side carrier_side() const { return inside(0) ? 1 : 0; }
+  std::uint32_t carrier() const { return on[carrier_side()]; }  // a halfedge of that side
 };
 
 std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
@@ -115,6 +130,9 @@ class Builder {
   Builder(const Embedded<Point>& a, const Embedded<Point>& b) : e_{&a, &b} {}
 
   MutualTessellation build() {
+    for (Side s : {0, 1}) {
+      if (mesh(s).number_of_halfedges() >= inside_bit - 1) throw PreconditionError("overlay: mesh too large (2^31 halfedges)");
+    }
     if constexpr (planar) {
       out_.uv_a = e_[0]->points;
       out_.uv_b = e_[1]->points;
@@ -195,6 +213,7 @@ class Builder {
     for (Vertex_index v : mesh(1).vertices())
       if (out_.node_of_b_vertex[v.idx()] == none)  // else an A vertex lies on it
         out_.node_of_b_vertex[v.idx()] = add_node({MeshPlace{}, vertex_place(1, v.idx())});
+    first_crossing_ = out_.nodes.size();  // every later node is a crossing (crossing_node)
   }
 
   // The places on A of B's vertices (B's traces): a B vertex lies on an A vertex exactly
@@ -218,6 +237,7 @@ class Builder {
     const auto [node, inserted] = crossing_of_.try_emplace(key, static_cast<std::uint32_t>(out_.nodes.size()));
     if (inserted) {
       add_node({place_of(0, {MeshElement::Kind::edge, ha.idx()}), place_of(1, {MeshElement::Kind::edge, hb.idx()})});
+      crossed_b_.push_back(hb.idx());
       ++out_.crossings;
     }
     return node;
@@ -269,58 +289,49 @@ class Builder {
                                        static_cast<std::uint32_t>(pieces_.size()))
                : std::pair<std::uint32_t, bool>{static_cast<std::uint32_t>(pieces_.size()), true};
     if (inserted) {
+      // Every piece along an edge of A was made by A's tracing of that edge: B meets
+      // it again here, so B adds only pieces inside faces of A (and the carrier is
+      // A's halfedge wherever the piece lies along one).
+      if (s == 1 && piece.kind != MeshElement::Kind::face) {
+        throw PreconditionError("overlay_planar: a piece along an edge of A was not traced from A (inconsistent input)");
+      }
       Piece p;
       p.from = from;
       p.to = to;
-      p.carrier_side = s;
-      p.carrier = h.idx();
       pieces_.push_back(p);
     }
     Piece& p = pieces_[index];
     const bool same_way = (p.from == from);
-    p.along[s] = (same_way ? h : mesh(s).opposite(h)).idx();
+    p.on[s] = (same_way ? h : mesh(s).opposite(h)).idx();
     if (piece.kind == MeshElement::Kind::face) {
-      p.inside[other] = piece.index;
+      p.on[other] = piece.index | inside_bit;
     } else {
       const Halfedge_index g(piece.index);
-      p.along[other] = (same_way ? g : mesh(other).opposite(g)).idx();
+      const std::uint32_t along = (same_way ? g : mesh(other).opposite(g)).idx();
+      if (p.on[other] != none && p.on[other] != along) {
+        throw PreconditionError("overlay_planar: a piece lies along two edges of one mesh (inconsistent input)");
+      }
+      p.on[other] = along;
     }
   }
 
   // The direction of a half-piece, as its carrier's original endpoints.
   std::pair<const Point*, const Point*> direction(std::uint32_t half_piece) const {
     const Piece& p = pieces_[half_piece / 2];
-    const Mesh& m = mesh(p.carrier_side);
-    const Halfedge_index h(p.carrier);
-    const Point* a = &uv(p.carrier_side)[m.source(h).idx()];
-    const Point* b = &uv(p.carrier_side)[m.target(h).idx()];
+    const Side s = p.carrier_side();
+    const Mesh& m = mesh(s);
+    const Halfedge_index h(p.carrier());
+    const Point* a = &uv(s)[m.source(h).idx()];
+    const Point* b = &uv(s)[m.target(h).idx()];
     return (half_piece % 2 == 0) ? std::make_pair(a, b) : std::make_pair(b, a);
   }
 
-  // Sorts the half-pieces leaving node v counterclockwise (up to rotation: faces are
-  // traced from the cyclic order only).
+  // Sorts the half-pieces leaving node v counterclockwise by their directions (up to
+  // rotation: faces are traced from the cyclic order only), at the nodes that
+  // place_around leaves to it.
   void sort_around(std::uint32_t v, std::vector<std::uint32_t>::iterator first, std::vector<std::uint32_t>::iterator last,
                    std::vector<int>& quadrants) const {
     const TessellationNode& node = out_.nodes[v];
-    if (node.is_crossing()) {
-      // Counterclockwise from the A-edge's forward end: the B end on its left, its
-      // backward end, the B end on its right. The crossing was made while tracing the
-      // A-edge a0 -> a1, which records the B-halfedge it crosses from its right side to
-      // its left (segment_trace.h, decided there by exact orientations), so that
-      // halfedge's target b1 is the end on the left. (Most nodes of an overlay are
-      // crossings; sorting them by slopes took a seventh of it.) A half-piece runs
-      // its carrier's way when even; A's carrier here is a0 -> a1 itself, B's is the
-      // crossed halfedge or its opposite.
-      const auto rank = [&](std::uint32_t hp) {
-        const Piece& p = pieces_[hp / 2];
-        const bool forward = hp % 2 == 0;
-        if (p.carrier_side == 0) return forward ? 0 : 2;
-        return forward == (p.carrier == node.on_b.index) ? 1 : 3;
-      };
-      std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) { return rank(x) < rank(y); });
-      return;
-    }
-    if (order_by_rotation(node, first, last)) return;
     if constexpr (planar) {
       for (auto it = first; it != last; ++it) {
         const auto d = direction(*it);
@@ -350,38 +361,6 @@ class Builder {
     }
   }
 
-  // A vertex of one mesh strictly inside a face of the other: only its own edges leave
-  // its node, one piece each, and a valid embedding (the precondition: every face
-  // strictly counterclockwise, the domain covered once) keeps them in the mesh's
-  // rotation around the vertex, so that order is the counterclockwise one and no
-  // direction is compared. (Sorting these by slopes took a tenth of an overlay.) False,
-  // leaving the range alone, for every other node.
-  bool order_by_rotation(const TessellationNode& node, std::vector<std::uint32_t>::iterator first,
-                         std::vector<std::uint32_t>::iterator last) const {
-    Side s;
-    if (node.on_a.kind == MeshPlace::Kind::vertex && node.on_b.kind == MeshPlace::Kind::face) s = 0;
-    else if (node.on_b.kind == MeshPlace::Kind::vertex && node.on_a.kind == MeshPlace::Kind::face) s = 1;
-    else return false;
-    const Mesh& m = mesh(s);
-    const std::size_t degree = static_cast<std::size_t>(last - first);
-    std::array<std::uint32_t, 32> order;  // the range's half-pieces in rotation order
-    if (degree > order.size()) return false;  // rare: the slope sort handles any degree
-    std::size_t placed = 0;
-    for_each_outgoing_ccw(m, Vertex_index(s == 0 ? node.on_a.index : node.on_b.index), [&](Halfedge_index h) {
-      const std::uint32_t edge = m.edge(h).idx();
-      for (auto it = first; it != last; ++it) {
-        const Piece& p = pieces_[*it / 2];
-        if (p.carrier_side == s && m.edge(Halfedge_index(p.carrier)).idx() == edge) {
-          order[placed++] = *it;  // each half-piece has one carrier edge: placed <= degree
-          break;
-        }
-      }
-    });
-    if (placed != degree) return false;
-    std::copy(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(placed), first);
-    return true;
-  }
-
   // Whether direction a -> b comes before c -> d counterclockwise, both in the same
   // half-open quadrant: a vertical direction opens its quadrant (pi/2 or 3 pi/2);
   // otherwise angles grow with the slope in every quadrant. Exact (Epick's filtered
@@ -390,6 +369,83 @@ class Builder {
     const bool vertical_ab = a.x() == b.x(), vertical_cd = c.x() == d.x();
     if (vertical_ab || vertical_cd) return vertical_ab && !vertical_cd;
     return CGAL::compare_slope(Kernel::Segment_2(a, b), Kernel::Segment_2(c, d)) == CGAL::SMALLER;
+  }
+
+  // How the half-pieces leaving a node are put in counterclockwise order. Most nodes
+  // need no comparison of directions, and their half-pieces are put in place while the
+  // pieces are read in order (not by sorting each node's range afterwards, whose
+  // reads of the pieces around a node, scattered in memory, took a fifth of an overlay):
+  // - at a crossing, the four are placed counterclockwise from the A-edge's forward
+  //   end: the B end on its left, its backward end, the B end on its right. The
+  //   crossing was made while tracing the A-edge a0 -> a1, which records the
+  //   B-halfedge it crosses from its right side to its left (segment_trace.h, decided
+  //   there by exact orientations), so that halfedge's target b1 is the end on the left;
+  // - at a vertex of one mesh strictly inside a face of the other, only its own edges
+  //   leave, one piece each, and a valid embedding (the precondition: every face
+  //   strictly counterclockwise, the domain covered once) keeps them in the mesh's
+  //   rotation around the vertex, so each takes its halfedge's rank in that rotation;
+  // - the nodes where the meshes meet in a vertex or along an edge are sorted by
+  //   direction (sort_around).
+  enum class Placement : std::uint8_t { by_direction, crossing, rotation_a, rotation_b };
+
+  // Each node's placement; the rotation ranks of the halfedges leaving the vertices
+  // placed by rotation (in rotation_rank_), in two halves at once for large overlays.
+  std::vector<Placement> placements(const std::vector<std::uint32_t>& begin) {
+    const std::size_t n = out_.nodes.size();
+    std::vector<Placement> placement(n, Placement::crossing);
+    for (Side s : {0, 1}) rotation_rank_[s].assign(mesh(s).number_of_halfedges(), 0);
+    const auto place_vertex_nodes = [&](std::size_t first_node, std::size_t last_node) {
+      for (std::size_t v = first_node; v < last_node; ++v) {
+        const TessellationNode& node = out_.nodes[v];
+        Side s;
+        if (node.on_a.kind == MeshPlace::Kind::vertex && node.on_b.kind == MeshPlace::Kind::face) s = 0;
+        else if (node.on_b.kind == MeshPlace::Kind::vertex && node.on_a.kind == MeshPlace::Kind::face) s = 1;
+        else {
+          placement[v] = Placement::by_direction;
+          continue;
+        }
+        placement[v] = s == 0 ? Placement::rotation_a : Placement::rotation_b;
+        const Mesh& m = mesh(s);
+        std::uint32_t rank = 0;
+        for_each_outgoing_ccw(m, Vertex_index(s == 0 ? node.on_a.index : node.on_b.index),
+                              [&](Halfedge_index h) { rotation_rank_[s][h.idx()] = rank++; });
+        // Its own edges, one piece each, and nothing else.
+        if (rank != begin[v + 1] - begin[v]) {
+          throw PreconditionError("overlay: a vertex inside a face of the other mesh is met by another edge (inconsistent input)");
+        }
+      }
+    };
+    run_both(first_crossing_, [&] { place_vertex_nodes(0, first_crossing_ / 2); },
+             [&] { place_vertex_nodes(first_crossing_ / 2, first_crossing_); });
+    return placement;
+  }
+
+  // Puts half-piece hp of piece p, leaving node v, in its slot of v's range of `around`
+  // (see Placement); refuses two in one slot, which only inconsistent input can cause.
+  void place_around(std::uint32_t hp, const Piece& p, std::uint32_t v, const std::vector<Placement>& placement,
+                    const std::vector<std::uint32_t>& begin, std::vector<std::uint32_t>& fill,
+                    std::vector<std::uint32_t>& around) const {
+    const bool forward = hp % 2 == 0;  // leaving its carrier's way
+    std::uint32_t rank = 0;
+    switch (placement[v]) {
+      case Placement::by_direction: around[fill[v]++] = hp; return;
+      case Placement::crossing:
+        if (begin[v + 1] - begin[v] != 4) throw PreconditionError("overlay: a crossing of two edges without four pieces (inconsistent input)");
+        rank = p.carrier_side() == 0 ? (forward ? 0 : 2) : (forward == (p.carrier() == crossed_b_[v - first_crossing_]) ? 1 : 3);
+        break;
+      case Placement::rotation_a:
+      case Placement::rotation_b: {
+        const Side s = placement[v] == Placement::rotation_a ? 0 : 1;
+        if (p.carrier_side() != s) throw PreconditionError("overlay: a vertex inside a face of the other mesh is met by another edge (inconsistent input)");
+        const Halfedge_index c(p.carrier());  // runs from -> to
+        rank = rotation_rank_[s][(forward ? c : mesh(s).opposite(c)).idx()];
+        break;
+      }
+    }
+    if (rank >= begin[v + 1] - begin[v]) throw PreconditionError("overlay: a piece leaves a node it does not start at (inconsistent input)");
+    std::uint32_t& slot = around[begin[v] + rank];
+    if (slot != none) throw PreconditionError("overlay: two pieces leave a node the same way (inconsistent input)");
+    slot = hp;
   }
 
   // Outgoing half-pieces (2 * piece + 0 for from -> to, + 1 for to -> from) of every
@@ -403,10 +459,12 @@ class Builder {
       ++begin[p.to + 1];
     }
     for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
-    std::vector<std::uint32_t> around(begin[n]), fill(begin.begin(), begin.end() - 1);
+    const std::vector<Placement> placement = placements(begin);
+    std::vector<std::uint32_t> around(begin[n], none), fill(begin.begin(), begin.end() - 1);
     for (std::uint32_t i = 0; i < pieces_.size(); ++i) {
-      around[fill[pieces_[i].from]++] = 2 * i;
-      around[fill[pieces_[i].to]++] = 2 * i + 1;
+      const Piece& p = pieces_[i];
+      place_around(2 * i, p, p.from, placement, begin, fill, around);
+      place_around(2 * i + 1, p, p.to, placement, begin, fill, around);
     }
     std::vector<std::uint32_t> position(2 * pieces_.size());
     // Quadrants of the half-pieces leaving the vertex nodes sorted by slopes (written by
@@ -417,23 +475,22 @@ class Builder {
     // entries, so the nodes are ordered in two halves at once for large overlays.
     const auto order_nodes = [&](std::size_t first_node, std::size_t last_node) {
       for (std::size_t v = first_node; v < last_node; ++v) {
-        if (begin[v + 1] > begin[v]) {
+        if (placement[v] == Placement::by_direction && begin[v + 1] > begin[v]) {
           sort_around(static_cast<std::uint32_t>(v), around.begin() + begin[v], around.begin() + begin[v + 1], quadrants);
         }
         for (std::uint32_t k = begin[v]; k < begin[v + 1]; ++k) position[around[k]] = k;
       }
     };
     run_both(n, [&] { order_nodes(0, n / 2); }, [&] { order_nodes(n / 2, n); });
-    const auto head = [&](std::uint32_t hp) { return hp % 2 == 0 ? pieces_[hp / 2].to : pieces_[hp / 2].from; };
     std::vector<bool> used(2 * pieces_.size(), false);
     // Euler: about E - V + 1 cells, whose node lists hold each half-piece's tail once
     // (less the outer face's).
     if (pieces_.size() > n) out_.cells.reserve(pieces_.size() - n + 2);
     out_.cell_nodes.reserve(2 * pieces_.size());
-    std::vector<std::uint32_t> nodes;
+    std::vector<std::uint32_t>& nodes = out_.cell_nodes;  // the walked cell's nodes are appended, and dropped for the outer face
     for (std::uint32_t start = 0; start < 2 * pieces_.size(); ++start) {
       if (used[start]) continue;
-      nodes.clear();
+      const std::size_t first_node = nodes.size();
       std::array<std::uint32_t, 2> face{none, none};
       bool outside = false;
       std::uint32_t hp = start;
@@ -441,27 +498,34 @@ class Builder {
         used[hp] = true;
         const Piece& p = pieces_[hp / 2];
         nodes.push_back(hp % 2 == 0 ? p.from : p.to);
+        // A cell of the covered domain lies in one face of each mesh, and every piece
+        // around it says the same (the precondition); the outer face is outside both.
+        // So each side is read until it is known, which spares most of the meshes'
+        // halfedge reads of a walk that waits on memory.
         for (Side s : {0, 1}) {
-          if (p.inside[s] != none) {
-            face[s] = p.inside[s];
-          } else if (p.along[s] != none) {
-            const Halfedge_index g = (hp % 2 == 0) ? Halfedge_index(p.along[s]) : mesh(s).opposite(Halfedge_index(p.along[s]));
+          if (face[s] != none || outside) continue;
+          if (p.inside(s)) {
+            face[s] = p.on[s] & ~inside_bit;
+          } else if (p.on[s] != none) {
+            const Halfedge_index g = (hp % 2 == 0) ? Halfedge_index(p.on[s]) : mesh(s).opposite(Halfedge_index(p.on[s]));
             if (mesh(s).is_border(g)) outside = true;
             else face[s] = mesh(s).face(g).idx();
           }
         }
-        const std::uint32_t v = head(hp);
+        const std::uint32_t v = hp % 2 == 0 ? p.to : p.from;  // the head
         const std::uint32_t twin = hp ^ 1u;
         const std::uint32_t k = position[twin];
         hp = around[k == begin[v] ? begin[v + 1] - 1 : k - 1];
       } while (hp != start);
-      if (outside || face[0] == none || face[1] == none) continue;  // the outer face
+      if (outside || face[0] == none || face[1] == none) {  // the outer face
+        nodes.resize(first_node);
+        continue;
+      }
       TessellationCell cell;
-      cell.first_node = static_cast<std::uint32_t>(out_.cell_nodes.size());
-      cell.node_count = static_cast<std::uint32_t>(nodes.size());
+      cell.first_node = static_cast<std::uint32_t>(first_node);
+      cell.node_count = static_cast<std::uint32_t>(nodes.size() - first_node);
       cell.face_a = face[0];
       cell.face_b = face[1];
-      out_.cell_nodes.insert(out_.cell_nodes.end(), nodes.begin(), nodes.end());
       out_.cells.push_back(cell);
     }
   }
@@ -469,6 +533,9 @@ class Builder {
   std::array<const Embedded<Point>*, 2> e_;
   MutualTessellation out_;
   std::vector<Piece> pieces_;
+  std::size_t first_crossing_ = 0;        // nodes from here on are crossings
+  std::vector<std::uint32_t> crossed_b_;  // per crossing, the B-halfedge its A-edge crosses from right to left
+  std::array<std::vector<std::uint32_t>, 2> rotation_rank_;  // per halfedge (see placements)
   KeyIndexMap piece_of_;     // node pair (lower first) -> piece
   KeyIndexMap crossing_of_;  // (edge of A, edge of B) -> crossing node
 };

@@ -60,8 +60,11 @@ template <class Geometry>
 class Walker {
  public:
   using Point = typename Geometry::Point;
-  Walker(const Mesh& mesh, const std::vector<Point>& uv, const Point& p, const Point& q, TraceBuffers& out)
-      : mesh_(mesh), uv_(uv), q_(q), geometry_(p, q), out_(out) {}
+  Walker(const Mesh& mesh, const std::vector<Point>& uv, const Point& p, const Point& q, TraceBuffers& out,
+         const std::optional<MeshElement>& end)
+      : mesh_(mesh), uv_(uv), q_(q), geometry_(p, q), out_(out) {
+    if (end && end->kind == MeshElement::Kind::face) end_face_ = end->index;
+  }
 
   MeshElement run(MeshElement place) {
     // Each step strictly advances along the segment or moves from a vertex or edge
@@ -98,6 +101,8 @@ class Walker {
   bool leave_face(MeshElement& place) {
     const Face_index f(place.index);
     add_piece(MeshElement::Kind::face, place.index);
+    if (place.index == end_face_) return end_at(place);  // q is inside: the segment ends here
+    if (entry_ != Halfedge_index()) return leave_entered_face(f, place);
     const Halfedge_index first = mesh_.halfedge(f);
     std::array<Halfedge_index, 3> h{first, mesh_.next(first), mesh_.next(mesh_.next(first))};
     std::array<Orientation, 3> s{};  // side of the source of h[k]
@@ -114,16 +119,40 @@ class Walker {
     }
     for (int k = 0; k < 3; ++k) {
       const int n = (k + 1) % 3;
-      if (s[k] == Orientation::negative && s[n] == Orientation::positive) {  // exit edge h[k]
-        const Orientation q_side = Geometry::orient(at(mesh_.source(h[k])), at(mesh_.target(h[k])), q_);
-        if (q_side == Orientation::positive) return end_at({MeshElement::Kind::face, f.idx()});
-        if (q_side == Orientation::zero) return end_at({MeshElement::Kind::edge, h[k].idx()});
-        add_station(MeshElement::Kind::edge, h[k].idx());
-        place = {MeshElement::Kind::face, face_beyond(h[k]).idx()};
-        return false;
-      }
+      if (s[k] == Orientation::negative && s[n] == Orientation::positive) return leave_through(h[k], f, place);
     }
     throw PreconditionError("trace_segment: no exit from face " + std::to_string(f.idx()) + " (is the embedding valid?)");
+  }
+
+  // The face was entered across the interior of entry_, which runs from the segment's
+  // left side (its source) to its right (its target), so only the third corner's side
+  // is unknown: on the line it is where the segment goes; otherwise the exit is the
+  // edge from the right side to the left one (halving the side tests of a walk, most
+  // of whose steps are these).
+  bool leave_entered_face(Face_index f, MeshElement& place) {
+    const Halfedge_index into = mesh_.next(entry_), back = mesh_.next(into);
+    entry_ = Halfedge_index();
+    const Vertex_index w = mesh_.target(into);
+    switch (side(w)) {
+      case Orientation::zero: return reach_vertex(w, {MeshElement::Kind::face, f.idx()}, place);
+      case Orientation::positive: return leave_through(into, f, place);
+      case Orientation::negative: return leave_through(back, f, place);
+    }
+    return false;
+  }
+
+  // Leaves face f through the interior of its halfedge h (from the right side to the
+  // left), unless q comes first: in f, or on h.
+  bool leave_through(Halfedge_index h, Face_index f, MeshElement& place) {
+    if (end_face_ == none_) {  // else q is inside another face: neither in f nor on h
+      const Orientation q_side = Geometry::orient(at(mesh_.source(h)), at(mesh_.target(h)), q_);
+      if (q_side == Orientation::positive) return end_at({MeshElement::Kind::face, f.idx()});
+      if (q_side == Orientation::zero) return end_at({MeshElement::Kind::edge, h.idx()});
+    }
+    add_station(MeshElement::Kind::edge, h.idx());
+    place = {MeshElement::Kind::face, face_beyond(h).idx()};
+    entry_ = mesh_.opposite(h);
+    return false;
   }
 
   // At a vertex on the segment: continue along an edge that points forward, or into
@@ -192,22 +221,25 @@ class Walker {
   Geometry geometry_;
   TraceBuffers& out_;
   MeshElement end_;
+  Halfedge_index entry_;  // the halfedge of the current face the walk came in by, if it did
+  static constexpr std::uint32_t none_ = UINT32_MAX;
+  std::uint32_t end_face_ = none_;  // the face that holds q, when known
 };
 
 }  // namespace
 
 MeshElement trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                          const MeshElement& start, TraceBuffers& out) {
+                          const MeshElement& start, TraceBuffers& out, std::optional<MeshElement> end) {
   if (p == q) throw PreconditionError("trace_segment: the segment has zero length");
-  return Walker<PlanarGeometry>(mesh, uv, p, q, out).run(start);
+  return Walker<PlanarGeometry>(mesh, uv, p, q, out, end).run(start);
 }
 
 MeshElement trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
-                      const MeshElement& start, TraceBuffers& out) {
+                      const MeshElement& start, TraceBuffers& out, std::optional<MeshElement> end) {
   if (CGAL::collinear(Point_3(CGAL::ORIGIN), p, q)) {
     throw PreconditionError("trace_arc: the endpoints are on one line through the centre (no unique minor arc)");
   }
-  return Walker<SphereGeometry>(mesh, xyz, p, q, out).run(start);
+  return Walker<SphereGeometry>(mesh, xyz, p, q, out, end).run(start);
 }
 
 MeshElement locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p) {
@@ -233,6 +265,28 @@ MeshElement locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3
     }
   }
   throw PreconditionError("locate_on_sphere_by_scan: no face holds the point (is the embedding valid?)");
+}
+
+MeshElement locate_by_walk(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {
+  for (Vertex_index v : mesh.vertices()) {
+    if (mesh.is_isolated(v)) continue;
+    if (uv[v.idx()] == p) return {MeshElement::Kind::vertex, v.idx()};
+    TraceBuffers unused;
+    MeshElement place;
+    try {
+      place = Walker<PlanarGeometry>(mesh, uv, uv[v.idx()], p, unused, std::nullopt).run({MeshElement::Kind::vertex, v.idx()});
+    } catch (const PreconditionError&) {
+      break;  // the walk left the domain, which is not convex there: visit every element
+    }
+    // The scan's name for an edge (a place is unique, but an edge has two halfedges):
+    // the edge's first one. Surface_mesh's edge(h) remembers h, so halfedge(edge(h))
+    // would be h again; the edge's index forgets it.
+    if (place.kind == MeshElement::Kind::edge) {
+      place.index = mesh.halfedge(Edge_index(mesh.edge(Halfedge_index(place.index)).idx())).idx();
+    }
+    return place;
+  }
+  return locate_by_scan(mesh, uv, p);
 }
 
 MeshElement locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kernel/kernels.h"
@@ -33,22 +34,30 @@ struct TraceBuffers {
 
 // Traces p -> q through the triangulation (mesh, uv) starting from the place of p,
 // appends its stations (in order along the segment) and its pieces (one more than
-// the stations) to `out`, and returns the place of q.
+// the stations) to `out`, and returns the place of q. When q's place is known and is
+// a face (`end`), the walk stops on entering that face instead of testing q against
+// every edge it leaves by: the same stations and pieces, with fewer predicates.
 // \pre the embedding is valid (every face strictly counterclockwise), p lies in
 //      `start`, p != q; \throw PreconditionError when the segment leaves the domain.
 MeshElement trace_segment(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p, const Point_2& q,
-                          const MeshElement& start, TraceBuffers& out);
+                          const MeshElement& start, TraceBuffers& out, std::optional<MeshElement> end = std::nullopt);
 
 // The place of p found by visiting every element (for seeding walks). \throw
 // PreconditionError when p is outside the triangulation.
 MeshElement locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
+
+// The same place, found by tracing from the first vertex to p, which meets a few
+// hundred faces instead of every element (by the scan where the domain is not convex
+// and the segment leaves it). An edge is named by its edge's first halfedge, as the
+// scan names it.
+MeshElement locate_by_walk(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
 
 // The same walk on the sphere: the minor great arc p -> q through a triangulation of
 // the sphere given by its vertices' rays xyz (faces counterclockwise seen from
 // outside, every face with det > 0). Points are rays: scaling one changes nothing.
 // \pre p and q are not on one ray.
 MeshElement trace_arc(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p, const Point_3& q,
-                      const MeshElement& start, TraceBuffers& out);
+                      const MeshElement& start, TraceBuffers& out, std::optional<MeshElement> end = std::nullopt);
 MeshElement locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3>& xyz, const Point_3& p);
 
 }  // namespace ism

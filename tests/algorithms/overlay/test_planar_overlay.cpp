@@ -13,6 +13,7 @@
 #include "algorithms/morph/interpolation_mesh.h"
 #include "algorithms/overlay/boundary_merge.h"
 #include "algorithms/overlay/overlay.h"
+#include "algorithms/overlay/segment_trace.h"
 #include "algorithms/parameterization/disk_map.h"
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
@@ -263,6 +264,52 @@ TEST_CASE("vertices are located exactly in the other mesh", "[algorithms][overla
   CHECK(in_faces == 2);
 }
 
+TEST_CASE("locating by a walk finds the scan's place, also where the domain is not convex", "[algorithms][overlay]") {
+  // A U: the n x n grid without the squares of its middle columns above the first row
+  // (their inner vertices are left isolated). From vertex 0, the bottom-left corner, a
+  // straight walk to the right arm's top crosses the gap and leaves the domain. Eighths
+  // keep the grid and the edges' midpoints exact.
+  const int n = 8;
+  Triangulation u = grid(n);
+  std::vector<bool> keep(u.mesh.number_of_faces(), true);
+  for (int j = 1; j < n; ++j) {
+    for (int i = 1; i < n - 1; ++i) keep[2 * (j * n + i)] = keep[2 * (j * n + i) + 1] = false;
+  }
+  Mesh mesh;
+  for (ism::Vertex_index v : u.mesh.vertices()) mesh.add_vertex(u.mesh.point(v));
+  for (ism::Face_index f : u.mesh.faces()) {
+    if (!keep[f.idx()]) continue;
+    const auto c = ism::face_corners(f, u.mesh);
+    mesh.add_face(c[0], c[1], c[2]);
+  }
+  std::vector<Point_2> points;  // every vertex, edge midpoint and centroid of the U
+  for (ism::Vertex_index v : mesh.vertices()) {
+    if (!mesh.is_isolated(v)) points.push_back(u.uv[v.idx()]);
+  }
+  for (ism::Edge_index e : mesh.edges()) {
+    const ism::Halfedge_index h = mesh.halfedge(e);
+    points.push_back(CGAL::midpoint(u.uv[mesh.source(h).idx()], u.uv[mesh.target(h).idx()]));
+  }
+  for (ism::Face_index f : mesh.faces()) {
+    const auto c = ism::face_corners(f, mesh);
+    points.push_back(CGAL::centroid(u.uv[c[0].idx()], u.uv[c[1].idx()], u.uv[c[2].idx()]));
+  }
+  std::size_t kinds[3] = {0, 0, 0}, left_domain = 0;
+  for (const Point_2& p : points) {
+    const ism::MeshElement scanned = ism::locate_by_scan(mesh, u.uv, p);
+    const ism::MeshElement walked = ism::locate_by_walk(mesh, u.uv, p);
+    INFO("point " << p << " scanned " << int(scanned.kind) << ":" << scanned.index << " walked " << int(walked.kind) << ":" << walked.index);
+    CHECK(walked == scanned);
+    ++kinds[static_cast<int>(scanned.kind)];
+    if (p.y() > 1.0 / n && p.x() > 1.0 - 1.0 / n) ++left_domain;  // beyond the gap from (0, 0)
+  }
+  CHECK(kinds[0] == mesh.number_of_vertices() - (n - 3) * (n - 1));  // less the isolated ones
+  CHECK(kinds[1] == mesh.number_of_edges());
+  CHECK(kinds[2] == mesh.number_of_faces());
+  CHECK(left_domain > 0);
+  CHECK_THROWS_AS(ism::locate_by_walk(mesh, u.uv, Point_2(0.5, 0.9)), ism::PreconditionError);  // in the gap
+}
+
 TEST_CASE("Tutte maps of shared disk meshes onto the square overlay like CGAL's arrangement",
           "[algorithms][overlay][shared]") {
   const auto square_map = [](const std::string& file) {
@@ -289,6 +336,21 @@ TEST_CASE("embeddings of different domains are refused", "[algorithms][overlay]"
   for (Point_2& p : small.uv) p = Point_2(0.5 * p.x(), 0.5 * p.y());  // [0, 1/2]^2
   const Triangulation big = grid(2);
   CHECK_THROWS_AS(ism::overlay_planar({big.mesh, big.uv}, {small.mesh, small.uv}), ism::PreconditionError);
+}
+
+TEST_CASE("folded embeddings are refused, never crashed on", "[algorithms][overlay][degenerate]") {
+  // The precondition (every face strictly counterclockwise) is the callers' to check;
+  // broken, the overlay reports it (the walks, or the pieces and crossings that no
+  // longer fit together) instead of reading or writing out of bounds. An inner vertex
+  // of a 4-grid is pushed across its neighbours, folding its faces over theirs.
+  const Triangulation b = grid(5, true);
+  for (const Point_2& moved : {Point_2(0.55, 0.45), Point_2(0.9, 0.1), Point_2(0.3, 0.7), Point_2(0.61, 0.2)}) {
+    Triangulation a = grid(4);
+    a.uv[1 * 5 + 1] = moved;  // vertex (1, 1) of the 4-grid, at (0.25, 0.25) when valid
+    INFO("moved to " << moved);
+    CHECK_THROWS_AS(ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv}), ism::PreconditionError);
+    CHECK_THROWS_AS(ism::overlay_planar({b.mesh, b.uv}, {a.mesh, a.uv}), ism::PreconditionError);
+  }
 }
 
 TEST_CASE("the interpolation mesh keeps both meshes' vertices and tiles the domain", "[algorithms][overlay]") {
