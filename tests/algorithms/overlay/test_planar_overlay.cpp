@@ -198,6 +198,28 @@ TEST_CASE("random Delaunay overlays match CGAL's arrangement", "[algorithms][ove
   }
 }
 
+TEST_CASE("lattice Delaunay overlays, full of coincidences, match CGAL's arrangement", "[algorithms][overlay][degenerate]") {
+  // Points snapped to sixteenths: the two meshes share vertices, put vertices on each
+  // other's edges, overlap along edges and cross at lattice points, where floating-point
+  // walks go wrong (and where every shortcut of the exact walk is taken: faces entered
+  // across an edge, ends already located, edges inside one face).
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    INFO("seed " << seed);
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<int> lattice(1, 15);
+    std::array<std::vector<Point_2>, 2> points;
+    for (int m = 0; m < 2; ++m) {
+      points[m] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      for (int k = 1; k < 16; k += 1 + m) {  // A all side points, B every other one
+        const double t = k / 16.0;
+        points[m].insert(points[m].end(), {Point_2(t, 0), Point_2(1, t), Point_2(t, 1), Point_2(0, t)});
+      }
+      for (int k = 0; k < 30 + 10 * m; ++k) points[m].emplace_back(lattice(random) / 16.0, lattice(random) / 16.0);
+    }
+    check_against_cgal(delaunay(points[0]), delaunay(points[1]));
+  }
+}
+
 TEST_CASE("a grid overlaid with itself gives itself back", "[algorithms][overlay][degenerate]") {
   const Triangulation g = grid(5);
   const ism::MutualTessellation m = ism::overlay_planar({g.mesh, g.uv}, {g.mesh, g.uv});
