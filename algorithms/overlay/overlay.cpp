@@ -34,6 +34,9 @@ MeshElement trace_between(const Mesh& m, const std::vector<Point_3>& xyz, const 
                           const MeshElement& start, TraceBuffers& out, const std::optional<MeshElement>& end) {
   return trace_arc(m, xyz, p, q, start, out, end);
 }
+// Whether p -> q has no segment (or arc) to trace; the tracers refuse it.
+bool no_segment(const Point_2& p, const Point_2& q) { return p == q; }
+bool no_segment(const Point_3& p, const Point_3& q) { return CGAL::collinear(Point_3(CGAL::ORIGIN), p, q); }
 MeshElement locate_scan(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) {
   return locate_by_walk(m, uv, p);
 }
@@ -83,9 +86,10 @@ Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
         const MeshElement& start = traces.place_in_other[u.idx()];
         if (known[w.idx()]) {
           const MeshElement& end = traces.place_in_other[w.idx()];
-          if (start.kind == MeshElement::Kind::face && end == start) {
+          if (start.kind == MeshElement::Kind::face && end == start && !no_segment(from.points[u.idx()], from.points[w.idx()])) {
             // Both ends strictly inside one face, which is convex: the edge is one piece
-            // inside it, crossing nothing (what the trace would find, without its tests).
+            // inside it, crossing nothing (what the trace would find, without its tests;
+            // an edge of no length is left to the tracer, which refuses it).
             traces.buffers.pieces.push_back(start);
           } else {  // the walk stops on reaching a known face without testing the end
             trace_between(in.mesh, in.points, from.points[u.idx()], from.points[w.idx()], start, traces.buffers, end);

@@ -49,7 +49,8 @@ MeshElement locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, con
 // The same place, found by tracing from the first vertex to p, which meets a few
 // hundred faces instead of every element (by the scan where the domain is not convex
 // and the segment leaves it). An edge is named by its edge's first halfedge, as the
-// scan names it.
+// scan names it. \pre p is not at an isolated vertex (the scan finds such a vertex,
+// the walk the face around it).
 MeshElement locate_by_walk(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p);
 
 // The same walk on the sphere: the minor great arc p -> q through a triangulation of

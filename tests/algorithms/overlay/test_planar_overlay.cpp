@@ -375,6 +375,49 @@ TEST_CASE("folded embeddings are refused, never crashed on", "[algorithms][overl
   }
 }
 
+TEST_CASE("randomly folded embeddings give a PreconditionError or a tessellation, nothing else", "[algorithms][overlay][degenerate]") {
+  // Inner vertices of a grid moved onto other vertices, onto lattice points of the other
+  // mesh, or anywhere, over grids and Delaunay meshes: every kind of broken
+  // precondition the tracers and the pieces' guards meet. (Built with sanitizers, this
+  // also shows they read and write nothing out of bounds.)
+  std::mt19937 random(777);
+  std::size_t refused = 0, returned = 0;
+  for (int t = 0; t < 400; ++t) {
+    const int n = 3 + t % 6;
+    Triangulation a = grid(n, t % 2 == 1);
+    const Triangulation b = t % 3 == 0 ? delaunay(random_square_points(t, 10 + t % 40, 2)) : grid(2 + (t / 5) % 7, (t / 3) % 2 == 1);
+    std::vector<std::size_t> inner;
+    for (std::size_t v = 0; v < a.uv.size(); ++v) {
+      const Point_2& p = a.uv[v];
+      if (p.x() > 0 && p.x() < 1 && p.y() > 0 && p.y() < 1) inner.push_back(v);
+    }
+    for (int k = 0; k < 1 + t % 3; ++k) {
+      const std::size_t v = inner[random() % inner.size()];
+      switch (random() % 4) {
+        case 0: a.uv[v] = a.uv[inner[random() % inner.size()]]; break;
+        case 1: a.uv[v] = Point_2(double(1 + random() % 7) / 8, double(1 + random() % 7) / 8); break;
+        case 2: a.uv[v] = Point_2(double(1 + random() % 9) / 10, double(1 + random() % 9) / 10); break;
+        default: {
+          std::uniform_real_distribution<double> unit(0.01, 0.99);
+          const double x = unit(random);
+          a.uv[v] = Point_2(x, unit(random));
+        }
+      }
+    }
+    for (const bool a_first : {true, false}) {
+      INFO("case " << t << (a_first ? ", folded mesh as A" : ", folded mesh as B"));
+      try {
+        a_first ? ism::overlay_planar({a.mesh, a.uv}, {b.mesh, b.uv}) : ism::overlay_planar({b.mesh, b.uv}, {a.mesh, a.uv});
+        ++returned;  // a move that left every face counterclockwise, or a fold no guard met
+      } catch (const ism::PreconditionError&) {
+        ++refused;
+      }
+    }
+  }
+  INFO(refused << " refused, " << returned << " returned");
+  CHECK(refused > 400);
+}
+
 TEST_CASE("the interpolation mesh keeps both meshes' vertices and tiles the domain", "[algorithms][overlay]") {
   const Triangulation a = delaunay(random_square_points(7, 60, 2));
   const Triangulation b = delaunay(random_square_points(8, 45, 3));
