@@ -13,6 +13,10 @@ add_library(ism_process_memory STATIC support/process_memory.cpp)
 target_link_libraries(ism_process_memory PRIVATE ism_warnings)
 target_include_directories(ism_process_memory PUBLIC ${PROJECT_SOURCE_DIR})
 
+# The programs' command-line parsing and error reporting (support/command_line.h).
+add_library(ism_command_line STATIC support/command_line.cpp)
+target_link_libraries(ism_command_line PUBLIC ism_kernel CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json ism_warnings)
+
 add_executable(ism
   cli/main.cpp
   cli/certificate_json.cpp
@@ -34,7 +38,7 @@ add_executable(ism
   cli/command_remesh.cpp
   cli/command_geometry_image.cpp
 )
-target_link_libraries(ism PRIVATE ism_pipeline ism_picture CLI11::CLI11 nlohmann_json::nlohmann_json ism_process_memory ism_warnings)
+target_link_libraries(ism PRIVATE ism_pipeline ism_picture CLI11::CLI11 nlohmann_json::nlohmann_json ism_process_memory ism_command_line ism_warnings)
 # `B/ism` for any build folder B.
 set_target_properties(ism PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -71,7 +75,7 @@ add_executable(ism_experiments
 )
 add_dependencies(ism_experiments ism_version_header)
 target_include_directories(ism_experiments PRIVATE ${ISM_GENERATED_DIR})
-target_link_libraries(ism_experiments PRIVATE ism_pipeline ism_stress_lib CLI11::CLI11 nlohmann_json::nlohmann_json ism_process_memory ism_warnings)
+target_link_libraries(ism_experiments PRIVATE ism_pipeline ism_stress_lib CLI11::CLI11 nlohmann_json::nlohmann_json ism_process_memory ism_command_line ism_warnings)
 target_compile_definitions(ism_experiments PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                           ISM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/experiments/plots/plot_results.py")
 set_target_properties(ism_experiments PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -82,7 +86,7 @@ add_executable(ism_stress
   runner/manifest.cpp
   runner/results.cpp
 )
-target_link_libraries(ism_stress PRIVATE ism_pipeline ism_stress_lib CLI11::CLI11 nlohmann_json::nlohmann_json ism_process_memory ism_warnings)
+target_link_libraries(ism_stress PRIVATE ism_pipeline ism_stress_lib CLI11::CLI11 nlohmann_json::nlohmann_json ism_process_memory ism_command_line ism_warnings)
 target_compile_definitions(ism_stress PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}")
 set_target_properties(ism_stress PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -101,7 +105,7 @@ if(ISM_BUILD_BENCHMARKS)
   add_executable(ism_bench_partition bench/bench_partition.cpp)
   foreach(bench ism_bench_param ism_bench_overlay ism_bench_certify ism_bench_ism ism_bench_map_file ism_bench_geodesic
           ism_bench_morph ism_bench_map_build ism_bench_partition)
-    target_link_libraries(${bench} PRIVATE ism_pipeline benchmark::benchmark ism_process_memory ism_warnings)
+    target_link_libraries(${bench} PRIVATE ism_pipeline benchmark::benchmark ism_process_memory ism_command_line ism_warnings)
     target_compile_definitions(${bench} PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()

@@ -1,12 +1,11 @@
 // ism: certified inter-surface maps. The entry point only dispatches subcommands and
 // turns the library's typed errors into one-line messages and exit statuses.
-#include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "experiments/cli/commands.h"
+#include "experiments/support/command_line.h"
 #include "experiments/support/process_memory.h"
-#include "kernel/error.h"
 #include "kernel/io/text_scanner.h"
 
 int main(int argc, char** argv) {
@@ -44,39 +43,6 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "error: " << e.what() << " (see ism --help)\n";
-    return 2;
-  }
-  try {
-    return run();
-  } catch (const ism::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const ism::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "error: " << e.path1().string() << ": " << e.code().message() << "\n";
-    return 2;
-  } catch (const nlohmann::json::exception& e) {
-    std::cerr << "error: cannot write the JSON report: " << e.what() << "\n";
-    return 2;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "error: out of memory\n";
-    return 3;
-  } catch (const std::exception& e) {
-    // A broken internal invariant (logic_error, out_of_range from .at(), ...): one
-    // line and its own status instead of an abort.
-    std::cerr << "error: internal: " << e.what() << "\n";
-    return 4;
-  }
+  if (const std::optional<int> stop = ism::experiments::parse_command_line(app, argc, argv, "ism")) return *stop;
+  return ism::experiments::run_reporting_errors(run);
 }

@@ -27,6 +27,7 @@
 #include "experiments/runner/provenance.h"
 #include "experiments/runner/results.h"
 #include "experiments/runner/truth_error.h"
+#include "experiments/support/command_line.h"
 #include "experiments/support/process_memory.h"
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"
@@ -364,18 +365,9 @@ int main(int argc, char** argv) {
                  "run nothing: build the tables from DIR/NAME/results.json and timings.csv that runs with --only "
                  "wrote for every pair, in manifest order (experiments/workflow/Snakefile)")
       ->excludes(only);
-  try {
-    app.parse(argc, argv);
+  const std::optional<int> stop = ism::experiments::parse_command_line(app, argc, argv, "ism_experiments", [&] {
     if (!o.list && o.out.empty()) throw CLI::RequiredError("--out");
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "error: " << e.what() << " (see ism_experiments --help)\n";
-    return 2;
-  }
-  try {
-    return ism::experiments::run(o);
-  } catch (const ism::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  });
+  if (stop) return *stop;
+  return ism::experiments::run_reporting_errors([&] { return ism::experiments::run(o); });
 }

@@ -21,6 +21,7 @@
 #include "experiments/stress/closest_point_truth.h"
 #include "experiments/stress/feature_choice.h"
 #include "experiments/stress/stress_copies.h"
+#include "experiments/support/command_line.h"
 #include "experiments/support/process_memory.h"
 #include "kernel/error.h"
 #include "kernel/io/read_file.h"
@@ -189,8 +190,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"kanai", "ism"}))
       ->capture_default_str();
   app.add_flag("--json", o.json, "print the copies as one JSON object");
-  try {
-    app.parse(argc, argv);
+  const std::optional<int> stop = ism::experiments::parse_command_line(app, argc, argv, "ism_stress", [&] {
     // Each copy and method once: a repeat would name two manifest pairs alike.
     for (auto* list : {&o.copies, &o.methods}) {
       std::vector<std::string> once;
@@ -198,15 +198,7 @@ int main(int argc, char** argv) {
         if (std::find(once.begin(), once.end(), x) == once.end()) once.push_back(x);
       *list = std::move(once);
     }
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "error: " << e.what() << " (see ism_stress --help)\n";
-    return 2;
-  }
-  try {
-    return ism::experiments::run(o);
-  } catch (const ism::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  });
+  if (stop) return *stop;
+  return ism::experiments::run_reporting_errors([&] { return ism::experiments::run(o); });
 }
