@@ -1,5 +1,6 @@
 #include "algorithms/overlay/segment_trace.h"
 
+#include <algorithm>
 #include <array>
 
 #include "kernel/error.h"
@@ -268,25 +269,25 @@ MeshElement locate_on_sphere_by_scan(const Mesh& mesh, const std::vector<Point_3
 }
 
 MeshElement locate_by_walk(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {
-  for (Vertex_index v : mesh.vertices()) {
-    if (mesh.is_isolated(v)) continue;
-    if (uv[v.idx()] == p) return {MeshElement::Kind::vertex, v.idx()};
-    TraceBuffers unused;
-    MeshElement place;
-    try {
-      place = Walker<PlanarGeometry>(mesh, uv, uv[v.idx()], p, unused, std::nullopt).run({MeshElement::Kind::vertex, v.idx()});
-    } catch (const PreconditionError&) {
-      break;  // the walk left the domain, which is not convex there: visit every element
-    }
-    // The scan's name for an edge (a place is unique, but an edge has two halfedges):
-    // the edge's first one. Surface_mesh's edge(h) remembers h, so halfedge(edge(h))
-    // would be h again; the edge's index forgets it.
-    if (place.kind == MeshElement::Kind::edge) {
-      place.index = mesh.halfedge(Edge_index(mesh.edge(Halfedge_index(place.index)).idx())).idx();
-    }
-    return place;
+  const auto vertices = mesh.vertices();
+  const auto from = std::find_if(vertices.begin(), vertices.end(), [&](Vertex_index v) { return !mesh.is_isolated(v); });
+  if (from == vertices.end()) return locate_by_scan(mesh, uv, p);  // no face: the scan's error
+  const Vertex_index v = *from;
+  if (uv[v.idx()] == p) return {MeshElement::Kind::vertex, v.idx()};
+  TraceBuffers unused;
+  MeshElement place;
+  try {
+    place = Walker<PlanarGeometry>(mesh, uv, uv[v.idx()], p, unused, std::nullopt).run({MeshElement::Kind::vertex, v.idx()});
+  } catch (const PreconditionError&) {
+    return locate_by_scan(mesh, uv, p);  // the walk left the domain, which is not convex there
   }
-  return locate_by_scan(mesh, uv, p);
+  // The scan's name for an edge (a place is unique, but an edge has two halfedges): the
+  // edge's first one. Surface_mesh's edge(h) remembers h, so halfedge(edge(h)) would be
+  // h again; the edge's index forgets it.
+  if (place.kind == MeshElement::Kind::edge) {
+    place.index = mesh.halfedge(Edge_index(mesh.edge(Halfedge_index(place.index)).idx())).idx();
+  }
+  return place;
 }
 
 MeshElement locate_by_scan(const Mesh& mesh, const std::vector<Point_2>& uv, const Point_2& p) {
