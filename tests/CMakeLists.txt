@@ -26,6 +26,7 @@ add_executable(ism_tests
   algorithms/map/test_tile_map.cpp
   algorithms/map/test_filtered_places.cpp
   algorithms/map/test_map_hashes.cpp
+  algorithms/pipeline/test_path_order_choice.cpp
   validation/test_embedding_certificate.cpp
   algorithms/partition/test_partition.cpp
   algorithms/partition/test_refined_mesh.cpp

@@ -9,6 +9,7 @@
 #include "algorithms/map/tile_map.h"
 #include "algorithms/overlay/overlay.h"
 #include "algorithms/partition/stretch_lower_bound.h"
+#include "algorithms/pipeline/path_order_choice.h"
 #include "kernel/run_both.h"
 #include "kernel/topology.h"
 #include "validation/chart_certificate.h"
@@ -48,13 +49,7 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
   };
   MeshPartition partition;
   if (options.path_order == PathOrder::automatic && options.method == MapMethod::ism) {
-    // Neither order wins everywhere (docs/ism.md: the longer fixes bust 302/314 and
-    // hurts spot / 381 from 21 landmarks), and no map respecting a partition can have
-    // a lower stretch than its bound: both are traced, and the longer's partition is
-    // kept only when its bound's excess over 1 is smaller by a tenth (excesses within a
-    // few per cent of each other, as on 381/391 and plane/bird, did not predict which
-    // final map is better; near 1 the rule still reacts to small differences, as on
-    // bob / donut, 1.038 against 1.043); otherwise, and when it fails, A's.
+    // Both orders are traced and one is kept (path_order_choice.h).
     //
     // Inserted features sit at face centres with no correspondence to guide them, and
     // each costs a fresh round of candidates: the second order may insert at most two
@@ -94,19 +89,29 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
     if (partition.legal() && other.legal() && other.inserted_features > partition.inserted_features + 2)
       other.verdict = MeshPartition::Verdict::illegal;
     if (other.legal()) out.stretch_bound_longer = partition_stretch_lower_bound(other);
-    if (other.legal() &&
-        (!partition.legal() || out.stretch_bound_longer - 1 < 0.9 * (out.stretch_bound_a_length - 1))) {
+    const auto refined_vertices = [](const MeshPartition& p) {
+      return p.legal() ? p.side[0].refined.number_of_vertices() + p.side[1].refined.number_of_vertices() : 0;
+    };
+    out.refined_vertices_a_length = refined_vertices(partition);
+    out.refined_vertices_longer = refined_vertices(other);
+    const PathOrder kept = choose_path_order({partition.legal(), out.stretch_bound_a_length, out.refined_vertices_a_length},
+                                             {other.legal(), out.stretch_bound_longer, out.refined_vertices_longer});
+    if (kept == PathOrder::longer) {
       partition = std::move(other);
       out.path_order = PathOrder::longer;
     }
     report(options, "partition: stretch bound " + std::to_string(out.stretch_bound_a_length) + " by A's lengths, " +
-                        std::to_string(out.stretch_bound_longer) + " by the longer; kept " + to_string(out.path_order));
+                        std::to_string(out.stretch_bound_longer) + " by the longer; refined vertices " +
+                        std::to_string(out.refined_vertices_a_length) + " and " + std::to_string(out.refined_vertices_longer) +
+                        "; kept " + to_string(out.path_order));
   } else {
     out.path_order = options.path_order == PathOrder::longer ? PathOrder::longer : PathOrder::a_length;
     partition = traced(out.path_order, partition_options);
     if (partition.legal()) {
       const double bound = partition_stretch_lower_bound(partition);
       (out.path_order == PathOrder::longer ? out.stretch_bound_longer : out.stretch_bound_a_length) = bound;
+      (out.path_order == PathOrder::longer ? out.refined_vertices_longer : out.refined_vertices_a_length) =
+          partition.side[0].refined.number_of_vertices() + partition.side[1].refined.number_of_vertices();
     }
   }
   if (!partition.legal()) throw MapPipelineError(Stage::partition_legality, 1, partition.failure);

@@ -45,9 +45,8 @@ namespace ism {
 enum class MapMethod { kanai, sphere, ism };
 // The order the partition tries candidate paths in (PartitionOptions::
 // order_by_longer_length): by A's length, by the longer of both scaled lengths, or
-// automatic: for ISM both, keeping the longer's partition when its bound on the stretch
-// is clearly lower (algorithms/partition/stretch_lower_bound.h), else A's; for Kanai
-// A's (its published numbers).
+// automatic: for ISM both, keeping one by their bounds on the stretch and the sizes of
+// their refined meshes (path_order_choice.h); for Kanai A's (its published numbers).
 enum class PathOrder { automatic, a_length, longer };
 // "auto", "a", "longer": the names of the CLI's --path-order and of the map's options.
 std::string to_string(PathOrder order);
@@ -114,6 +113,8 @@ struct MapPipelineResult {
   PathOrder path_order = PathOrder::a_length;
   double stretch_bound_a_length = std::numeric_limits<double>::quiet_NaN();
   double stretch_bound_longer = std::numeric_limits<double>::quiet_NaN();
+  // The vertices of both refined meshes under each order tried (0: not tried or not legal).
+  std::size_t refined_vertices_a_length = 0, refined_vertices_longer = 0;
   std::vector<std::pair<std::string, double>> seconds;  // per stage in order, "certify" last
   // ism: the simplification's collapses per side and the coarse-to-fine statistics
   // (charts cleared).

@@ -139,6 +139,8 @@ int run_map(const MapArgs& args) {
       const auto bound = [](double x) { return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x); };
       j["path_order"] = to_string(build.path_order);
       j["stretch_bound"] = {{"a", bound(build.stretch_bound_a_length)}, {"longer", bound(build.stretch_bound_longer)}};
+      const auto count = [](std::size_t n) { return n == 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(n); };
+      j["refined_vertices"] = {{"a", count(build.refined_vertices_a_length)}, {"longer", count(build.refined_vertices_longer)}};
     }
     j["certified"] = certificate.valid;
     j["certificate"] = certificate_summary(certificate);
@@ -182,7 +184,8 @@ void add_map_command(CLI::App& app, Action& run) {
   cmd->add_option("--path-order", args->path_order,
                   "partition: candidate paths in increasing length on A (a), or in increasing order of the longer "
                   "of their lengths on A and B, each over the root of its area (longer); auto: ism traces both and "
-                  "keeps the one with the clearly lower stretch bound, kanai uses a")
+                  "keeps the one with the clearly lower stretch bound (or, when one refines the meshes into a quarter more "
+                  "vertices, the other), kanai uses a")
       ->capture_default_str()->check(CLI::IsMember({"auto", "a", "longer"}));
   cmd->add_flag("--cross-paths", args->cross_paths,
                 "ism: at every coarse level (not at full resolution), paths move across one face at a time (a path "
