@@ -15,7 +15,9 @@
 // the refined meshes, and where paths wind through a coarse mesh the bound says little
 // (3holes / 3torus: 12,347 against 8,408 refined vertices, bounds 1.59 against 2.01;
 // the longer's map has 550,243 cells at stretch 217 in 24 s, A's 1,569,580 at 176 in
-// 107 s). Every other shared pair's two orders are within 13 % of each other.
+// 107 s). Every other shared pair's two orders are within 13 % of each other. Five
+// pairs of the stress suite change order this way, each to a map with far fewer cells
+// and, on four of them, several times less stretch too (docs/ism.md).
 #pragma once
 
 #include <cstddef>
