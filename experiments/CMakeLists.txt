@@ -105,7 +105,7 @@ if(ISM_BUILD_BENCHMARKS)
   add_executable(ism_bench_partition bench/bench_partition.cpp)
   foreach(bench ism_bench_param ism_bench_overlay ism_bench_certify ism_bench_ism ism_bench_map_file ism_bench_geodesic
           ism_bench_morph ism_bench_map_build ism_bench_partition)
-    target_link_libraries(${bench} PRIVATE ism_pipeline benchmark::benchmark ism_process_memory ism_command_line ism_warnings)
+    target_link_libraries(${bench} PRIVATE ism_pipeline benchmark::benchmark ism_process_memory ism_warnings)
     target_compile_definitions(${bench} PRIVATE ISM_SHARED_DIR="${ISM_SHARED_DIR}" ISM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${bench} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   endforeach()

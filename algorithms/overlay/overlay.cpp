@@ -37,10 +37,10 @@ MeshElement trace_between(const Mesh& m, const std::vector<Point_3>& xyz, const 
 // Whether p -> q has no segment (or arc) to trace; the tracers refuse it.
 bool no_segment(const Point_2& p, const Point_2& q) { return p == q; }
 bool no_segment(const Point_3& p, const Point_3& q) { return CGAL::collinear(Point_3(CGAL::ORIGIN), p, q); }
-MeshElement locate_scan(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) {
+MeshElement locate_seed(const Mesh& m, const std::vector<Point_2>& uv, const Point_2& p) {
   return locate_by_walk(m, uv, p);
 }
-MeshElement locate_scan(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p) {
+MeshElement locate_seed(const Mesh& m, const std::vector<Point_3>& xyz, const Point_3& p) {
   return locate_on_sphere_by_scan(m, xyz, p);
 }
 
@@ -70,7 +70,7 @@ Traces trace_all(const Embedded<Point>& from, const Embedded<Point>& in) {
   std::queue<Vertex_index> queue;
   for (Vertex_index seed : m.vertices()) {
     if (known[seed.idx()]) continue;
-    traces.place_in_other[seed.idx()] = locate_scan(in.mesh, in.points, from.points[seed.idx()]);
+    traces.place_in_other[seed.idx()] = locate_seed(in.mesh, in.points, from.points[seed.idx()]);
     known[seed.idx()] = true;
     queue.push(seed);
     while (!queue.empty()) {

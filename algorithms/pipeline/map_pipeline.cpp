@@ -29,6 +29,11 @@ void report(const MapPipelineOptions& options, const std::string& line) {
 
 using Stage = MapPipelineError::Stage;
 
+// The vertices of both refined meshes of a legal partition (0 otherwise).
+std::size_t refined_vertices(const MeshPartition& p) {
+  return p.legal() ? p.side[0].refined.number_of_vertices() + p.side[1].refined.number_of_vertices() : 0;
+}
+
 MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const MapPipelineOptions& options,
                               MapPipelineResult& out) {
   const auto stage = Clock::now();
@@ -89,9 +94,6 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
     if (partition.legal() && other.legal() && other.inserted_features > partition.inserted_features + 2)
       other.verdict = MeshPartition::Verdict::illegal;
     if (other.legal()) out.stretch_bound_longer = partition_stretch_lower_bound(other);
-    const auto refined_vertices = [](const MeshPartition& p) {
-      return p.legal() ? p.side[0].refined.number_of_vertices() + p.side[1].refined.number_of_vertices() : 0;
-    };
     out.refined_vertices_a_length = refined_vertices(partition);
     out.refined_vertices_longer = refined_vertices(other);
     const PathOrder kept = choose_path_order({partition.legal(), out.stretch_bound_a_length, out.refined_vertices_a_length},
@@ -111,7 +113,7 @@ MeshPartition partition_stage(const Mesh& a, const Mesh& b, const FeaturePairs& 
       const double bound = partition_stretch_lower_bound(partition);
       (out.path_order == PathOrder::longer ? out.stretch_bound_longer : out.stretch_bound_a_length) = bound;
       (out.path_order == PathOrder::longer ? out.refined_vertices_longer : out.refined_vertices_a_length) =
-          partition.side[0].refined.number_of_vertices() + partition.side[1].refined.number_of_vertices();
+          refined_vertices(partition);
     }
   }
   if (!partition.legal()) throw MapPipelineError(Stage::partition_legality, 1, partition.failure);
