@@ -2,6 +2,8 @@
 # Installs ISM's build and test dependencies from Debian's packages (Debian 12).
 # Idempotent: only packages that are missing are installed, and apt is not
 # touched at all when everything is present. Must run as root (or via sudo).
+# With --fuzzing (scripts/test.sh) also clang and its libFuzzer runtime, for the
+# sanitizer-built fuzz targets the test command ends with (scripts/fuzz.sh).
 set -euo pipefail
 
 packages=(
@@ -18,6 +20,12 @@ packages=(
   snakemake                               # experiments/workflow: one job per pair, locally or on a cluster
   python3-matplotlib                      # experiments/plots: the runner's plots of a results table
 )
+if [ "${1:-}" = "--fuzzing" ]; then
+  packages+=(clang libclang-rt-14-dev)   # libFuzzer with AddressSanitizer and UBSan (scripts/fuzz.sh)
+elif [ "$#" -gt 0 ]; then
+  echo "install-deps: unknown argument $1 (the only option is --fuzzing)" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

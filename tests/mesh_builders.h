@@ -50,6 +50,30 @@ inline Mesh grid(int n) {
   return mesh;
 }
 
+// The same grid flat (z = 0, so its points are also its embedding in the square), with
+// row j's quads split along the other diagonal, (i + 1, j) - (i, j + 1), where bit
+// j % 32 of `other_diagonal_rows` is set. The overlay's tests and its fuzz target
+// (experiments/fuzz/fuzz_overlay.cpp) build their triangulations from it.
+inline Mesh flat_grid(int n, std::uint32_t other_diagonal_rows = 0) {
+  Mesh mesh;
+  for (int j = 0; j <= n; ++j) {
+    for (int i = 0; i <= n; ++i) mesh.add_vertex(Point_3(double(i) / n, double(j) / n, 0));
+  }
+  const auto at = [n](int i, int j) { return Vertex_index(static_cast<std::uint32_t>(j * (n + 1) + i)); };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if ((other_diagonal_rows >> (j % 32)) & 1) {
+        mesh.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        mesh.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  }
+  return mesh;
+}
+
 // A torus of revolution: n_around x n_tube vertices at angles (2 pi i / n_around,
 // 2 pi j / n_tube), big radius R, tube radius r, each quad split along a diagonal; faces
 // counterclockwise seen from outside. `twist` rotates ring i of the tube by i * twist

@@ -66,26 +66,9 @@ std::vector<Point_2> random_square_points(unsigned seed, int interior, int per_s
 
 // n x n squares, each split along one diagonal.
 Triangulation grid(int n, bool other_diagonal = false) {
-  std::vector<Point_2> uv;
   Triangulation t;
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) {
-      t.uv.emplace_back(double(i) / n, double(j) / n);
-      t.mesh.add_vertex(ism::Point_3(double(i) / n, double(j) / n, 0));
-    }
-  }
-  const auto at = [n](int i, int j) { return ism::Vertex_index(static_cast<std::uint32_t>(j * (n + 1) + i)); };
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      if (other_diagonal) {
-        t.mesh.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
-        t.mesh.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-      } else {
-        t.mesh.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-        t.mesh.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-      }
-    }
-  }
+  t.mesh = ism::test::flat_grid(n, other_diagonal ? ~0u : 0u);
+  for (ism::Vertex_index v : t.mesh.vertices()) t.uv.emplace_back(t.mesh.point(v).x(), t.mesh.point(v).y());
   return t;
 }
 
