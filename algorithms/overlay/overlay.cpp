@@ -14,6 +14,11 @@
 namespace ism {
 namespace {
 
+// The refusal when a vertex of one mesh inside a face of the other is met by any piece
+// but its own edges' (the placement of its pieces and their slots both detect it).
+constexpr const char* vertex_met_by_other_edge =
+    "overlay: a vertex inside a face of the other mesh is met by another edge (inconsistent input)";
+
 constexpr std::uint32_t none = UINT32_MAX;
 
 // Which mesh: 0 = A, 1 = B.
@@ -415,7 +420,7 @@ class Builder {
                               [&](Halfedge_index h) { rotation_rank_[s][h.idx()] = rank++; });
         // Its own edges, one piece each, and nothing else.
         if (rank != begin[v + 1] - begin[v]) {
-          throw PreconditionError("overlay: a vertex inside a face of the other mesh is met by another edge (inconsistent input)");
+          throw PreconditionError(vertex_met_by_other_edge);
         }
       }
     };
@@ -440,7 +445,7 @@ class Builder {
       case Placement::rotation_a:
       case Placement::rotation_b: {
         const Side s = placement[v] == Placement::rotation_a ? 0 : 1;
-        if (p.carrier_side() != s) throw PreconditionError("overlay: a vertex inside a face of the other mesh is met by another edge (inconsistent input)");
+        if (p.carrier_side() != s) throw PreconditionError(vertex_met_by_other_edge);
         const Halfedge_index c(p.carrier());  // runs from -> to
         rank = rotation_rank_[s][(forward ? c : mesh(s).opposite(c)).idx()];
         break;

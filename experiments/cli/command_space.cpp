@@ -16,6 +16,7 @@
 #include "algorithms/morph/shape_space.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/json_output.h"
 #include "experiments/cli/output_guard.h"
 #include "kernel/error.h"
 #include "kernel/io/map_file.h"
@@ -157,15 +158,7 @@ int run_blend(const BlendArgs& args) {
   header << "ism blend of " << args.manifest << " with weights";
   for (double w : args.weights) header << " " << exact_decimal(w);
   write_obj(args.out, points_of(blend_shapes(set->shapes, args.weights)), set->triangles, {header.str()});
-  if (args.json) {
-    nlohmann::ordered_json j;
-    j["shapes"] = set->names;
-    j["weights"] = args.weights;
-    j["output"] = args.out;
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << "wrote " << args.out << "\n";
-  }
+  report_written(args.json, {{"shapes", set->names}, {"weights", args.weights}}, args.out);
   return 0;
 }
 

@@ -18,6 +18,7 @@
 #include "algorithms/transfer/transfer.h"
 #include "experiments/cli/certificate_json.h"
 #include "experiments/cli/commands.h"
+#include "experiments/cli/json_output.h"
 #include "experiments/cli/output_guard.h"
 #include "experiments/cli/value_rows.h"
 #include "kernel/error.h"
@@ -57,19 +58,14 @@ int run_texture_transfer(const TransferArgs& args, const InterSurfaceMap& map, b
                      {"ism transfer: texture coordinates of " + args.values + " through " + args.map,
                       "the map's merged mesh on mesh " + std::string(from_a ? "b" : "a") +
                           "'s surface; use the source's texture image"});
-  if (args.json) {
-    nlohmann::ordered_json j;
-    j["attribute"] = args.attribute;
-    j["from"] = args.from;
-    j["source_triangles"] = soup.triangles.size();
-    j["target_vertices"] = surface.points.size();
-    j["target_triangles"] = surface.triangles.size();
-    j["texture_coordinates"] = surface.coordinates.size();
-    j["output"] = args.out;
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << "wrote " << args.out << "\n";
-  }
+  report_written(args.json,
+                 {{"attribute", args.attribute},
+                  {"from", args.from},
+                  {"source_triangles", soup.triangles.size()},
+                  {"target_vertices", surface.points.size()},
+                  {"target_triangles", surface.triangles.size()},
+                  {"texture_coordinates", surface.coordinates.size()}},
+                 args.out);
   return 0;
 }
 
@@ -129,18 +125,13 @@ int run_transfer(const TransferArgs& args) {
     write_obj(args.out, target.points, target.triangles, attributes,
               {"ism transfer: " + args.attribute + " of mesh " + args.from + " through " + args.map});
   }
-  if (args.json) {
-    nlohmann::ordered_json j;
-    j["attribute"] = args.attribute;
-    j["from"] = args.from;
-    j["source_vertices"] = source.points.size();
-    j["target_vertices"] = target.points.size();
-    j["stride"] = stride;
-    j["output"] = args.out;
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << "wrote " << args.out << "\n";
-  }
+  report_written(args.json,
+                 {{"attribute", args.attribute},
+                  {"from", args.from},
+                  {"source_vertices", source.points.size()},
+                  {"target_vertices", target.points.size()},
+                  {"stride", stride}},
+                 args.out);
   return 0;
 }
 
