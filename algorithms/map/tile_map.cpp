@@ -19,6 +19,9 @@ namespace {
 
 using Q = Exact_rational;
 constexpr double pi = 3.14159265358979323846;
+// Path vertices of A and B closer than this along their path (in fractions of its
+// length) are matched as one sample; see match_path.
+constexpr double same_sample_fraction = 1e-12;
 
 // One point of a path where either mesh has a vertex: its arc-length fraction and its
 // exact place on each ORIGINAL mesh. `vertex[s]` is the refined vertex of side s at
@@ -79,8 +82,20 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
   std::array<std::size_t, 2> next{0, 0};
   while (next[0] < s[0].size() || next[1] < s[1].size()) {
     PathSample sample;
-    const bool take_a = next[0] < s[0].size() && (next[1] >= s[1].size() || s[0][next[0]] <= s[1][next[1]]);
-    const bool take_b = next[1] < s[1].size() && (next[0] >= s[0].size() || s[1][next[1]] <= s[0][next[0]]);
+    bool take_a = next[0] < s[0].size() && (next[1] >= s[1].size() || s[0][next[0]] <= s[1][next[1]]);
+    bool take_b = next[1] < s[1].size() && (next[0] >= s[0].size() || s[1][next[1]] <= s[0][next[0]]);
+    // A's and B's path vertices within rounding of each other along the path (a mesh
+    // mapped to a copy of itself) are one sample. As two, each tile would get a
+    // boundary point a rounding error from its own vertex: a sliver in 3D that the
+    // chart draws as wide as its neighbours, whose cells are then too thin for the
+    // map's doubles. Taken only where both sides' next vertices lie beyond both
+    // fractions, so that every later sample still falls strictly inside a segment.
+    if (take_a != take_b && next[0] + 1 < s[0].size() && next[1] + 1 < s[1].size()) {
+      const double a = s[0][next[0]], b = s[1][next[1]];
+      const double high = std::max(a, b);
+      if (std::abs(a - b) <= same_sample_fraction && s[0][next[0] + 1] > high && s[1][next[1] + 1] > high)
+        take_a = take_b = true;
+    }
     sample.s = take_a ? s[0][next[0]] : s[1][next[1]];
     for (int side = 0; side < 2; ++side) {
       const bool here = side == 0 ? take_a : take_b;
@@ -136,11 +151,10 @@ bool strictly_convex_chain(const std::vector<Point_2>& p) {
 
 // The disk positions of one side's samples (both meshes' path vertices, merged by arc
 // length), side k of n spanning angles [2 pi k / n, 2 pi (k + 1) / n] of the unit
-// circle. Kanai places them by arc-length fraction. When two fractions are within
-// rounding of each other (a mesh mapped to a copy of itself puts A's and B's samples
-// there) the rounded circle points can coincide or turn right, and no weights embed the
-// tile; then each fraction is blended with its sample's rank, which spreads the points
-// apart. Both tiles of the patch walk the same samples, so they get the same positions;
+// circle. Kanai places them by arc-length fraction. When two fractions are so close
+// (closer than about 1e-8, but not so close that match_path made them one sample) that
+// the rounded circle points coincide or turn right, no weights embed the tile; then
+// each fraction is blended with its sample's rank, which spreads the points apart. Both tiles of the patch walk the same samples, so they get the same positions;
 // corners stay at fraction 0 and 1. \throw PreconditionError naming the patch and the
 // path when even the spread points are not strictly convex in order.
 std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool reversed, std::size_t k, std::size_t n,
