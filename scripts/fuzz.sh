@@ -36,11 +36,27 @@ overlay_sources=(algorithms/overlay/overlay.cpp algorithms/overlay/segment_trace
                  kernel/bounded_real.cpp kernel/exact_det.cpp kernel/mesh.cpp kernel/predicates.cpp kernel/topology.cpp)
 objects=()
 overlay_objects=()
+# Background jobs, waited for one by one: a bare `wait` returns 0 even when a
+# compile or link failed, and a stale target would then be fuzzed.
+pids=()
+wait_all() {
+  local pid failed=0
+  for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+  pids=()
+  if [ "$failed" -ne 0 ]; then
+    echo "fuzz: a compile or link failed" >&2
+    exit 1
+  fi
+}
 for src in "${sources[@]}" "${overlay_sources[@]}"; do
   object="$out/obj/$(echo "$src" | tr / _).o"
-  if [ ! -f "$object" ] || [ "$root/$src" -nt "$object" ]; then
+  # Rebuilt when its source, or any header of the project, is newer than the object.
+  if [ ! -f "$object" ] || [ "$root/$src" -nt "$object" ] ||
+     [ -n "$(find "$root/kernel" "$root/algorithms" -name '*.h' -newer "$object" -print -quit)" ]; then
     echo "fuzz: compiling $src" >&2
+    rm -f "$object"
     "$cxx" "${flags[@]}" -c "$root/$src" -o "$object" &
+    pids+=($!)
   fi
   case " ${overlay_sources[*]} " in
     *" $src "*) overlay_objects+=("$object") ;;
@@ -49,16 +65,20 @@ for src in "${sources[@]}" "${overlay_sources[@]}"; do
   # Two at a time (the machine has two cores).
   while [ "$(jobs -r | wc -l)" -ge 2 ]; do sleep 0.2; done
 done
-wait
+wait_all
 formats=(obj off ply stl ismap)
 for format in "${formats[@]}"; do
+  rm -f "$out/fuzz_$format"
   "$cxx" "${flags[@]}" -fsanitize=fuzzer -DISM_FUZZ_FORMAT="$format" "$root/experiments/fuzz/fuzz_reader.cpp" \
     "${objects[@]}" -lgmpxx -lgmp -lmpfr -o "$out/fuzz_$format" &
+  pids+=($!)
   while [ "$(jobs -r | wc -l)" -ge 2 ]; do sleep 0.2; done
 done
+rm -f "$out/fuzz_overlay"
 "$cxx" "${flags[@]}" -fsanitize=fuzzer "$root/experiments/fuzz/fuzz_overlay.cpp" "${objects[@]}" "${overlay_objects[@]}" \
   -lgmpxx -lgmp -lmpfr -o "$out/fuzz_overlay" &
-wait
+pids+=($!)
+wait_all
 # Seeds: the malformed corpus and the bundled small meshes, by extension.
 status=0
 runs=${ISM_FUZZ_RUNS:-}

@@ -4,7 +4,10 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${ISM_BUILD_DIR:-$root/build}
-bash "$root/scripts/install-deps.sh" --fuzzing
+# clang for the fuzzing pass; where it cannot be installed (no root, no registry) the
+# tests still run, and the pass says it skipped.
+bash "$root/scripts/install-deps.sh" --fuzzing ||
+  echo "test: could not install clang and libFuzzer; the fuzzing pass may be skipped" >&2
 bash "$root/scripts/build.sh"
 cd "$build"
 ctest --no-tests=error --output-on-failure -j"$(nproc)"

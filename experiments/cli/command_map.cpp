@@ -163,7 +163,7 @@ int run_map(const MapArgs& args) {
     // A's and B's drawings of a patch nearly agree without agreeing (slightly noised
     // copies, docs/stress.md) their overlay can hold cells thinner than the map's
     // doubles can place; ISM's drawings are optimized together.
-    if (!certificate.valid && args.method == "kanai")
+    if (!certificate.valid && args.method == "kanai" && certificate.check == MapCheck::cell_orientation)
       std::cout << "  Kanai's independently embedded tiles can overlay into cells too thin to round; "
                    "--method ism usually maps such pairs\n";
     if (write) std::cout << "wrote " << args.out << "\n";

@@ -79,8 +79,9 @@ bool valid(const Grid& g) {
     const Point_2& r = g.uv[g.mesh.target(g.mesh.next(h)).idx()];
     if (CGAL::orientation(p, q, r) != CGAL::LEFT_TURN) return false;
   }
-  // The boundary is still the square's: every border vertex on its own side, and the
-  // grid's boundary order kept (each side's vertices in increasing order along it).
+  // The boundary is still the square's: every border vertex on its own side's line.
+  // With every face strictly counterclockwise that makes the grid an embedding of the
+  // square (its border winds once around it), so the order along each side is kept.
   const int n = g.n;
   const auto on_side = [&](int i, int j) {
     const Point_2& p = g.uv[std::size_t(j * (n + 1) + i)];
