@@ -179,6 +179,43 @@ std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool r
   return spread;
 }
 
+// B's inner tile vertices drawn within rounding of one of A's (1e-9 in the unit disk)
+// are moved onto it. The two tiles of a patch of a mesh and a copy of it are the same
+// triangulation, and their disk maps, solved apart, differ in the last bits: left so,
+// the overlay is a mesh of slivers a rounding error wide around every vertex, whose
+// cells the rounded places can barely hold. Moved, the two drawings coincide and the
+// overlay is the triangulation itself. Each of A's vertices takes at most one of B's;
+// the moved drawing is kept only if it is still strictly counterclockwise and, when
+// `certify` is set, certified (exactly), otherwise B keeps its own.
+void snap_to_coincident(const Mesh& b, const std::vector<Point_2>& uv_a, std::vector<Point_2>& uv_b,
+                        const std::function<std::string(const Mesh&, const std::vector<Point_2>&)>& certify) {
+  constexpr double tolerance = 1e-9;
+  std::vector<std::pair<double, std::uint32_t>> by_x;  // A's vertices by x
+  for (std::uint32_t i = 0; i < uv_a.size(); ++i) by_x.emplace_back(uv_a[i].x(), i);
+  std::sort(by_x.begin(), by_x.end());
+  std::vector<char> taken(uv_a.size(), 0);
+  std::vector<Point_2> moved = uv_b;
+  std::size_t count = 0;
+  for (Vertex_index v : b.vertices()) {
+    if (b.is_border(v)) continue;
+    const Point_2& p = uv_b[v.idx()];
+    long best = -1;
+    double best_distance = tolerance;
+    for (auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(p.x() - tolerance, std::uint32_t(0)));
+         it != by_x.end() && it->first <= p.x() + tolerance; ++it) {
+      const Point_2& q = uv_a[it->second];
+      const double distance = std::max(std::abs(q.x() - p.x()), std::abs(q.y() - p.y()));
+      if (!taken[it->second] && distance <= best_distance) best = it->second, best_distance = distance;
+    }
+    if (best < 0) continue;
+    taken[std::size_t(best)] = 1;
+    moved[v.idx()] = uv_a[std::size_t(best)];
+    ++count;
+  }
+  if (count == 0 || !all_counterclockwise(b, moved) || (certify && !certify(b, moved).empty())) return;
+  uv_b = std::move(moved);
+}
+
 // One side (A or B) of one patch, cut out as its own mesh with both meshes' boundary
 // points and its fixed disk positions.
 struct TileSide {
@@ -480,6 +517,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
                                 (side == 0 ? "A" : "B") + " does not certify: " + failure);
       uv[side] = std::move(map.uv);
     }
+    if (!options.embed) snap_to_coincident(tile[1].mesh, uv[0], uv[1], options.certify_embedding);
     const MutualTessellation m = overlay_planar({tile[0].mesh, uv[0]}, {tile[1].mesh, uv[1]});
     result.crossings += m.crossings;
     cells += m.cells.size();

@@ -173,6 +173,8 @@ check; "$ism" morph "$tmp/se.ismap" --frames 2 --out-dir "$tmp/se.ismap" >/dev/n
 # vertices are within rounding of each other along every path, and Kanai's tiles
 # certify only when each such pair is one sample (before, each tile got a boundary
 # point a rounding error from its own vertex and the map was refused); ISM's too.
+# Kanai's two drawings of each patch then coincide once B's inner vertices are moved
+# onto A's: the overlay is the tiles' triangulation itself, without a crossing.
 awk 'NF == 0 { next } NR == 1 { print; next } nv == "" { nv = $1; print; next }
      nv > 0 { printf "%.17g %.17g %.17g\n", cos(0.7) * $1 - sin(0.7) * $2 + 0.3, sin(0.7) * $1 + cos(0.7) * $2 - 0.1, $3 + 0.2; nv--; next }
      { print }' "$s" >"$tmp/turned.off"
@@ -182,4 +184,6 @@ for method in kanai ism; do
     "$ism" certify "$tmp/turned_$method.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 ||
     fail "$method on a rigid copy should certify: $(cat "$tmp/out")"
 done
+check; "$ism" map "$s" "$tmp/turned.off" --method kanai --features "$tmp/same.pairs" --out "$tmp/turned_kanai.ismap" --json 2>/dev/null |
+  grep -q '"crossings": 0,' || fail "kanai's tiles of a rigid copy should overlay without crossings"
 finish
