@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <queue>
 #include <tuple>
 
@@ -27,22 +26,13 @@ struct Quadric {
   void add(const Quadric& o) {
     for (int k = 0; k < 10; ++k) q[k] += o.q[k];
   }
-  // The error of p, or 0 when it is below the rounding noise of its own sum. On a flat
-  // region the terms cancel, and what is left is noise that depends on how the mesh
-  // lies in space: a mesh and a turned copy of it would then collapse their flat parts
-  // in different orders, and ISM would start from different hierarchies of two equal
-  // meshes. Zero ties them, and the index order breaks the tie on both alike.
   double evaluate(const Point_3& p) const {
     const double v[4] = {p.x(), p.y(), p.z(), 1.0};
-    double sum = 0, magnitude = 0;
+    double sum = 0;
     int k = 0;
     for (int i = 0; i < 4; ++i)
-      for (int j = i; j < 4; ++j) {
-        const double term = (i == j ? 1.0 : 2.0) * q[k++] * v[i] * v[j];
-        sum += term;
-        magnitude += std::abs(term);
-      }
-    return sum > 32 * std::numeric_limits<double>::epsilon() * magnitude ? sum : 0.0;
+      for (int j = i; j < 4; ++j) sum += (i == j ? 1.0 : 2.0) * q[k++] * v[i] * v[j];
+    return sum;
   }
 };
 

@@ -183,8 +183,10 @@ std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool r
 // are moved onto it. The two tiles of a patch of a mesh and a copy of it are the same
 // triangulation, and their disk maps, solved apart, differ in the last bits: left so,
 // the overlay is a mesh of slivers a rounding error wide around every vertex, whose
-// cells the rounded places can barely hold. Moved, the two drawings coincide and the
-// overlay is the triangulation itself. Each of A's vertices takes at most one of B's;
+// cells the rounded places distort (stretches up to 1.7e5 from maps that send every
+// vertex home). Moved, the two drawings coincide and the overlay is the triangulation
+// itself. Only for the disk maps: ISM's optimized charts of ordinary pairs hold
+// vertices this close too, and moving them changes those maps. Each of A's vertices takes at most one of B's;
 // the moved drawing is kept only if it is still strictly counterclockwise and, when
 // `certify` is set, certified (exactly), otherwise B keeps its own.
 void snap_to_coincident(const Mesh& b, const std::vector<Point_2>& uv_a, std::vector<Point_2>& uv_b,

@@ -40,11 +40,11 @@ check; [ "$(wc -l <"$tmp/one/results.csv")" -eq 5 ] || fail "want 4 rows"
 column() { awk -F, -v want="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == want) c = i; next } { print $1, $c }' "$tmp/one/results.csv"; }
 check; [ "$(column certified | grep -vc ' true$')" -eq 0 ] || fail "not all certified: $(column status)"
 check; [ "$(column status | grep -vc ' ok$')" -eq 0 ] || fail "status: $(column status)"
-check; column stretch_symmetric | awk '$1 == "sphere_self" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) exit 1 } END { exit !found }' ||
+check; column stretch_symmetric | awk '$1 == "sphere_self" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) bad = 1 } END { exit !found || bad }' ||
   fail "identity map stretch $(column stretch_symmetric | grep sphere_self) is not 1 within 1e-9"
 check; column stretch_symmetric | awk '$1 == "sphere_ellipsoid" { exit !($2 > 1) }' || fail "sphere -> ellipsoid stretch should exceed 1"
 # ISM maps a mesh to itself by the identity: stretch 1, held-out landmarks exactly home.
-check; column stretch_symmetric | awk '$1 == "sphere_self_ism" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) exit 1 } END { exit !found }' ||
+check; column stretch_symmetric | awk '$1 == "sphere_self_ism" { found = 1; d = $2 - 1; if (d < 0) d = -d; if (d > 1e-9) bad = 1 } END { exit !found || bad }' ||
   fail "ism identity map stretch $(column stretch_symmetric | grep sphere_self_ism) is not 1 within 1e-9"
 check; [ "$(column landmarks_given | grep sphere_self_ism)" = "sphere_self_ism 5" ] || fail "landmarks_given: $(column landmarks_given | grep sphere_self_ism)"
 check; [ "$(column heldout_max_ab | grep sphere_self_ism)" = "sphere_self_ism 0" ] && [ "$(column heldout_max_ba | grep sphere_self_ism)" = "sphere_self_ism 0" ] ||

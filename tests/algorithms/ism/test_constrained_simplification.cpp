@@ -146,3 +146,4 @@ TEST_CASE("shared landmark pairs of genus 0 to 4 reach identical base meshes", "
 }
 
 }  // namespace ism
+
