@@ -19,9 +19,6 @@ namespace {
 
 using Q = Exact_rational;
 constexpr double pi = 3.14159265358979323846;
-// Path vertices of A and B closer than this along their path (in fractions of its
-// length) are matched as one sample; see match_path.
-constexpr double same_sample_fraction = 1e-12;
 
 // One point of a path where either mesh has a vertex: its arc-length fraction and its
 // exact place on each ORIGINAL mesh. `vertex[s]` is the refined vertex of side s at
@@ -82,20 +79,8 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
   std::array<std::size_t, 2> next{0, 0};
   while (next[0] < s[0].size() || next[1] < s[1].size()) {
     PathSample sample;
-    bool take_a = next[0] < s[0].size() && (next[1] >= s[1].size() || s[0][next[0]] <= s[1][next[1]]);
-    bool take_b = next[1] < s[1].size() && (next[0] >= s[0].size() || s[1][next[1]] <= s[0][next[0]]);
-    // A's and B's path vertices within rounding of each other along the path (a mesh
-    // mapped to a copy of itself) are one sample. As two, each tile would get a
-    // boundary point a rounding error from its own vertex: a sliver in 3D that the
-    // chart draws as wide as its neighbours, whose cells are then too thin for the
-    // map's doubles. Taken only where both sides' next vertices lie beyond both
-    // fractions, so that every later sample still falls strictly inside a segment.
-    if (take_a != take_b && next[0] + 1 < s[0].size() && next[1] + 1 < s[1].size()) {
-      const double a = s[0][next[0]], b = s[1][next[1]];
-      const double high = std::max(a, b);
-      if (std::abs(a - b) <= same_sample_fraction && s[0][next[0] + 1] > high && s[1][next[1] + 1] > high)
-        take_a = take_b = true;
-    }
+    const bool take_a = next[0] < s[0].size() && (next[1] >= s[1].size() || s[0][next[0]] <= s[1][next[1]]);
+    const bool take_b = next[1] < s[1].size() && (next[0] >= s[0].size() || s[1][next[1]] <= s[0][next[0]]);
     sample.s = take_a ? s[0][next[0]] : s[1][next[1]];
     for (int side = 0; side < 2; ++side) {
       const bool here = side == 0 ? take_a : take_b;
@@ -151,10 +136,11 @@ bool strictly_convex_chain(const std::vector<Point_2>& p) {
 
 // The disk positions of one side's samples (both meshes' path vertices, merged by arc
 // length), side k of n spanning angles [2 pi k / n, 2 pi (k + 1) / n] of the unit
-// circle. Kanai places them by arc-length fraction. When two fractions are so close
-// (closer than about 1e-8, but not so close that match_path made them one sample) that
-// the rounded circle points coincide or turn right, no weights embed the tile; then
-// each fraction is blended with its sample's rank, which spreads the points apart. Both tiles of the patch walk the same samples, so they get the same positions;
+// circle. Kanai places them by arc-length fraction. When two fractions are within
+// rounding of each other (a mesh mapped to a copy of itself puts A's and B's samples
+// there) the rounded circle points can coincide or turn right, and no weights embed the
+// tile; then each fraction is blended with its sample's rank, which spreads the points
+// apart. Both tiles of the patch walk the same samples, so they get the same positions;
 // corners stay at fraction 0 and 1. \throw PreconditionError naming the patch and the
 // path when even the spread points are not strictly convex in order.
 std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool reversed, std::size_t k, std::size_t n,
@@ -177,45 +163,6 @@ std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool r
                             " disk positions along path " + std::to_string(path) +
                             " do not turn strictly left in order (exact orientation)");
   return spread;
-}
-
-// B's inner tile vertices drawn within rounding of one of A's (1e-9 in the unit disk)
-// are moved onto it. The two tiles of a patch of a mesh and a copy of it are the same
-// triangulation, and their disk maps, solved apart, differ in the last bits: left so,
-// the overlay is a mesh of slivers a rounding error wide around every vertex, whose
-// cells the rounded places distort (stretches up to 1.7e5 from maps that send every
-// vertex home). Moved, the two drawings coincide and the overlay is the triangulation
-// itself. Only for the disk maps: ISM's optimized charts of ordinary pairs hold
-// vertices this close too, and moving them changes those maps. Each of A's vertices takes at most one of B's;
-// the moved drawing is kept only if it is still strictly counterclockwise and, when
-// `certify` is set, certified (exactly), otherwise B keeps its own.
-void snap_to_coincident(const Mesh& b, const std::vector<Point_2>& uv_a, std::vector<Point_2>& uv_b,
-                        const std::function<std::string(const Mesh&, const std::vector<Point_2>&)>& certify) {
-  constexpr double tolerance = 1e-9;
-  std::vector<std::pair<double, std::uint32_t>> by_x;  // A's vertices by x
-  for (std::uint32_t i = 0; i < uv_a.size(); ++i) by_x.emplace_back(uv_a[i].x(), i);
-  std::sort(by_x.begin(), by_x.end());
-  std::vector<char> taken(uv_a.size(), 0);
-  std::vector<Point_2> moved = uv_b;
-  std::size_t count = 0;
-  for (Vertex_index v : b.vertices()) {
-    if (b.is_border(v)) continue;
-    const Point_2& p = uv_b[v.idx()];
-    long best = -1;
-    double best_distance = tolerance;
-    for (auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(p.x() - tolerance, std::uint32_t(0)));
-         it != by_x.end() && it->first <= p.x() + tolerance; ++it) {
-      const Point_2& q = uv_a[it->second];
-      const double distance = std::max(std::abs(q.x() - p.x()), std::abs(q.y() - p.y()));
-      if (!taken[it->second] && distance <= best_distance) best = it->second, best_distance = distance;
-    }
-    if (best < 0) continue;
-    taken[std::size_t(best)] = 1;
-    moved[v.idx()] = uv_a[std::size_t(best)];
-    ++count;
-  }
-  if (count == 0 || !all_counterclockwise(b, moved) || (certify && !certify(b, moved).empty())) return;
-  uv_b = std::move(moved);
 }
 
 // One side (A or B) of one patch, cut out as its own mesh with both meshes' boundary
@@ -519,7 +466,6 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
                                 (side == 0 ? "A" : "B") + " does not certify: " + failure);
       uv[side] = std::move(map.uv);
     }
-    if (!options.embed) snap_to_coincident(tile[1].mesh, uv[0], uv[1], options.certify_embedding);
     const MutualTessellation m = overlay_planar({tile[0].mesh, uv[0]}, {tile[1].mesh, uv[1]});
     result.crossings += m.crossings;
     cells += m.cells.size();

@@ -160,12 +160,12 @@ int run_map(const MapArgs& args) {
     std::cout << "\n";
     if (!certificate.valid) std::cout << "  " << certificate.message << "\n";
     // What a user can do about it. Kanai's tiles are embedded one at a time, and where
-    // A's and B's drawings of a patch nearly agree without agreeing (slightly noised
-    // copies, docs/stress.md) their overlay can hold cells thinner than the map's
-    // doubles can place; ISM's drawings are optimized together.
+    // A's and B's path vertices and drawings nearly agree without agreeing (a mesh and
+    // a rigid or noised copy of it, docs/stress.md) their overlay holds cells thinner
+    // than the map's doubles can place; ISM's drawings are optimized together.
     if (!certificate.valid && args.method == "kanai" && certificate.check == MapCheck::cell_orientation)
-      std::cout << "  Kanai's independently embedded tiles can overlay into cells too thin to round; "
-                   "--method ism usually maps such pairs\n";
+      std::cout << "  Kanai's independently embedded tiles can overlay into cells too thin to round "
+                   "(a mesh and a copy of it often do); --method ism usually maps such pairs\n";
     if (write) std::cout << "wrote " << args.out << "\n";
     else if (!certificate.valid) std::cout << "nothing written (--write-uncertified writes it anyway)\n";
   }

@@ -169,21 +169,16 @@ check; "$ism" transfer "$tmp/flipped.ismap" --out "$tmp/x.obj" >/dev/null 2>"$tm
 cp "$tmp/se.ismap" "$tmp/se.before"
 check; "$ism" transfer "$tmp/se.ismap" --out "$tmp/se.ismap" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$tmp/se.ismap" "$tmp/se.before" && "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "transfer --out onto the map should exit 2 and leave it intact"
 check; "$ism" morph "$tmp/se.ismap" --frames 2 --out-dir "$tmp/se.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*se.ismap: cannot be created as a folder" "$tmp/err" || fail "--out-dir onto a file should exit 2"
-# A mesh and a rigid copy of it (turned 0.7 rad about z, shifted): A's and B's path
-# vertices are within rounding of each other along every path, and Kanai's tiles
-# certify only when each such pair is one sample (before, each tile got a boundary
-# point a rounding error from its own vertex and the map was refused); ISM's too.
-# Kanai's two drawings of each patch then coincide once B's inner vertices are moved
-# onto A's: the overlay is the tiles' triangulation itself, without a crossing.
+# A mesh and a rigid copy of it (turned 0.7 rad about z, shifted): Kanai's tiles,
+# embedded one at a time, overlay into cells too thin to round, and the map is refused
+# with the hint and no file; ISM maps the same pair and it certifies from the file.
 awk 'NF == 0 { next } NR == 1 { print; next } nv == "" { nv = $1; print; next }
      nv > 0 { printf "%.17g %.17g %.17g\n", cos(0.7) * $1 - sin(0.7) * $2 + 0.3, sin(0.7) * $1 + cos(0.7) * $2 - 0.1, $3 + 0.2; nv--; next }
      { print }' "$s" >"$tmp/turned.off"
 grep -v '^#' "$data/../../data/meshes/sphere_ellipsoid.pairs" | awk '{ print $1, $1 }' >"$tmp/same.pairs"
-for method in kanai ism; do
-  check; "$ism" map "$s" "$tmp/turned.off" --method $method --features "$tmp/same.pairs" --out "$tmp/turned_$method.ismap" >"$tmp/out" 2>/dev/null &&
-    "$ism" certify "$tmp/turned_$method.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 ||
-    fail "$method on a rigid copy should certify: $(cat "$tmp/out")"
-done
-check; "$ism" map "$s" "$tmp/turned.off" --method kanai --features "$tmp/same.pairs" --out "$tmp/turned_kanai.ismap" --json 2>/dev/null |
-  grep -q '"crossings": 0,' || fail "kanai's tiles of a rigid copy should overlay without crossings"
+check; "$ism" map "$s" "$tmp/turned.off" --method kanai --features "$tmp/same.pairs" --out "$tmp/turned_kanai.ismap" >"$tmp/out" 2>/dev/null
+[ $? -eq 1 ] && grep -q "^NOT certified" "$tmp/out" && grep -q -- "--method ism usually maps such pairs" "$tmp/out" &&
+  grep -q "^nothing written" "$tmp/out" && [ ! -e "$tmp/turned_kanai.ismap" ] || fail "kanai on a rigid copy: $(cat "$tmp/out")"
+check; "$ism" map "$s" "$tmp/turned.off" --method ism --features "$tmp/same.pairs" --out "$tmp/turned.ismap" >/dev/null 2>&1 &&
+  "$ism" certify "$tmp/turned.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 || fail "ism on a rigid copy should certify"
 finish

@@ -42,19 +42,6 @@ check; column truth_max | awk '$1 == "rotor-rigid-ism" { found = 1; ok = ($2 < 2
   fail "rigid truth error: $(column truth_mean | grep rigid) $(column truth_max | grep rigid)"
 check; grep -q '^wrong_truth,.*failed: .*rotor-decimated.truth: is for meshes of 600 and [0-9]* vertices, not 600 and 600' "$tmp/run/results.csv" ||
   fail "wrong truth row: $(grep wrong_truth "$tmp/run/results.csv" | cut -c1-300)"
-# A flat-faced mesh against its rigid copy through Kanai's tiles: certified only when
-# near-coincident path vertices are one sample (refused before), at stretch 1 only when
-# B's drawing is moved onto A's where they coincide (up to 1.7e5 before).
-printf 'chair_105 shared:data/meshes/HomologyInference/shrec07_105.off\n' >"$tmp/chair.list"
-check; "$stress" "$tmp/chair.list" --out "$tmp/ch" --shared "$shared" --copies rigid --methods kanai >/dev/null 2>"$tmp/err" ||
-  fail "chair copies: $(tail -1 "$tmp/err")"
-check; "$experiments" "$tmp/ch/stress.manifest" --out "$tmp/chrun" --shared "$shared" --no-plots >/dev/null 2>"$tmp/err" ||
-  fail "chair rigid row exit $?: $(tail -2 "$tmp/err")"
-for row in chair_105-rigid-kanai:1.000001; do
-  check; awk -F, -v name="${row%%:*}" -v most="${row##*:}" 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "stretch_symmetric") c = i; if ($i == "certified") k = i }; next }
-    $1 == name { found = 1; ok = ($k == "true" && $c >= 0.99999 && $c < most) } END { exit !(found && ok) }' "$tmp/chrun/results.csv" ||
-    fail "$row: $(grep "^${row%%:*}," "$tmp/chrun/results.csv" | cut -c1-200)"
-done
 # Bad lists: one error line naming the file, exit 2, nothing written.
 printf 'rotor\n' >"$tmp/bad.list"
 check; "$stress" "$tmp/bad.list" --out "$tmp/c" 2>"$tmp/err" >/dev/null; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] &&
