@@ -208,6 +208,17 @@ std::uint8_t side_code(const Vec3& p, const Vec3& q) {
   return std::uint8_t(forward_on_side(p, q, side) ? side : backward_side + side);
 }
 
+// side_code of an edge of a cell whose fan is positive in this frame, without a
+// predicate: such a cell runs forward along every side it touches. An edge a -> b on
+// side s is an edge of a fan triangle (a, b, r) (the fan's first and last edges with
+// its first and last triangle), and with a_s = b_s = 0 that triangle's determinant
+// expands along column s to r_s det[a, b, e_s]. It is positive and r_s >= 0 (weights
+// are never negative), so det[a, b, e_s] > 0: forward_on_side, exactly.
+std::uint8_t forward_side_code(const Vec3& p, const Vec3& q) {
+  const int side = shared_side(p, q);
+  return side < 0 ? inner_edge : std::uint8_t(side);
+}
+
 using CellEdges = std::vector<std::pair<std::uint64_t, std::uint32_t>>;
 
 // Every cell edge once per cell as (key, cell * 2 + (u > v)), in std::sort's order:
@@ -390,7 +401,8 @@ class Certifier {
   std::vector<std::uint8_t> cell_on_;  // cells to check (all unless local)
   // Per cell node (as cell_nodes): side_code of the edge to the next node in the
   // cell's face of A and of B; set by check_cells for the cells it checks, and
-  // complete only when check_cells found no failure (the tiling runs only then).
+  // complete only when check_cells found no failure (the tiling runs only then, and
+  // then no code is backward_side + k).
   std::vector<std::uint8_t> side_code_a_, side_code_b_;
   Counts counts_;                      // summed over the parts of every pass
 };
@@ -544,10 +556,6 @@ Witness Certifier::check_cells() {
       }
       if (located[part].set || hard[part].set) continue;
       const std::uint32_t offset = map_.cell_offsets[c];
-      for (std::size_t i = 0; i < k; ++i) {
-        side_code_a_[offset + i] = side_code(pa[i], pa[(i + 1) % k]);
-        side_code_b_[offset + i] = side_code(pb[i], pb[(i + 1) % k]);
-      }
       if (k < 3) {
         hard[part] = fail(MapCheck::cell_orientation, "cell " + std::to_string(c) + " has " + std::to_string(k) + " nodes");
         hard[part].cell = static_cast<long long>(c);
@@ -565,6 +573,11 @@ Witness Certifier::check_cells() {
       }
       counts.fan += k - 2;
       const bool bad_a = zero[0] + negative[0] > 0, bad_b = zero[1] + negative[1] > 0;
+      for (std::size_t i = 0; i < k; ++i) {
+        const std::size_t j = i + 1 == k ? 0 : i + 1;
+        side_code_a_[offset + i] = bad_a ? side_code(pa[i], pa[j]) : forward_side_code(pa[i], pa[j]);
+        side_code_b_[offset + i] = bad_b ? side_code(pb[i], pb[j]) : forward_side_code(pb[i], pb[j]);
+      }
       if (!bad_a && !bad_b) continue;
       const int s = bad_a ? 0 : 1;
       const MeshTables& m = s == 0 ? a_ : b_;
@@ -649,15 +662,9 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
             inner.emplace_back(edge_key(u, v), c * 2 + (u > v));
             continue;
           }
-          const std::uint32_t side = code[j] % backward_side;
-          if (code[j] >= backward_side) {
-            w = fail(MapCheck::face_tiling, "cell " + std::to_string(c) + " runs backwards along a side of " + m.face_text(f));
-            w.cell = c, w.face = static_cast<long long>(f), w.node = u;
-            break;
-          }
-          segments.push_back({std::uint32_t(side), u, v, c});
+          // Forward: the tiling runs only on cells whose fans are positive (forward_side_code).
+          segments.push_back({std::uint32_t(code[j]), u, v, c});
         }
-        if (w.set) break;
       }
       if (w.set) break;
       // Inner edges: paired through the table; sorted and walked only when it finds a
