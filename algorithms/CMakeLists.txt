@@ -12,6 +12,7 @@ add_library(ism_algorithms STATIC
   map/map_builder.cpp
   map/map_from_overlay.cpp
   map/stretch.cpp
+  map/same_triangulation.cpp
   map/tile_map.cpp
   morph/interpolation_mesh.cpp
   morph/laplacian_path.cpp

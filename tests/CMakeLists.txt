@@ -24,6 +24,7 @@ add_executable(ism_tests
   algorithms/overlay/test_sphere_overlay.cpp
   algorithms/map/test_map_from_overlay.cpp
   algorithms/map/test_tile_map.cpp
+  algorithms/map/test_same_triangulation.cpp
   algorithms/map/test_filtered_places.cpp
   algorithms/map/test_map_hashes.cpp
   algorithms/pipeline/test_path_order_choice.cpp

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 
 #include "algorithms/map/map_builder.h"
 #include "algorithms/map/map_from_overlay.h"
+#include "algorithms/map/same_triangulation.h"
 #include "algorithms/overlay/overlay.h"
 #include "kernel/boundary_loops.h"
 #include "kernel/error.h"
@@ -55,11 +57,15 @@ ExactSurfacePoint::InFace place_on_segment(const ExactSurfacePoint::InFace& u, c
   return out;
 }
 
-// Merges the vertex chains of one path on A and on B by arc-length fraction.
+// Merges the vertex chains of one path on A and on B by arc-length fraction; or, when
+// `by_index` (a path of a patch whose two tiles are the same triangulation, which
+// needs both chains of one length), pairs vertex i of A's chain with vertex i of B's
+// at A's fraction.
 std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t path,
                                    const std::array<std::vector<ExactSurfacePoint::InFace>, 2>& refined_place,
                                    const std::array<const std::vector<Triangle>*, 2>& triangles,
-                                   const std::array<const Mesh*, 2>& original, const PathFractions* given) {
+                                   const std::array<const Mesh*, 2>& original, const PathFractions* given,
+                                   bool by_index) {
   std::array<std::vector<double>, 2> s;
   std::array<const std::vector<std::uint32_t>*, 2> chain{};
   for (int side = 0; side < 2; ++side) {
@@ -76,6 +82,19 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
     check_fractions(s[side]);
   }
   std::vector<PathSample> out;
+  if (by_index) {
+    if (s[0].size() != s[1].size()) throw PreconditionError("map_tiles: path " + std::to_string(path) + " matched by index has chains of two lengths");
+    for (std::size_t i = 0; i < s[0].size(); ++i) {
+      PathSample sample;
+      sample.s = s[0][i];
+      for (int side = 0; side < 2; ++side) {
+        sample.vertex[side] = (*chain[side])[i];
+        sample.place[side] = refined_place[side].at((*chain[side])[i]);
+      }
+      out.push_back(std::move(sample));
+    }
+    return out;
+  }
   std::array<std::size_t, 2> next{0, 0};
   while (next[0] < s[0].size() || next[1] < s[1].size()) {
     PathSample sample;
@@ -165,6 +184,13 @@ std::vector<Point_2> side_positions(const std::vector<PathSample>& along, bool r
   return spread;
 }
 
+// Side k of a patch on mesh `side`, from its corner k to corner k + 1.
+std::vector<std::uint32_t> side_chain(const MeshPartition& partition, int side, const PatchSide& ps) {
+  std::vector<std::uint32_t> chain = partition.side[side].path_vertices.at(ps.path);
+  if (ps.reversed) std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
 // One side (A or B) of one patch, cut out as its own mesh with both meshes' boundary
 // points and its fixed disk positions.
 struct TileSide {
@@ -235,12 +261,7 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
 
   // Align the loop with the patch's sides: side 0 starts at its corner and continues
   // along its path.
-  const auto side_chain = [&](const PatchSide& ps) {
-    std::vector<std::uint32_t> chain = part.path_vertices.at(ps.path);
-    if (ps.reversed) std::reverse(chain.begin(), chain.end());
-    return chain;
-  };
-  const std::vector<std::uint32_t> first = side_chain(patch.sides.at(0));
+  const std::vector<std::uint32_t> first = side_chain(partition, side, patch.sides.at(0));
   std::size_t start = loop.size();
   for (std::size_t i = 0; i < loop.size() && start == loop.size(); ++i)
     if (refined_of_tile[loop[i].idx()] == first[0] && refined_of_tile[loop[(i + 1) % loop.size()].idx()] == first[1])
@@ -354,6 +375,92 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
   return tile;
 }
 
+// Per patch: whether its faces on refined A and on refined B are the same
+// triangulation with the same sides, vertex i of each side's chain on A matched to
+// vertex i of the chain on B (match_regions from the first edge of side 0, the patch
+// on its left). Combinatorial, so a mesh and a copy of it with moved vertices are
+// recognized; a different mesh almost always fails at the first chain length.
+std::vector<char> same_triangulation_patches(const MeshPartition& partition,
+                                             const std::array<std::vector<char>, 2>& is_network_edge) {
+  std::array<std::vector<std::size_t>, 2> faces_of_patch;
+  for (int side = 0; side < 2; ++side) {
+    faces_of_patch[side].assign(partition.patches.size(), 0);
+    for (const int q : partition.side[side].face_patch)
+      if (q >= 0 && static_cast<std::size_t>(q) < partition.patches.size()) ++faces_of_patch[side][q];
+  }
+  std::vector<char> same(partition.patches.size(), 0);
+  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
+    const PartitionPatch& pp = partition.patches[patch];
+    bool lengths_agree = faces_of_patch[0][patch] == faces_of_patch[1][patch] && !pp.sides.empty();
+    for (const PatchSide& ps : pp.sides)
+      lengths_agree = lengths_agree && partition.side[0].path_vertices.at(ps.path).size() ==
+                                           partition.side[1].path_vertices.at(ps.path).size();
+    if (!lengths_agree) continue;
+    std::array<Halfedge_index, 2> seed;
+    std::array<RegionContinues, 2> continues;
+    bool seeded = true;
+    for (int side = 0; side < 2; ++side) {
+      const Mesh& refined = partition.side[side].refined;
+      const std::vector<int>& face_patch = partition.side[side].face_patch;
+      const std::vector<std::uint32_t> chain = side_chain(partition, side, pp.sides[0]);
+      seed[side] = refined.halfedge(Vertex_index(chain[0]), Vertex_index(chain[1]));
+      seeded = seeded && seed[side] != Mesh::null_halfedge() && !refined.is_border(seed[side]) &&
+               face_patch.at(refined.face(seed[side]).idx()) == static_cast<int>(patch);
+      const std::vector<char>& network = is_network_edge[side];
+      continues[side] = [&refined, &face_patch, &network, patch](Halfedge_index h) {
+        const Halfedge_index o = refined.opposite(h);
+        return !refined.is_border(o) && !network[refined.edge(h).idx()] &&
+               face_patch[refined.face(o).idx()] == static_cast<int>(patch);
+      };
+    }
+    if (!seeded) continue;
+    const std::optional<RegionMatch> match = match_regions(partition.side[0].refined, seed[0], continues[0],
+                                                           partition.side[1].refined, seed[1], continues[1]);
+    if (!match || match->faces != faces_of_patch[0][patch]) continue;
+    bool sides_agree = true;
+    for (const PatchSide& ps : pp.sides) {
+      const std::vector<std::uint32_t>& a = partition.side[0].path_vertices[ps.path];
+      const std::vector<std::uint32_t>& b = partition.side[1].path_vertices[ps.path];
+      for (std::size_t i = 0; i < a.size() && sides_agree; ++i) sides_agree = match->vertex_b[a[i]] == static_cast<long>(b[i]);
+    }
+    same[patch] = sides_agree;
+  }
+  return same;
+}
+
+// B's tile drawn with A's embedding: per vertex of tile B, A's position of its vertex
+// (match_regions over the two cut tiles, from the first edge of side 0). Empty when the
+// cut tiles do not match, which same_triangulation_patches makes unexpected.
+std::vector<Point_2> drawn_as_a(const MeshPartition& partition, const PartitionPatch& patch,
+                                const std::array<TileSide, 2>& tile, const std::vector<Point_2>& uv_a) {
+  std::array<Halfedge_index, 2> seed{Mesh::null_halfedge(), Mesh::null_halfedge()};
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<std::uint32_t> chain = side_chain(partition, side, patch.sides.at(0));
+    const Mesh& mesh = tile[side].mesh;
+    // A path bounds a patch once (certified), so one halfedge of the tile runs along
+    // the first edge of side 0 with the tile on its left.
+    for (Halfedge_index h : mesh.halfedges())
+      if (!mesh.is_border(h) && tile[side].refined_vertex[mesh.source(h).idx()] == static_cast<long>(chain[0]) &&
+          tile[side].refined_vertex[mesh.target(h).idx()] == static_cast<long>(chain[1]) && mesh.is_border(mesh.opposite(h))) {
+        seed[side] = h;
+        break;
+      }
+    if (seed[side] == Mesh::null_halfedge()) return {};
+  }
+  const RegionContinues inner_a = [&](Halfedge_index h) { return !tile[0].mesh.is_border(tile[0].mesh.opposite(h)); };
+  const RegionContinues inner_b = [&](Halfedge_index h) { return !tile[1].mesh.is_border(tile[1].mesh.opposite(h)); };
+  const std::optional<RegionMatch> match = match_regions(tile[0].mesh, seed[0], inner_a, tile[1].mesh, seed[1], inner_b);
+  if (!match || match->faces != tile[0].mesh.number_of_faces() || match->faces != tile[1].mesh.number_of_faces() ||
+      tile[0].mesh.number_of_vertices() != tile[1].mesh.number_of_vertices())
+    return {};
+  std::vector<Point_2> uv_b(tile[1].mesh.number_of_vertices());
+  for (std::size_t v = 0; v < match->vertex_b.size(); ++v) {
+    if (match->vertex_b[v] < 0) return {};
+    uv_b[static_cast<std::size_t>(match->vertex_b[v])] = uv_a[v];
+  }
+  return uv_b;
+}
+
 }  // namespace
 
 std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint32_t>& chain) {
@@ -408,9 +515,19 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
       }
     }
   }
+  // Patches whose two tiles are the same triangulation (a mesh and a copy of it): their
+  // paths are matched vertex for vertex and B's tile is drawn with A's embedding, so
+  // the overlay is the identity of the tile and no cell is thinner than a face. Not
+  // for given embeddings or fractions (ISM's charts), which decide the map themselves.
+  std::vector<char> same(partition.patches.size(), 0);
+  if (!options.embed && !options.path_fractions) same = same_triangulation_patches(partition, is_network_edge);
+  std::vector<char> by_index(partition.paths.size(), 0);
+  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch)
+    if (same[patch])
+      for (const PatchSide& ps : partition.patches[patch].sides) by_index[ps.path] = 1;
   std::vector<std::vector<PathSample>> samples;
   for (std::size_t p = 0; p < partition.paths.size(); ++p)
-    samples.push_back(match_path(partition, p, refined_place, triangles, original, options.path_fractions));
+    samples.push_back(match_path(partition, p, refined_place, triangles, original, options.path_fractions, by_index[p]));
 
   TileMapResult result;
   std::size_t cells = 0;
@@ -441,6 +558,14 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
         return true;
       };
       std::string failure;
+      if (side == 1 && same[patch]) {
+        std::vector<Point_2> as_a = drawn_as_a(partition, partition.patches[patch], tile, uv[0]);
+        if (!as_a.empty() && all_counterclockwise(tile[1].mesh, as_a) && certified(as_a, &failure)) {
+          uv[1] = std::move(as_a);
+          ++result.same_triangulation_tiles;
+          continue;
+        }
+      }
       if (options.embed) {
         const TileEmbeddingInput input{patch, side, &tile[side].mesh, tile[side].refined_vertex, &tile[side].fixed};
         std::vector<Point_2> custom = options.embed(input);

@@ -22,6 +22,11 @@
 // interiors are solved by the chosen disk method (Eck et al.'s harmonic weights by
 // default, uniform weights as Kanai's fallback, untangling in between), the two tiles
 // are overlaid exactly and their cells added to one MapBuilder with the patch as tag.
+//
+// A patch that is the same triangulation on A and B (algorithms/map/same_triangulation.h,
+// its sides matched vertex for vertex) is a mesh and a copy of it: its paths pair the
+// chains' vertices by index and B's tile is drawn with A's embedding, so that the two
+// drawings are equal rather than equal up to rounding (whose overlay is slivers).
 #pragma once
 
 #include <array>
@@ -87,6 +92,9 @@ struct TileMapResult {
   std::size_t centroid_splits = 0;
   std::vector<std::string> fallbacks;  // per tile side, repair steps of the disk maps
   std::size_t custom_fallbacks = 0;    // tile sides whose custom embedding was refused
+  // Patches whose two tiles are the same triangulation, B's drawn with A's embedding
+  // (algorithms/map/same_triangulation.h).
+  std::size_t same_triangulation_tiles = 0;
   std::size_t embeddings_certified = 0;  // tile sides certified by certify_embedding
   // Nodes rounded through the filter and from exact rationals, and the seconds spent
   // turning the tile overlays into the map (add_overlay and MapBuilder::finish).

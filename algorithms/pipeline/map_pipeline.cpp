@@ -154,6 +154,10 @@ void build_kanai(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const 
     out.crossings = tiles.crossings;
     out.centroid_splits = tiles.centroid_splits;
     out.nodes_rounded_exactly = tiles.nodes_exact;
+    out.same_triangulation_tiles = tiles.same_triangulation_tiles;
+    if (tiles.same_triangulation_tiles > 0)
+      report(options, std::to_string(tiles.same_triangulation_tiles) + " of " + std::to_string(partition.patches.size()) +
+                          " patches are the same triangulation on A and B: B's tile drawn with A's embedding");
   } catch (const PreconditionError& e) {
     throw MapPipelineError(Stage::tiles, 1, e.what());
   }

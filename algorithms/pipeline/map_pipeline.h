@@ -102,6 +102,9 @@ struct MapPipelineResult {
   MapCertificate certificate;  // of `map`, exact (validation/map_certificate.h)
   std::size_t features = 0;    // given (0 for the sphere method)
   std::size_t crossings = 0, centroid_splits = 0, inserted_features = 0;
+  // Kanai's patches whose two tiles are the same triangulation, B's drawn with A's
+  // embedding (algorithms/map/same_triangulation.h).
+  std::size_t same_triangulation_tiles = 0;
   // Node evaluations rounded from exact rationals rather than through the error-bounded
   // filter (algorithms/map/map_builder.h): the partition's features and path samples,
   // centroid splits, and the overlay nodes whose bounds proved nothing; every node of a

@@ -133,6 +133,7 @@ int run_map(const MapArgs& args) {
     j["paths"] = build.map.has_partition ? build.map.partition.paths.size() : 0;
     j["inserted_features"] = build.inserted_features;
     j["centroid_splits"] = build.centroid_splits;
+    j["same_triangulation_tiles"] = build.same_triangulation_tiles;
     j["nodes_rounded_exactly"] = build.nodes_rounded_exactly;
     if (build.features > 0) {
       // The partition's order and its lower bound on the stretch (null: not traced).
@@ -161,11 +162,12 @@ int run_map(const MapArgs& args) {
     if (!certificate.valid) std::cout << "  " << certificate.message << "\n";
     // What a user can do about it. Kanai's tiles are embedded one at a time, and where
     // A's and B's path vertices and drawings nearly agree without agreeing (a mesh and
-    // a rigid or noised copy of it, docs/stress.md) their overlay holds cells thinner
-    // than the map's doubles can place; ISM's drawings are optimized together.
+    // a noised copy of it whose paths were traced differently, docs/stress.md; patches
+    // that are the same triangulation are drawn once) their overlay holds cells
+    // thinner than the map's doubles can place; ISM's drawings are optimized together.
     if (!certificate.valid && args.method == "kanai" && certificate.check == MapCheck::cell_orientation)
       std::cout << "  Kanai's independently embedded tiles can overlay into cells too thin to round "
-                   "(a mesh and a copy of it often do); --method ism usually maps such pairs\n";
+                   "(a mesh and a noised copy of it often do); --method ism usually maps such pairs\n";
     if (write) std::cout << "wrote " << args.out << "\n";
     else if (!certificate.valid) std::cout << "nothing written (--write-uncertified writes it anyway)\n";
   }

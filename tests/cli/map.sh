@@ -169,16 +169,29 @@ check; "$ism" transfer "$tmp/flipped.ismap" --out "$tmp/x.obj" >/dev/null 2>"$tm
 cp "$tmp/se.ismap" "$tmp/se.before"
 check; "$ism" transfer "$tmp/se.ismap" --out "$tmp/se.ismap" >/dev/null 2>&1; [ $? -eq 2 ] && cmp -s "$tmp/se.ismap" "$tmp/se.before" && "$ism" certify "$tmp/se.ismap" "$s" "$e" >/dev/null 2>&1 || fail "transfer --out onto the map should exit 2 and leave it intact"
 check; "$ism" morph "$tmp/se.ismap" --frames 2 --out-dir "$tmp/se.ismap" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "^error: .*se.ismap: cannot be created as a folder" "$tmp/err" || fail "--out-dir onto a file should exit 2"
-# A mesh and a rigid copy of it (turned 0.7 rad about z, shifted): Kanai's tiles,
-# embedded one at a time, overlay into cells too thin to round, and the map is refused
-# with the hint and no file; ISM maps the same pair and it certifies from the file.
+# A mesh and a rigid copy of it (turned 0.7 rad about z, shifted): every patch is the
+# same triangulation on both, so Kanai's tiles draw B's tile with A's embedding and the
+# map takes every vertex to its copy; ISM maps the same pair too, and both certify
+# from the file.
 awk 'NF == 0 { next } NR == 1 { print; next } nv == "" { nv = $1; print; next }
      nv > 0 { printf "%.17g %.17g %.17g\n", cos(0.7) * $1 - sin(0.7) * $2 + 0.3, sin(0.7) * $1 + cos(0.7) * $2 - 0.1, $3 + 0.2; nv--; next }
      { print }' "$s" >"$tmp/turned.off"
 grep -v '^#' "$data/../../data/meshes/sphere_ellipsoid.pairs" | awk '{ print $1, $1 }' >"$tmp/same.pairs"
-check; "$ism" map "$s" "$tmp/turned.off" --method kanai --features "$tmp/same.pairs" --out "$tmp/turned_kanai.ismap" >"$tmp/out" 2>/dev/null
+field() { grep -o "^  \"$1\": [0-9]*" "$tmp/out" | awk '{ print $2 }'; }
+check; "$ism" map "$s" "$tmp/turned.off" --method kanai --features "$tmp/same.pairs" --out "$tmp/turned_kanai.ismap" --json >"$tmp/out" 2>/dev/null &&
+  [ "$(field crossings)" = 0 ] && [ -n "$(field patches)" ] && [ "$(field same_triangulation_tiles)" = "$(field patches)" ] &&
+  "$ism" certify "$tmp/turned_kanai.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 ||
+  fail "kanai on a rigid copy should draw every tile once and certify: $(cat "$tmp/out")"
+# A noised copy of 3torus (46 faces; tests/data/map): the same triangulation, but the
+# moved vertices route some paths differently, so 22 of its 32 patches differ and are
+# embedded one at a time; their overlay holds cells too thin to round. Kanai's map is
+# refused with the hint and no file; ISM certifies the same pair.
+t3=$data/map/3torus.obj; t3n=$data/map/3torus-noised.obj; t3p=$data/map/3torus-noised.pairs
+check; "$ism" map "$t3" "$t3n" --method kanai --features "$t3p" --out "$tmp/t3_kanai.ismap" >"$tmp/out" 2>/dev/null
 [ $? -eq 1 ] && grep -q "^NOT certified" "$tmp/out" && grep -q -- "--method ism usually maps such pairs" "$tmp/out" &&
-  grep -q "^nothing written" "$tmp/out" && [ ! -e "$tmp/turned_kanai.ismap" ] || fail "kanai on a rigid copy: $(cat "$tmp/out")"
+  grep -q "^nothing written" "$tmp/out" && [ ! -e "$tmp/t3_kanai.ismap" ] || fail "kanai on a noised 3torus: $(cat "$tmp/out")"
+check; "$ism" map "$t3" "$t3n" --method ism --features "$t3p" --out "$tmp/t3.ismap" >/dev/null 2>&1 &&
+  "$ism" certify "$tmp/t3.ismap" "$t3" "$t3n" --features "$t3p" >/dev/null 2>&1 || fail "ism on a noised 3torus should certify"
 check; "$ism" map "$s" "$tmp/turned.off" --method ism --features "$tmp/same.pairs" --out "$tmp/turned.ismap" >/dev/null 2>&1 &&
   "$ism" certify "$tmp/turned.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 || fail "ism on a rigid copy should certify"
 finish

@@ -3,7 +3,8 @@
 # ground truth and features, twice the same bytes; the manifest it writes runs in
 # ism_experiments, where ISM maps the rigid copy nearly home (certified, stretch below
 # 1.05, vertices 0.06 % of the diagonal from their true partners on average and 1.5 %
-# at most: ISM's hierarchies of the two copies differ) and a truth file for other
+# at most: ISM's hierarchies of the two copies differ), Kanai maps it exactly home
+# (patches of the same triangulation are drawn once) and a truth file for other
 # meshes fails its row by name; bad lists are one `error:` line with exit 2.
 set -u
 stress=$1
@@ -28,8 +29,9 @@ done
 check; grep -q ',rigid,.*,1200,1200,' "$tmp/a/copies.csv" && grep -q ',noised,.*,1200,1200,' "$tmp/a/copies.csv" ||
   fail "noised and rigid copies keep the faces"
 check; [ "$(grep -c '^rotor-' "$tmp/a/stress.manifest")" -eq 8 ] || fail "manifest: want 4 copies x 2 methods"
-# The rigid copy through ISM, and a truth file that belongs to other meshes.
-grep '^rotor-rigid-ism ' "$tmp/a/stress.manifest" >"$tmp/a/run.manifest"
+# The rigid copy through ISM and through Kanai, and a truth file that belongs to other
+# meshes.
+grep '^rotor-rigid-ism \|^rotor-rigid-kanai ' "$tmp/a/stress.manifest" >"$tmp/a/run.manifest"
 grep '^rotor-rigid-kanai ' "$tmp/a/stress.manifest" | sed 's/^rotor-rigid-kanai/wrong_truth/; s|truth/rotor-rigid.truth|truth/rotor-decimated.truth|' >>"$tmp/a/run.manifest"
 check; "$experiments" "$tmp/a/run.manifest" --out "$tmp/run" --shared "$shared" --no-plots >/dev/null 2>"$tmp/err"
 [ $? -eq 1 ] || fail "want exit 1 (one row fails): $(tail -3 "$tmp/err")"
@@ -40,6 +42,12 @@ check; column stretch_symmetric | awk '$1 == "rotor-rigid-ism" { found = 1; ok =
 check; column truth_max | awk '$1 == "rotor-rigid-ism" { found = 1; ok = ($2 < 2) } END { exit !(found && ok) }' &&
   column truth_mean | awk '$1 == "rotor-rigid-ism" { found = 1; ok = ($2 < 0.1) } END { exit !(found && ok) }' ||
   fail "rigid truth error: $(column truth_mean | grep rigid) $(column truth_max | grep rigid)"
+# Kanai: every patch is the same triangulation on the copy, so every vertex is the
+# node of its own copy (docs/stress.md): the error is exactly 0.
+check; [ "$(column certified | grep rotor-rigid-kanai)" = "rotor-rigid-kanai true" ] &&
+  [ "$(column truth_max | grep rotor-rigid-kanai)" = "rotor-rigid-kanai 0" ] &&
+  [ "$(column crossings | grep rotor-rigid-kanai)" = "rotor-rigid-kanai 0" ] ||
+  fail "kanai rigid: $(column status | grep rotor-rigid-kanai) $(column truth_max | grep rotor-rigid-kanai)"
 check; grep -q '^wrong_truth,.*failed: .*rotor-decimated.truth: is for meshes of 600 and [0-9]* vertices, not 600 and 600' "$tmp/run/results.csv" ||
   fail "wrong truth row: $(grep wrong_truth "$tmp/run/results.csv" | cut -c1-300)"
 # Bad lists: one error line naming the file, exit 2, nothing written.
