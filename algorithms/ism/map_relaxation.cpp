@@ -594,10 +594,7 @@ InterSurfaceMap apply_moves(const InterSurfaceMap& map, const std::vector<const 
   return out;
 }
 
-double whole_stretch(const InterSurfaceMap& map) {
-  const MorphMesh m = morph_mesh(map);
-  return map_stretch(m.on_a, m.on_b, m.triangles).symmetric;
-}
+double whole_stretch(const InterSurfaceMap& map) { return map_stretch(map).symmetric; }
 
 // The movable vertices of A in classes of pairwise non-adjacent ones, whose rings share
 // no face: greedily in increasing id, each in the lowest class none of its neighbours

@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "algorithms/morph/morph.h"
+
 namespace ism {
 namespace {
 
@@ -86,6 +88,11 @@ MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point
   out.b_to_a = std::sqrt(energy_ba);
   out.symmetric = std::sqrt((energy_ab + energy_ba) / 2);
   return out;
+}
+
+MapStretch map_stretch(const InterSurfaceMap& map) {
+  const MorphMesh morph = morph_mesh(map);
+  return map_stretch(morph.on_a, morph.on_b, morph.triangles);
 }
 
 }  // namespace ism

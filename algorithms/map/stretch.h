@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "kernel/inter_surface_map.h"
 #include "kernel/triangle_soup.h"
 
 namespace ism {
@@ -51,5 +52,9 @@ StretchTerms stretch_terms(const std::array<Point_3, 3>& on_a, const std::array<
 // (algorithms/morph/morph.h).
 MapStretch map_stretch(const std::vector<Point_3>& on_a, const std::vector<Point_3>& on_b,
                        const std::vector<Triangle>& triangles);
+
+// The stretch of an inter-surface map: the above over the fans of its cells, each
+// node at its place on A and on B (its morph mesh, algorithms/morph/morph.h).
+MapStretch map_stretch(const InterSurfaceMap& map);
 
 }  // namespace ism

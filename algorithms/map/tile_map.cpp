@@ -71,6 +71,8 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
   for (int side = 0; side < 2; ++side) {
     chain[side] = &partition.side[side].path_vertices.at(path);
     if (!given) {
+      // Matched by index, B's vertices take A's fractions: B's own are never needed.
+      if (by_index && side == 1) break;
       s[side] = arc_fractions(partition.side[side].refined, *chain[side]);
       continue;
     }
@@ -83,7 +85,8 @@ std::vector<PathSample> match_path(const MeshPartition& partition, std::size_t p
   }
   std::vector<PathSample> out;
   if (by_index) {
-    if (s[0].size() != s[1].size()) throw PreconditionError("map_tiles: path " + std::to_string(path) + " matched by index has chains of two lengths");
+    if (chain[0]->size() != chain[1]->size())
+      throw PreconditionError("map_tiles: path " + std::to_string(path) + " matched by index has chains of two lengths");
     for (std::size_t i = 0; i < s[0].size(); ++i) {
       PathSample sample;
       sample.s = s[0][i];
@@ -375,57 +378,17 @@ TileSide cut_tile(const MeshPartition& partition, int side, std::size_t patch_id
   return tile;
 }
 
-// Per patch: whether its faces on refined A and on refined B are the same
-// triangulation with the same sides, vertex i of each side's chain on A matched to
-// vertex i of the chain on B (match_regions from the first edge of side 0, the patch
-// on its left). Combinatorial, so a mesh and a copy of it with moved vertices are
-// recognized; a different mesh almost always fails at the first chain length.
-std::vector<char> same_triangulation_patches(const MeshPartition& partition,
-                                             const std::array<std::vector<char>, 2>& is_network_edge) {
-  std::array<std::vector<std::size_t>, 2> faces_of_patch;
-  for (int side = 0; side < 2; ++side) {
-    faces_of_patch[side].assign(partition.patches.size(), 0);
-    for (const int q : partition.side[side].face_patch)
-      if (q >= 0 && static_cast<std::size_t>(q) < partition.patches.size()) ++faces_of_patch[side][q];
-  }
-  std::vector<char> same(partition.patches.size(), 0);
-  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
-    const PartitionPatch& pp = partition.patches[patch];
-    bool lengths_agree = faces_of_patch[0][patch] == faces_of_patch[1][patch] && !pp.sides.empty();
-    for (const PatchSide& ps : pp.sides)
-      lengths_agree = lengths_agree && partition.side[0].path_vertices.at(ps.path).size() ==
-                                           partition.side[1].path_vertices.at(ps.path).size();
-    if (!lengths_agree) continue;
-    std::array<Halfedge_index, 2> seed;
-    std::array<RegionContinues, 2> continues;
-    bool seeded = true;
-    for (int side = 0; side < 2; ++side) {
-      const Mesh& refined = partition.side[side].refined;
-      const std::vector<int>& face_patch = partition.side[side].face_patch;
-      const std::vector<std::uint32_t> chain = side_chain(partition, side, pp.sides[0]);
-      seed[side] = refined.halfedge(Vertex_index(chain[0]), Vertex_index(chain[1]));
-      seeded = seeded && seed[side] != Mesh::null_halfedge() && !refined.is_border(seed[side]) &&
-               face_patch.at(refined.face(seed[side]).idx()) == static_cast<int>(patch);
-      const std::vector<char>& network = is_network_edge[side];
-      continues[side] = [&refined, &face_patch, &network, patch](Halfedge_index h) {
-        const Halfedge_index o = refined.opposite(h);
-        return !refined.is_border(o) && !network[refined.edge(h).idx()] &&
-               face_patch[refined.face(o).idx()] == static_cast<int>(patch);
-      };
+// Per refined edge of one side: whether a path runs along it.
+std::vector<char> network_edges(const PartitionSide& part) {
+  std::vector<char> on_path(part.refined.number_of_edges(), 0);
+  for (const std::vector<std::uint32_t>& chain : part.path_vertices) {
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const auto h = part.refined.halfedge(Vertex_index(chain[k]), Vertex_index(chain[k + 1]));
+      if (h == Mesh::null_halfedge()) throw PreconditionError("map_tiles: a path step is not a refined edge");
+      on_path[part.refined.edge(h).idx()] = 1;
     }
-    if (!seeded) continue;
-    const std::optional<RegionMatch> match = match_regions(partition.side[0].refined, seed[0], continues[0],
-                                                           partition.side[1].refined, seed[1], continues[1]);
-    if (!match || match->faces != faces_of_patch[0][patch]) continue;
-    bool sides_agree = true;
-    for (const PatchSide& ps : pp.sides) {
-      const std::vector<std::uint32_t>& a = partition.side[0].path_vertices[ps.path];
-      const std::vector<std::uint32_t>& b = partition.side[1].path_vertices[ps.path];
-      for (std::size_t i = 0; i < a.size() && sides_agree; ++i) sides_agree = match->vertex_b[a[i]] == static_cast<long>(b[i]);
-    }
-    same[patch] = sides_agree;
   }
-  return same;
+  return on_path;
 }
 
 // B's tile drawn with A's embedding: per vertex of tile B, A's position of its vertex
@@ -437,8 +400,10 @@ std::vector<Point_2> drawn_as_a(const MeshPartition& partition, const PartitionP
   for (int side = 0; side < 2; ++side) {
     const std::vector<std::uint32_t> chain = side_chain(partition, side, patch.sides.at(0));
     const Mesh& mesh = tile[side].mesh;
-    // A path bounds a patch once (certified), so one halfedge of the tile runs along
-    // the first edge of side 0 with the tile on its left.
+    // The halfedge from chain[0] to chain[1] is unique (a path may bound a patch twice,
+    // once each way, kernel/mesh_partition.h, but then the other way is the reverse
+    // halfedge), so one halfedge of the tile runs along the first edge of side 0 with
+    // the tile on its left.
     for (Halfedge_index h : mesh.halfedges())
       if (!mesh.is_border(h) && tile[side].refined_vertex[mesh.source(h).idx()] == static_cast<long>(chain[0]) &&
           tile[side].refined_vertex[mesh.target(h).idx()] == static_cast<long>(chain[1]) && mesh.is_border(mesh.opposite(h))) {
@@ -491,6 +456,54 @@ Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n) {
   return {std::cos(angle), std::sin(angle)};
 }
 
+std::vector<char> same_triangulation_patches(const MeshPartition& partition) {
+  const std::array<std::vector<char>, 2> is_network_edge{network_edges(partition.side[0]), network_edges(partition.side[1])};
+  std::array<std::vector<std::size_t>, 2> faces_of_patch;
+  for (int side = 0; side < 2; ++side) {
+    faces_of_patch[side].assign(partition.patches.size(), 0);
+    for (const int q : partition.side[side].face_patch)
+      if (q >= 0 && static_cast<std::size_t>(q) < partition.patches.size()) ++faces_of_patch[side][q];
+  }
+  std::vector<char> same(partition.patches.size(), 0);
+  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
+    const PartitionPatch& pp = partition.patches[patch];
+    bool lengths_agree = faces_of_patch[0][patch] == faces_of_patch[1][patch] && !pp.sides.empty();
+    for (const PatchSide& ps : pp.sides)
+      lengths_agree = lengths_agree && partition.side[0].path_vertices.at(ps.path).size() ==
+                                           partition.side[1].path_vertices.at(ps.path).size();
+    if (!lengths_agree) continue;
+    std::array<Halfedge_index, 2> seed;
+    std::array<RegionContinues, 2> continues;
+    bool seeded = true;
+    for (int side = 0; side < 2; ++side) {
+      const Mesh& refined = partition.side[side].refined;
+      const std::vector<int>& face_patch = partition.side[side].face_patch;
+      const std::vector<std::uint32_t> chain = side_chain(partition, side, pp.sides[0]);
+      seed[side] = refined.halfedge(Vertex_index(chain[0]), Vertex_index(chain[1]));
+      seeded = seeded && seed[side] != Mesh::null_halfedge() && !refined.is_border(seed[side]) &&
+               face_patch.at(refined.face(seed[side]).idx()) == static_cast<int>(patch);
+      const std::vector<char>& network = is_network_edge[side];
+      continues[side] = [&refined, &face_patch, &network, patch](Halfedge_index h) {
+        const Halfedge_index o = refined.opposite(h);
+        return !refined.is_border(o) && !network[refined.edge(h).idx()] &&
+               face_patch[refined.face(o).idx()] == static_cast<int>(patch);
+      };
+    }
+    if (!seeded) continue;
+    const std::optional<RegionMatch> match = match_regions(partition.side[0].refined, seed[0], continues[0],
+                                                           partition.side[1].refined, seed[1], continues[1]);
+    if (!match || match->faces != faces_of_patch[0][patch]) continue;
+    bool sides_agree = true;
+    for (const PatchSide& ps : pp.sides) {
+      const std::vector<std::uint32_t>& a = partition.side[0].path_vertices[ps.path];
+      const std::vector<std::uint32_t>& b = partition.side[1].path_vertices[ps.path];
+      for (std::size_t i = 0; i < a.size() && sides_agree; ++i) sides_agree = match->vertex_b[a[i]] == static_cast<long>(b[i]);
+    }
+    same[patch] = sides_agree;
+  }
+  return same;
+}
+
 TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                         std::string options_json, const TileMapOptions& options) {
   if (!partition.legal())
@@ -506,21 +519,14 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   for (int side = 0; side < 2; ++side) {
     const PartitionSide& part = partition.side[side];
     for (const SurfacePoint& p : part.vertex_on_original) refined_place[side].push_back(exact_place(p, *original[side]));
-    is_network_edge[side].assign(part.refined.number_of_edges(), 0);
-    for (const std::vector<std::uint32_t>& chain : part.path_vertices) {
-      for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
-        const auto h = part.refined.halfedge(Vertex_index(chain[k]), Vertex_index(chain[k + 1]));
-        if (h == Mesh::null_halfedge()) throw PreconditionError("map_tiles: a path step is not a refined edge");
-        is_network_edge[side][part.refined.edge(h).idx()] = 1;
-      }
-    }
+    is_network_edge[side] = network_edges(part);
   }
   // Patches whose two tiles are the same triangulation (a mesh and a copy of it): their
   // paths are matched vertex for vertex and B's tile is drawn with A's embedding, so
   // the overlay is the identity of the tile and no cell is thinner than a face. Not
   // for given embeddings or fractions (ISM's charts), which decide the map themselves.
   std::vector<char> same(partition.patches.size(), 0);
-  if (!options.embed && !options.path_fractions) same = same_triangulation_patches(partition, is_network_edge);
+  if (!options.embed && !options.path_fractions) same = same_triangulation_patches(partition);
   std::vector<char> by_index(partition.paths.size(), 0);
   for (std::size_t patch = 0; patch < partition.patches.size(); ++patch)
     if (same[patch])

@@ -112,6 +112,13 @@ std::vector<double> arc_fractions(const Mesh& mesh, const std::vector<std::uint3
 void check_fractions(const std::vector<double>& s);
 Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n);
 
+// Per patch: whether its faces on refined A and on refined B are the same
+// triangulation with the same sides, vertex i of each side's chain on A matched to
+// vertex i of the chain on B (match_regions from the first edge of side 0, the patch
+// on its left). Combinatorial, so a mesh and a copy of it with moved vertices are
+// recognized; a different mesh almost always fails at the first chain length.
+std::vector<char> same_triangulation_patches(const MeshPartition& partition);
+
 // \pre partition.legal() (certified); original_a and original_b are the meshes it was computed on.
 // \throw PreconditionError when a tile is not a disk bounded by its sides, or a tile
 //        embedding cannot be made locally injective (named in the message).

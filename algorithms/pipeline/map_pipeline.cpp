@@ -1,11 +1,13 @@
 #include "algorithms/pipeline/map_pipeline.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <nlohmann/json.hpp>
 
 #include "algorithms/ism/constrained_simplification.h"
 #include "algorithms/map/map_from_overlay.h"
+#include "algorithms/map/stretch.h"
 #include "algorithms/map/tile_map.h"
 #include "algorithms/overlay/overlay.h"
 #include "algorithms/partition/stretch_lower_bound.h"
@@ -277,6 +279,47 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
     throw MapPipelineError(Stage::tiles, 1, e.what());
   }
   out.seconds.emplace_back("tiles", seconds_since(stage));
+
+  // A mesh and a copy of it: when every patch is the same triangulation on A and B,
+  // the given correspondence (each tile drawn once, algorithms/map/tile_map.h) is one
+  // more candidate for ISM's objective, the symmetric stretch. For a rigid copy it is
+  // the global minimum (1), which the descent only approaches, and two charts that
+  // agree to within its tolerance overlay into slivers (docs/stress.md). A certified
+  // map is preferred to an uncertified one; between two certified maps the lower
+  // stretch wins, measured over as many triangles (none skipped as flat in doubles),
+  // so a copy whose vertices moved keeps ISM's map where that is lower.
+  const std::vector<char> same = same_triangulation_patches(*tiled);
+  if (!same.empty() && std::all_of(same.begin(), same.end(), [](char c) { return c != 0; })) {
+    stage = Clock::now();
+    report(options, "every patch is the same triangulation on A and B: trying the given correspondence");
+    nlohmann::ordered_json given = recorded;
+    given["correspondence"] = "same triangulation";
+    try {
+      TileMapResult identity = map_tiles(*tiled, a, b, given.dump(), tile_options_of(options));
+      const MapStretch optimized_stretch = map_stretch(out.map), given_stretch = map_stretch(identity.map);
+      ism.stretch_optimized_map = optimized_stretch.symmetric;
+      ism.stretch_same_triangulation = given_stretch.symmetric;
+      MapCertifyOptions certify;
+      certify.threads = options.threads;
+      const bool given_certified = certify_map(identity.map, certify).valid;
+      const bool optimized_certified = given_certified && certify_map(out.map, certify).valid;
+      const bool lower = given_stretch.symmetric < optimized_stretch.symmetric &&
+                         given_stretch.skipped <= optimized_stretch.skipped;
+      if (given_certified && (!optimized_certified || lower)) {
+        out.map = std::move(identity.map);
+        out.crossings = identity.crossings;
+        out.centroid_splits = identity.centroid_splits;
+        out.nodes_rounded_exactly = identity.nodes_exact;
+        out.same_triangulation_tiles = identity.same_triangulation_tiles;
+        ism.tile_fallbacks = 0;  // the given map embeds no chart
+        ism.kept_same_triangulation = true;
+        recorded = std::move(given);
+      }
+    } catch (const PreconditionError& e) {
+      report(options, std::string("the given correspondence gives no map (") + e.what() + "); the optimized charts' map stands");
+    }
+    out.seconds.emplace_back("same_triangulation", seconds_since(stage));
+  }
 
   if (options.relaxation_passes > 0) {
     stage = Clock::now();

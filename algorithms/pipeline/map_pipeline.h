@@ -125,6 +125,12 @@ struct MapPipelineResult {
     std::array<std::size_t, 2> strict_collapses{}, relaxed_collapses{};
     CoarseToFineResult optimization;
     std::size_t tile_fallbacks = 0;  // tiles embedded by the disk method instead of the charts
+    // When every patch is the same triangulation on A and B: the symmetric stretch of
+    // the optimized charts' map and of the given correspondence's, and whether the
+    // latter was kept (lower and certified). NaN when not tried.
+    double stretch_optimized_map = std::numeric_limits<double>::quiet_NaN();
+    double stretch_same_triangulation = std::numeric_limits<double>::quiet_NaN();
+    bool kept_same_triangulation = false;
     std::optional<MapRelaxationReport> relaxation;  // when relaxation_passes > 0
   };
   std::optional<IsmReport> ism;

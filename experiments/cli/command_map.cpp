@@ -50,6 +50,10 @@ nlohmann::ordered_json ism_summary(const MapPipelineResult::IsmReport& r) {
   j["certification_failures"] = o.certification_failures;
   j["repairs"] = o.repairs;
   j["tile_fallbacks"] = r.tile_fallbacks;
+  if (!std::isnan(r.stretch_same_triangulation))
+    j["same_triangulation"] = {{"stretch_optimized_map", r.stretch_optimized_map},
+                               {"stretch_given", r.stretch_same_triangulation},
+                               {"kept", r.kept_same_triangulation}};
   j["stretch_unoptimized"] = o.stretch_unoptimized;
   j["stretch_optimized"] = o.stretch_final;
   nlohmann::ordered_json levels = nlohmann::ordered_json::array();

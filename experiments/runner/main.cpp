@@ -19,7 +19,6 @@
 #include <nlohmann/json.hpp>
 
 #include "algorithms/map/stretch.h"
-#include "algorithms/morph/morph.h"
 #include "algorithms/pipeline/map_pipeline.h"
 #include "experiments/runner/landmark_error.h"
 #include "experiments/runner/manifest.h"
@@ -142,8 +141,7 @@ PairResult run_pair(const PairSpec& pair, std::size_t max_cells, double time_lim
     row["certified"] = certificate.valid;
     if (certificate.valid) {
       stage.restart();
-      const MorphMesh morph = morph_mesh(map);
-      const MapStretch stretch = map_stretch(morph.on_a, morph.on_b, morph.triangles);
+      const MapStretch stretch = map_stretch(map);
       result.seconds.emplace_back("stretch", stage.seconds());
       row["failed_check"] = "";
       row["stretch_symmetric"] = stretch.symmetric;

@@ -192,6 +192,9 @@ check; "$ism" map "$t3" "$t3n" --method kanai --features "$t3p" --out "$tmp/t3_k
   grep -q "^nothing written" "$tmp/out" && [ ! -e "$tmp/t3_kanai.ismap" ] || fail "kanai on a noised 3torus: $(cat "$tmp/out")"
 check; "$ism" map "$t3" "$t3n" --method ism --features "$t3p" --out "$tmp/t3.ismap" >/dev/null 2>&1 &&
   "$ism" certify "$tmp/t3.ismap" "$t3" "$t3n" --features "$t3p" >/dev/null 2>&1 || fail "ism on a noised 3torus should certify"
-check; "$ism" map "$s" "$tmp/turned.off" --method ism --features "$tmp/same.pairs" --out "$tmp/turned.ismap" >/dev/null 2>&1 &&
-  "$ism" certify "$tmp/turned.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 || fail "ism on a rigid copy should certify"
+# ISM keeps the given correspondence there: lower stretch than its optimized charts'.
+check; "$ism" map "$s" "$tmp/turned.off" --method ism --features "$tmp/same.pairs" --out "$tmp/turned.ismap" --json >"$tmp/out" 2>/dev/null &&
+  grep -q '"kept": true' "$tmp/out" && [ "$(field crossings)" = 0 ] &&
+  "$ism" certify "$tmp/turned.ismap" "$s" "$tmp/turned.off" --features "$tmp/same.pairs" >/dev/null 2>&1 ||
+  fail "ism on a rigid copy should keep the given correspondence and certify: $(grep -A4 same_triangulation "$tmp/out")"
 finish

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # ism_stress (docs/stress.md): the copies of a genus-1 mesh are made with their genus,
 # ground truth and features, twice the same bytes; the manifest it writes runs in
-# ism_experiments, where ISM maps the rigid copy nearly home (certified, stretch below
-# 1.05, vertices 0.06 % of the diagonal from their true partners on average and 1.5 %
-# at most: ISM's hierarchies of the two copies differ), Kanai maps it exactly home
-# (patches of the same triangulation are drawn once) and a truth file for other
+# ism_experiments, where both methods map the rigid copy exactly home (certified,
+# stretch below 1.05, every vertex on its copy: every patch is the same triangulation,
+# drawn once; ISM keeps that map because its stretch is lower than its optimized
+# charts') and a truth file for other
 # meshes fails its row by name; bad lists are one `error:` line with exit 2.
 set -u
 stress=$1
@@ -39,8 +39,9 @@ column() { awk -F, -v want="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == w
 check; [ "$(column certified | grep rotor-rigid-ism)" = "rotor-rigid-ism true" ] || fail "rigid not certified: $(column status)"
 check; column stretch_symmetric | awk '$1 == "rotor-rigid-ism" { found = 1; ok = ($2 >= 1 && $2 < 1.05) } END { exit !(found && ok) }' ||
   fail "rigid stretch $(column stretch_symmetric | grep rigid)"
-check; column truth_max | awk '$1 == "rotor-rigid-ism" { found = 1; ok = ($2 < 2) } END { exit !(found && ok) }' &&
-  column truth_mean | awk '$1 == "rotor-rigid-ism" { found = 1; ok = ($2 < 0.1) } END { exit !(found && ok) }' ||
+# Every patch is the same triangulation, and the given correspondence (each vertex to
+# its copy) has a lower stretch than the optimized charts' map: ISM keeps it.
+check; [ "$(column truth_max | grep rotor-rigid-ism)" = "rotor-rigid-ism 0" ] ||
   fail "rigid truth error: $(column truth_mean | grep rigid) $(column truth_max | grep rigid)"
 # Kanai: every patch is the same triangulation on the copy, so every vertex is the
 # node of its own copy (docs/stress.md): the error is exactly 0.
