@@ -32,7 +32,8 @@ struct RegionMatch {
 // The bijection that sends seed_a to seed_b (face(seed_a) to face(seed_b), source to
 // source, target to target), when it exists: each region continues across a halfedge
 // exactly where the other does, and the vertices matched are one to one. Nothing when
-// it does not. \pre both seeds have a face.
+// it does not. \pre both seeds have a face; `continues(h)` only where opposite(h) has
+// one; neither mesh has removed elements (indices are dense, as in build_mesh's).
 std::optional<RegionMatch> match_regions(const Mesh& a, Halfedge_index seed_a, const RegionContinues& continues_a,
                                          const Mesh& b, Halfedge_index seed_b, const RegionContinues& continues_b);
 
