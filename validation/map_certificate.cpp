@@ -202,21 +202,20 @@ bool forward_on_side(const Vec3& p, const Vec3& q, int k) {
 // tiling reads no node again.
 constexpr std::uint8_t inner_edge = 3;
 constexpr std::uint8_t backward_side = 4;  // + k
-std::uint8_t side_code(const Vec3& p, const Vec3& q) {
-  const int side = shared_side(p, q);
-  if (side < 0) return inner_edge;
-  return std::uint8_t(forward_on_side(p, q, side) ? side : backward_side + side);
-}
-
-// side_code of an edge of a cell whose fan is positive in this frame, without a
-// predicate: such a cell runs forward along every side it touches. An edge a -> b on
-// side s is an edge of a fan triangle (a, b, r) (the fan's first and last edges with
-// its first and last triangle), and with a_s = b_s = 0 that triangle's determinant
-// expands along column s to r_s det[a, b, e_s]. It is positive and r_s >= 0 (weights
-// are never negative), so det[a, b, e_s] > 0: forward_on_side, exactly.
+//
+// forward_side_code is side_code for an edge of a cell whose fan is positive in this
+// frame, without a predicate: such a cell runs forward along every side it touches. An
+// edge a -> b on side s is an edge of a fan triangle (a, b, r) (the fan's first and last
+// edges with its first and last triangle), and with a_s = b_s = 0 that triangle's
+// determinant expands along column s to r_s det[a, b, e_s]. It is positive and r_s >= 0
+// (weights are never negative), so det[a, b, e_s] > 0: forward_on_side, exactly.
 std::uint8_t forward_side_code(const Vec3& p, const Vec3& q) {
   const int side = shared_side(p, q);
   return side < 0 ? inner_edge : std::uint8_t(side);
+}
+std::uint8_t side_code(const Vec3& p, const Vec3& q) {
+  const std::uint8_t code = forward_side_code(p, q);
+  return code == inner_edge || forward_on_side(p, q, code) ? code : std::uint8_t(backward_side + code);
 }
 
 using CellEdges = std::vector<std::pair<std::uint64_t, std::uint32_t>>;
@@ -666,7 +665,6 @@ Witness Certifier::tile_faces(MeshTables& m, bool on_a) {
           segments.push_back({std::uint32_t(code[j]), u, v, c});
         }
       }
-      if (w.set) break;
       // Inner edges: paired through the table; sorted and walked only when it finds a
       // fault, for the witness in key order.
       if (inner_edges_paired(inner, table)) {

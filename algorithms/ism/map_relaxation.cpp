@@ -594,8 +594,6 @@ InterSurfaceMap apply_moves(const InterSurfaceMap& map, const std::vector<const 
   return out;
 }
 
-double whole_stretch(const InterSurfaceMap& map) { return map_stretch(map).symmetric; }
-
 // The movable vertices of A in classes of pairwise non-adjacent ones, whose rings share
 // no face: greedily in increasing id, each in the lowest class none of its neighbours
 // is in; each class in increasing id.
@@ -738,7 +736,7 @@ MapRelaxationReport relax_map(InterSurfaceMap& map, const MapRelaxationOptions& 
   MapRelaxationReport report;
   map.has_partition = false;
   map.partition = {};
-  report.stretch_before = whole_stretch(map);
+  report.stretch_before = map_stretch(map).symmetric;
   for (int pass = 0; pass < options.passes; ++pass) {
     relax_side(map, options.fixed_a, options, report);
     if (options.progress)
@@ -747,7 +745,7 @@ MapRelaxationReport relax_map(InterSurfaceMap& map, const MapRelaxationOptions& 
     map = swap_meshes(std::move(map));
     relax_side(map, options.fixed_b, options, report);
     map = swap_meshes(std::move(map));
-    report.stretch_after_pass.push_back(whole_stretch(map));
+    report.stretch_after_pass.push_back(map_stretch(map).symmetric);
     if (options.progress)
       options.progress("relaxation pass " + std::to_string(pass + 1) + ": stretch " +
                        std::to_string(report.stretch_after_pass.back()) + ", " + std::to_string(report.moves_kept) +

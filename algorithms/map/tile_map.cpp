@@ -391,6 +391,55 @@ std::vector<char> network_edges(const PartitionSide& part) {
   return on_path;
 }
 
+// same_triangulation_patches (tile_map.h) with each side's network edges given.
+std::vector<char> same_triangulation_patches(const MeshPartition& partition,
+                                             const std::array<std::vector<char>, 2>& is_network_edge) {
+  std::array<std::vector<std::size_t>, 2> faces_of_patch;
+  for (int side = 0; side < 2; ++side) {
+    faces_of_patch[side].assign(partition.patches.size(), 0);
+    for (const int q : partition.side[side].face_patch)
+      if (q >= 0 && static_cast<std::size_t>(q) < partition.patches.size()) ++faces_of_patch[side][q];
+  }
+  std::vector<char> same(partition.patches.size(), 0);
+  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
+    const PartitionPatch& pp = partition.patches[patch];
+    bool lengths_agree = faces_of_patch[0][patch] == faces_of_patch[1][patch] && !pp.sides.empty();
+    for (const PatchSide& ps : pp.sides)
+      lengths_agree = lengths_agree && partition.side[0].path_vertices.at(ps.path).size() ==
+                                           partition.side[1].path_vertices.at(ps.path).size();
+    if (!lengths_agree) continue;
+    std::array<Halfedge_index, 2> seed;
+    std::array<RegionContinues, 2> continues;
+    bool seeded = true;
+    for (int side = 0; side < 2; ++side) {
+      const Mesh& refined = partition.side[side].refined;
+      const std::vector<int>& face_patch = partition.side[side].face_patch;
+      const std::vector<std::uint32_t> chain = side_chain(partition, side, pp.sides[0]);
+      seed[side] = refined.halfedge(Vertex_index(chain[0]), Vertex_index(chain[1]));
+      seeded = seeded && seed[side] != Mesh::null_halfedge() && !refined.is_border(seed[side]) &&
+               face_patch.at(refined.face(seed[side]).idx()) == static_cast<int>(patch);
+      const std::vector<char>& network = is_network_edge[side];
+      continues[side] = [&refined, &face_patch, &network, patch](Halfedge_index h) {
+        const Halfedge_index o = refined.opposite(h);
+        return !refined.is_border(o) && !network[refined.edge(h).idx()] &&
+               face_patch[refined.face(o).idx()] == static_cast<int>(patch);
+      };
+    }
+    if (!seeded) continue;
+    const std::optional<RegionMatch> match = match_regions(partition.side[0].refined, seed[0], continues[0],
+                                                           partition.side[1].refined, seed[1], continues[1]);
+    if (!match || match->faces != faces_of_patch[0][patch]) continue;
+    bool sides_agree = true;
+    for (const PatchSide& ps : pp.sides) {
+      const std::vector<std::uint32_t>& a = partition.side[0].path_vertices[ps.path];
+      const std::vector<std::uint32_t>& b = partition.side[1].path_vertices[ps.path];
+      for (std::size_t i = 0; i < a.size() && sides_agree; ++i) sides_agree = match->vertex_b[a[i]] == static_cast<long>(b[i]);
+    }
+    same[patch] = sides_agree;
+  }
+  return same;
+}
+
 // B's tile drawn with A's embedding: per vertex of tile B, A's position of its vertex
 // (match_regions over the two cut tiles, from the first edge of side 0). Empty when the
 // cut tiles do not match, which same_triangulation_patches makes unexpected.
@@ -457,52 +506,9 @@ Point_2 tile_boundary_point(std::size_t k, double fraction, std::size_t n) {
 }
 
 std::vector<char> same_triangulation_patches(const MeshPartition& partition) {
-  const std::array<std::vector<char>, 2> is_network_edge{network_edges(partition.side[0]), network_edges(partition.side[1])};
-  std::array<std::vector<std::size_t>, 2> faces_of_patch;
-  for (int side = 0; side < 2; ++side) {
-    faces_of_patch[side].assign(partition.patches.size(), 0);
-    for (const int q : partition.side[side].face_patch)
-      if (q >= 0 && static_cast<std::size_t>(q) < partition.patches.size()) ++faces_of_patch[side][q];
-  }
-  std::vector<char> same(partition.patches.size(), 0);
-  for (std::size_t patch = 0; patch < partition.patches.size(); ++patch) {
-    const PartitionPatch& pp = partition.patches[patch];
-    bool lengths_agree = faces_of_patch[0][patch] == faces_of_patch[1][patch] && !pp.sides.empty();
-    for (const PatchSide& ps : pp.sides)
-      lengths_agree = lengths_agree && partition.side[0].path_vertices.at(ps.path).size() ==
-                                           partition.side[1].path_vertices.at(ps.path).size();
-    if (!lengths_agree) continue;
-    std::array<Halfedge_index, 2> seed;
-    std::array<RegionContinues, 2> continues;
-    bool seeded = true;
-    for (int side = 0; side < 2; ++side) {
-      const Mesh& refined = partition.side[side].refined;
-      const std::vector<int>& face_patch = partition.side[side].face_patch;
-      const std::vector<std::uint32_t> chain = side_chain(partition, side, pp.sides[0]);
-      seed[side] = refined.halfedge(Vertex_index(chain[0]), Vertex_index(chain[1]));
-      seeded = seeded && seed[side] != Mesh::null_halfedge() && !refined.is_border(seed[side]) &&
-               face_patch.at(refined.face(seed[side]).idx()) == static_cast<int>(patch);
-      const std::vector<char>& network = is_network_edge[side];
-      continues[side] = [&refined, &face_patch, &network, patch](Halfedge_index h) {
-        const Halfedge_index o = refined.opposite(h);
-        return !refined.is_border(o) && !network[refined.edge(h).idx()] &&
-               face_patch[refined.face(o).idx()] == static_cast<int>(patch);
-      };
-    }
-    if (!seeded) continue;
-    const std::optional<RegionMatch> match = match_regions(partition.side[0].refined, seed[0], continues[0],
-                                                           partition.side[1].refined, seed[1], continues[1]);
-    if (!match || match->faces != faces_of_patch[0][patch]) continue;
-    bool sides_agree = true;
-    for (const PatchSide& ps : pp.sides) {
-      const std::vector<std::uint32_t>& a = partition.side[0].path_vertices[ps.path];
-      const std::vector<std::uint32_t>& b = partition.side[1].path_vertices[ps.path];
-      for (std::size_t i = 0; i < a.size() && sides_agree; ++i) sides_agree = match->vertex_b[a[i]] == static_cast<long>(b[i]);
-    }
-    same[patch] = sides_agree;
-  }
-  return same;
+  return same_triangulation_patches(partition, {network_edges(partition.side[0]), network_edges(partition.side[1])});
 }
+
 
 TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                         std::string options_json, const TileMapOptions& options) {
@@ -526,7 +532,7 @@ TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, 
   // the overlay is the identity of the tile and no cell is thinner than a face. Not
   // for given embeddings or fractions (ISM's charts), which decide the map themselves.
   std::vector<char> same(partition.patches.size(), 0);
-  if (!options.embed && !options.path_fractions) same = same_triangulation_patches(partition);
+  if (!options.embed && !options.path_fractions) same = same_triangulation_patches(partition, is_network_edge);
   std::vector<char> by_index(partition.paths.size(), 0);
   for (std::size_t patch = 0; patch < partition.patches.size(); ++patch)
     if (same[patch])

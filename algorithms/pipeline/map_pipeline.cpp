@@ -301,11 +301,10 @@ void build_ism(const Mesh& a, const Mesh& b, const FeaturePairs& pairs, const Ma
       ism.stretch_same_triangulation = given_stretch.symmetric;
       MapCertifyOptions certify;
       certify.threads = options.threads;
-      const bool given_certified = certify_map(identity.map, certify).valid;
-      const bool optimized_certified = given_certified && certify_map(out.map, certify).valid;
       const bool lower = given_stretch.symmetric < optimized_stretch.symmetric &&
                          given_stretch.skipped <= optimized_stretch.skipped;
-      if (given_certified && (!optimized_certified || lower)) {
+      // The optimized map's certificate is needed only when the given map is not lower.
+      if (certify_map(identity.map, certify).valid && (lower || !certify_map(out.map, certify).valid)) {
         out.map = std::move(identity.map);
         out.crossings = identity.crossings;
         out.centroid_splits = identity.centroid_splits;

@@ -146,4 +146,3 @@ TEST_CASE("shared landmark pairs of genus 0 to 4 reach identical base meshes", "
 }
 
 }  // namespace ism
-
