@@ -509,7 +509,6 @@ std::vector<char> same_triangulation_patches(const MeshPartition& partition) {
   return same_triangulation_patches(partition, {network_edges(partition.side[0]), network_edges(partition.side[1])});
 }
 
-
 TileMapResult map_tiles(const MeshPartition& partition, const Mesh& original_a, const Mesh& original_b,
                         std::string options_json, const TileMapOptions& options) {
   if (!partition.legal())
